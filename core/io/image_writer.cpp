@@ -223,7 +223,11 @@ void writeImage(const std::string& path, ImageFormat format, const ImageBuffer& 
   spec.attribute("Software", "NetReyes");
   if (!options.compression.empty())
     spec.attribute("compression", options.compression);
-  else if (format == ImageFormat::OpenEXR || format == ImageFormat::TIFF)
+  else if (format == ImageFormat::OpenEXR)
+    // Lossless zip at level 1: rendered float pixels are noisy and barely
+    // compress, so higher levels cost 3x the time for about 2% smaller files.
+    spec.attribute("compression", "zip:1");
+  else if (format == ImageFormat::TIFF)
     spec.attribute("compression", "zip");
   else if (format == ImageFormat::JPEG)
     spec.attribute("compression", "jpeg:98");

@@ -308,6 +308,42 @@ bool BucketHider::occluded(float minX, float minY, float maxX, float maxY, float
   return true;
 }
 
+void BucketHider::composite() {
+  std::vector<std::pair<float, int>> order;  // (z, fragment) of one sample
+  const size_t samples = position_.size();
+  for (size_t s = 0; s < samples; ++s) {
+    if (firstFragment_[s] < 0) continue;  // the nearest opaque point (or nothing) is the value
+    order.clear();
+    for (int f = firstFragment_[s]; f >= 0; f = fragments_[size_t(f)].next)
+      if (fragments_[size_t(f)].z < nearestZ_[s]) order.emplace_back(fragments_[size_t(f)].z, f);
+    // Equal depths keep the order in which the points arrived (deterministic).
+    std::sort(order.begin(), order.end(),
+              [](auto& x, auto& y) { return x.first < y.first || (x.first == y.first && x.second < y.second); });
+    glm::vec3 color(0), transmit(1);
+    float alpha = 0, alphaTransmit = 1, depth = nearestZ_[s];
+    const Fragment* previous = nullptr;
+    for (auto& [z, f] : order) {
+      const Fragment& frag = fragments_[size_t(f)];
+      // A surface covers a point once: the same surface at the same depth
+      // is one point seen from both grids along a seam.
+      if (previous && previous->surface == frag.surface &&
+          std::abs(frag.z - previous->z) <= 1e-5f * std::max(1.0f, std::abs(frag.z)))
+        continue;
+      previous = &frag;
+      const float opacity = (frag.opacity.x + frag.opacity.y + frag.opacity.z) * (1.0f / 3.0f);
+      if (!frag.matte) {
+        color += transmit * frag.color;
+        alpha += alphaTransmit * opacity;
+      }
+      transmit *= glm::vec3(1) - frag.opacity;
+      alphaTransmit *= 1 - opacity;
+      depth = std::min(depth, z);
+    }
+    nearest_[s] = glm::vec4(color + transmit * glm::vec3(nearest_[s]), alpha + alphaTransmit * nearest_[s].w);
+    nearestZ_[s] = depth;
+  }
+}
+
 Tile BucketHider::finish(RenderStats& stats) {
   const auto start = Clock::now();
   Tile tile;
@@ -317,84 +353,79 @@ Tile BucketHider::finish(RenderStats& stats) {
   const size_t tilePixels = size_t(tile.rect.width()) * size_t(tile.rect.height());
   tile.weightedColor.assign(tilePixels * 4, 0.0f);
   tile.weight.assign(tilePixels, 0.0f);
-  if (frame_.wantDepth) tile.depth.assign(size_t(rect_.width()) * size_t(rect_.height()), kInfinity);
 
-  const PixelFilter& filter = frame_.filter;
+  // Each sample's value (nearest_) and depth (nearestZ_) after compositing.
+  if (!fragments_.empty()) composite();
+  if (frame_.taps.available())
+    filterWithTaps(tile);
+  else
+    filterDirect(tile);
+  if (frame_.wantDepth) {
+    tile.depth.assign(size_t(rect_.width()) * size_t(rect_.height()), kInfinity);
+    for (size_t s = 0; s < position_.size(); ++s) {
+      float& d = tile.depth[pixelOf(s)];
+      d = std::min(d, nearestZ_[s]);
+    }
+  }
+  stats.samples += position_.size();
+  stats.filterSeconds += std::chrono::duration<double>(Clock::now() - start).count();
+  return tile;
+}
+
+void BucketHider::filterWithTaps(Tile& tile) const {
+  // Spread each sample over the pixels its filter reaches, with the weights
+  // precomputed for its place in the pattern. Samples are visited in cell
+  // order, so every pixel sums its contributions in one fixed order.
   const FilterTaps& taps = frame_.taps;
-  const float rx = filter.xRadius(), ry = filter.yRadius();
-  std::vector<std::pair<float, int>> order;  // (z, fragment) of one sample
-  // Filter taps of one sample: a radius of at most 32 pixels (widths <= 64).
-  constexpr int kMaxTaps = 66;
-  float wx[kMaxTaps], wy[kMaxTaps];
-  const size_t samples = position_.size();
-  // The pixel column of each cell column (no division per sample).
-  std::vector<int> columnPixel(static_cast<size_t>(cellColumns_));
-  for (int cx = 0; cx < cellColumns_; ++cx) columnPixel[size_t(cx)] = rect_.x0 + cx / nx_;
-  for (size_t s = 0; s < samples; ++s) {
-    // Composite this sample's visible points front to back.
-    glm::vec4 value = nearest_[s];
-    float depth = nearestZ_[s];
-    if (firstFragment_[s] >= 0) {
-      order.clear();
-      for (int f = firstFragment_[s]; f >= 0; f = fragments_[size_t(f)].next)
-        if (fragments_[size_t(f)].z < nearestZ_[s]) order.emplace_back(fragments_[size_t(f)].z, f);
-      // Equal depths keep the order in which the points arrived (deterministic).
-      std::sort(order.begin(), order.end(),
-                [](auto& x, auto& y) { return x.first < y.first || (x.first == y.first && x.second < y.second); });
-      glm::vec3 color(0), transmit(1);
-      float alpha = 0, alphaTransmit = 1;
-      const Fragment* previous = nullptr;
-      for (auto& [z, f] : order) {
-        const Fragment& frag = fragments_[size_t(f)];
-        // A surface covers a point once: the same surface at the same depth
-        // is one point seen from both grids along a seam.
-        if (previous && previous->surface == frag.surface &&
-            std::abs(frag.z - previous->z) <= 1e-5f * std::max(1.0f, std::abs(frag.z)))
-          continue;
-        previous = &frag;
-        const float opacity = (frag.opacity.x + frag.opacity.y + frag.opacity.z) * (1.0f / 3.0f);
-        if (!frag.matte) {
-          color += transmit * frag.color;
-          alpha += alphaTransmit * opacity;
-        }
-        transmit *= glm::vec3(1) - frag.opacity;
-        alphaTransmit *= 1 - opacity;
-        depth = std::min(depth, z);
-      }
-      value = glm::vec4(color + transmit * glm::vec3(nearest_[s]), alpha + alphaTransmit * nearest_[s].w);
-    }
-
-    // Spread the sample over the pixels its filter reaches.
-    const glm::vec2 p = position_[s];
-    int x0, x1, y0, y1;
-    const float* wxs = wx;
-    const float* wys = wy;
-    if (taps.available()) {
-      // Precomputed for the sample's offset in its pixel.
+  const PixelRect& out = tile.rect;
+  const int width = out.width();
+  float* const sums = tile.weightedColor.data();
+  float* const weights = tile.weight.data();
+  for (int cy = 0; cy < cellRows_; ++cy) {
+    const int py = rect_.y0 + cy / ny_;
+    for (int cx = 0; cx < cellColumns_; ++cx) {
+      const size_t s = size_t(cy) * size_t(cellColumns_) + size_t(cx);
+      const glm::vec4 value = nearest_[s];
       const FilterTaps::Taps t = taps.of(cellSample_[s]);
-      const size_t cy = s / size_t(cellColumns_);  // one division: cellColumns_ is per bucket
-      const int px = columnPixel[s - cy * size_t(cellColumns_)];
-      const int py = rect_.y0 + int(cy) / ny_;
-      x0 = px + t.x0, y0 = py + t.y0;
-      x1 = x0 + t.columns - 1, y1 = y0 + t.rows - 1;
-      wxs = t.wx, wys = t.wy;
-    } else {
-      x0 = int(std::ceil(p.x - rx - 0.5f)), x1 = int(std::floor(p.x + rx - 0.5f));
-      y0 = int(std::ceil(p.y - ry - 0.5f)), y1 = int(std::floor(p.y + ry - 0.5f));
-      if (filter.separable()) {
-        for (int x = x0; x <= x1; ++x) wx[x - x0] = filter.weightX(float(x) + 0.5f - p.x);
-        for (int y = y0; y <= y1; ++y) wy[y - y0] = filter.weightY(float(y) + 0.5f - p.y);
+      const int x0 = rect_.x0 + cx / nx_ + t.x0, y0 = py + t.y0;
+      // Only the crop clips a tile: elsewhere it holds every tap of its samples.
+      const int c0 = std::max(0, out.x0 - x0), c1 = std::min(t.columns, out.x1 - x0);
+      const int r0 = std::max(0, out.y0 - y0), r1 = std::min(t.rows, out.y1 - y0);
+      for (int r = r0; r < r1; ++r) {
+        const float wy = t.wy[r];
+        const size_t pixel = size_t(y0 + r - out.y0) * size_t(width) + size_t(x0 - out.x0);
+        float* sum = sums + pixel * 4;
+        float* weight = weights + pixel;
+        for (int c = c0; c < c1; ++c) {
+          const float w = t.wx[c] * wy;
+          sum[4 * c + 0] += w * value.x;
+          sum[4 * c + 1] += w * value.y;
+          sum[4 * c + 2] += w * value.z;
+          sum[4 * c + 3] += w * value.w;
+          weight[c] += w;
+        }
       }
     }
-    const int cx0 = std::max(tile.rect.x0, x0), cx1 = std::min(tile.rect.x1 - 1, x1);
-    const int cy0 = std::max(tile.rect.y0, y0), cy1 = std::min(tile.rect.y1 - 1, y1);
-    for (int y = cy0; y <= cy1; ++y) {
-      const size_t row = size_t(y - tile.rect.y0) * size_t(tile.rect.width());
-      for (int x = cx0; x <= cx1; ++x) {
-        const float w = filter.separable() ? wxs[x - x0] * wys[y - y0]
-                                           : filter.weight(float(x) + 0.5f - p.x, float(y) + 0.5f - p.y);
+  }
+}
+
+void BucketHider::filterDirect(Tile& tile) const {
+  // Non-separable or very wide filters: evaluate the filter per tap.
+  const PixelFilter& filter = frame_.filter;
+  const float rx = filter.xRadius(), ry = filter.yRadius();
+  const PixelRect& out = tile.rect;
+  for (size_t s = 0; s < position_.size(); ++s) {
+    const glm::vec4 value = nearest_[s];
+    const glm::vec2 p = position_[s];
+    const int x0 = std::max(out.x0, int(std::ceil(p.x - rx - 0.5f)));
+    const int x1 = std::min(out.x1 - 1, int(std::floor(p.x + rx - 0.5f)));
+    const int y0 = std::max(out.y0, int(std::ceil(p.y - ry - 0.5f)));
+    const int y1 = std::min(out.y1 - 1, int(std::floor(p.y + ry - 0.5f)));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const float w = filter.weight(float(x) + 0.5f - p.x, float(y) + 0.5f - p.y);
         if (w == 0) continue;
-        const size_t pixel = row + size_t(x - tile.rect.x0);
+        const size_t pixel = size_t(y - out.y0) * size_t(out.width()) + size_t(x - out.x0);
         float* sum = &tile.weightedColor[pixel * 4];
         sum[0] += w * value.x;
         sum[1] += w * value.y;
@@ -402,15 +433,7 @@ Tile BucketHider::finish(RenderStats& stats) {
         sum[3] += w * value.w;
         tile.weight[pixel] += w;
       }
-    }
-    if (frame_.wantDepth) {
-      const size_t pixel = pixelOf(s);
-      tile.depth[pixel] = std::min(tile.depth[pixel], depth);
-    }
   }
-  stats.samples += samples;
-  stats.filterSeconds += std::chrono::duration<double>(Clock::now() - start).count();
-  return tile;
 }
 
 }  // namespace reyes

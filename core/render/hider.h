@@ -34,6 +34,9 @@ class BucketHider {
     const Surface* surface;
     int next;  // index of the sample's next fragment, -1 at the end
   };
+  void composite();
+  void filterWithTaps(Tile& tile) const;
+  void filterDirect(Tile& tile) const;
   void hit(size_t sample, float z, const glm::vec3& color, const glm::vec3& opacity, const RasterGrid& grid);
 
   size_t pixelOf(size_t sample) const { return cellPixel_[sample]; }
