@@ -372,19 +372,23 @@ Tile BucketHider::finish(RenderStats& stats) {
   return tile;
 }
 
-void BucketHider::filterWithTaps(Tile& tile) const {
+// Not vectorised: a sample reaches two or three pixels per row, too few for
+// vector code to pay for its alias checks (measured: 1.5x the instructions).
+__attribute__((optimize("no-tree-vectorize"))) void BucketHider::filterWithTaps(Tile& tile) const {
   // Spread each sample over the pixels its filter reaches, with the weights
   // precomputed for its place in the pattern. Samples are visited in cell
   // order, so every pixel sums its contributions in one fixed order.
   const FilterTaps& taps = frame_.taps;
   const PixelRect& out = tile.rect;
   const int width = out.width();
-  float* const sums = tile.weightedColor.data();
-  float* const weights = tile.weight.data();
+  // Four floats per pixel, in the Tile's layout.
+  glm::vec4* __restrict const sums = reinterpret_cast<glm::vec4*>(tile.weightedColor.data());
+  float* __restrict const weights = tile.weight.data();
   for (int cy = 0; cy < cellRows_; ++cy) {
     const int py = rect_.y0 + cy / ny_;
+    const size_t rowBase = size_t(cy) * size_t(cellColumns_);
     for (int cx = 0; cx < cellColumns_; ++cx) {
-      const size_t s = size_t(cy) * size_t(cellColumns_) + size_t(cx);
+      const size_t s = rowBase + size_t(cx);
       const glm::vec4 value = nearest_[s];
       const FilterTaps::Taps t = taps.of(cellSample_[s]);
       const int x0 = rect_.x0 + cx / nx_ + t.x0, y0 = py + t.y0;
@@ -394,15 +398,10 @@ void BucketHider::filterWithTaps(Tile& tile) const {
       for (int r = r0; r < r1; ++r) {
         const float wy = t.wy[r];
         const size_t pixel = size_t(y0 + r - out.y0) * size_t(width) + size_t(x0 - out.x0);
-        float* sum = sums + pixel * 4;
-        float* weight = weights + pixel;
         for (int c = c0; c < c1; ++c) {
           const float w = t.wx[c] * wy;
-          sum[4 * c + 0] += w * value.x;
-          sum[4 * c + 1] += w * value.y;
-          sum[4 * c + 2] += w * value.z;
-          sum[4 * c + 3] += w * value.w;
-          weight[c] += w;
+          sums[pixel + size_t(c)] += w * value;
+          weights[pixel + size_t(c)] += w;
         }
       }
     }

@@ -21,6 +21,14 @@ int nextPowerOfTwo(double x) {
   return n;
 }
 
+// The power of two nearest to x on a log scale: micropolygon edges come out
+// between 1/sqrt(2) and sqrt(2) times the shading rate's edge, about one
+// shading-rate area on average (rounding up would give twice as many).
+int nearestPowerOfTwo(double x) {
+  const int up = nextPowerOfTwo(x);
+  return up > 1 && x * x < 0.5 * double(up) * double(up) ? up / 2 : up;
+}
+
 int splitDepth(const UvRect& uv) {
   // Each split halves one parametric direction; the depth follows from the sizes.
   const float du = uv.u1 - uv.u0, dv = uv.v1 - uv.v0;
@@ -123,9 +131,20 @@ void Piece::decide(const FrameContext& frame, RenderStats& stats) {
     splitInto(dzU >= dzV, /*eyeSplit=*/true, frame);
   } else {
     const float edge = std::sqrt(std::max(surface_->attributes().shadingRate, 1e-4f));
-    int nuSeg = nextPowerOfTwo(lenU / edge);
-    int nvSeg = nextPowerOfTwo(lenV / edge);
-    const bool fits = double(nuSeg) * double(nvSeg) <= double(frame.gridSize);
+    int nuSeg = nearestPowerOfTwo(lenU / edge);
+    int nvSeg = nearestPowerOfTwo(lenV / edge);
+    bool fits = double(nuSeg) * double(nvSeg) <= double(frame.gridSize);
+    if (fits && seams_[0]) {
+      // A vertex at every bisection point of the seams around the piece, so
+      // its boundary is the same polyline as its neighbours'.
+      const SeamMetric metric{*surface_, camera, edge};
+      const int most = frame.gridSize;
+      nuSeg = std::max({nuSeg, seams_[0]->segmentsNeeded(metric, uv_.u0, uv_.u1, most),
+                        seams_[1]->segmentsNeeded(metric, uv_.u0, uv_.u1, most)});
+      nvSeg = std::max({nvSeg, seams_[2]->segmentsNeeded(metric, uv_.v0, uv_.v1, most),
+                        seams_[3]->segmentsNeeded(metric, uv_.v0, uv_.v1, most)});
+      fits = double(nuSeg) * double(nvSeg) <= double(frame.gridSize);
+    }
     if (!fits && depth < kMaxSplitDepth) {
       action_ = Action::Split;
       stats.split++;
@@ -153,26 +172,27 @@ void Piece::decide(const FrameContext& frame, RenderStats& stats) {
 void Piece::splitInto(bool alongU, bool eyeSplit, const FrameContext& frame) {
   UvRect a = uv_, b = uv_;
   // The split line is a new seam; its ends lie on this piece's seams.
-  auto seam = std::make_shared<Seam>();
-  const float edge = std::sqrt(std::max(surface_->attributes().shadingRate, 1e-4f));
+  const SeamMetric metric{*surface_, frame.camera, std::sqrt(std::max(surface_->attributes().shadingRate, 1e-4f))};
   std::shared_ptr<const Seam> seamsA[4] = {seams_[0], seams_[1], seams_[2], seams_[3]};
   std::shared_ptr<const Seam> seamsB[4] = {seams_[0], seams_[1], seams_[2], seams_[3]};
   if (alongU) {
     const float mid = 0.5f * (uv_.u0 + uv_.u1);
     a.u1 = mid;
     b.u0 = mid;
-    *seam = Seam{false, mid, uv_.v0, uv_.v1, {}, {}};
-    seamPositions(*seams_[0], *surface_, frame.camera, edge, &mid, 1, &seam->p0);
-    seamPositions(*seams_[1], *surface_, frame.camera, edge, &mid, 1, &seam->p1);
+    glm::vec3 p0, p1;
+    seams_[0]->positions(metric, &mid, 1, &p0);
+    seams_[1]->positions(metric, &mid, 1, &p1);
+    auto seam = std::make_shared<const Seam>(false, mid, uv_.v0, uv_.v1, p0, p1);
     seamsA[3] = seam;
     seamsB[2] = seam;
   } else {
     const float mid = 0.5f * (uv_.v0 + uv_.v1);
     a.v1 = mid;
     b.v0 = mid;
-    *seam = Seam{true, mid, uv_.u0, uv_.u1, {}, {}};
-    seamPositions(*seams_[2], *surface_, frame.camera, edge, &mid, 1, &seam->p0);
-    seamPositions(*seams_[3], *surface_, frame.camera, edge, &mid, 1, &seam->p1);
+    glm::vec3 p0, p1;
+    seams_[2]->positions(metric, &mid, 1, &p0);
+    seams_[3]->positions(metric, &mid, 1, &p1);
+    auto seam = std::make_shared<const Seam>(true, mid, uv_.u0, uv_.u1, p0, p1);
     seamsA[1] = seam;
     seamsB[0] = seam;
   }

@@ -31,14 +31,14 @@ float windingOf(const std::vector<glm::vec3>& r, int nu, int i, int j) {
 void placeOnSeams(const Surface& surface, const UvRect& uv, const std::shared_ptr<const Seam> seams[4],
                   const FrameContext& frame, ShadingGrid& grid) {
   const int nu = grid.nu, nv = grid.nv;
-  const float edge = std::sqrt(std::max(surface.attributes().shadingRate, 1e-4f));
+  const SeamMetric metric{surface, frame.camera, std::sqrt(std::max(surface.attributes().shadingRate, 1e-4f))};
   thread_local std::vector<float> ts;
   thread_local std::vector<glm::vec3> ps;
   auto place = [&](const Seam& seam, int count, float t0, float t1, auto index) {
     ts.resize(size_t(count));
     ps.resize(size_t(count));
     for (int k = 0; k < count; ++k) ts[size_t(k)] = Surface::latticeValue(t0, t1, k, count);
-    seamPositions(seam, surface, frame.camera, edge, ts.data(), count, ps.data());
+    seam.positions(metric, ts.data(), count, ps.data());
     for (int k = 0; k < count; ++k) grid.P[index(k)] = ps[size_t(k)];
   };
   place(*seams[0], nu, uv.u0, uv.u1, [&](int i) { return grid.index(i, 0); });

@@ -1,16 +1,16 @@
 #include "core/render/seam.h"
 
+#include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace reyes {
 
 namespace {
 
 // Seam points always come from the lattice evaluation (a pure function of
-// (u, v)), so every piece computes them bit for bit alike.
-glm::vec3 surfacePoint(const Surface& surface, const Seam& seam, float t) {
-  const float u = seam.alongU ? t : seam.fixed, v = seam.alongU ? seam.fixed : t;
+// (u, v)); they are computed once per seam and shared through its cache.
+glm::vec3 surfacePoint(const Surface& surface, bool alongU, float fixed, float t) {
+  const float u = alongU ? t : fixed, v = alongU ? fixed : t;
   glm::vec3 p;
   surface.evaluateLatticePositions(&u, 1, &v, 1, &p);
   return p;
@@ -25,64 +25,85 @@ float rasterLength(const Camera& camera, const glm::vec3& a, const glm::vec3& m,
   return glm::length(rm - ra) + glm::length(rb - rm);
 }
 
-struct Bisection {
-  const Seam& seam;
-  const Surface& surface;
-  const Camera& camera;
-  float edge;
-  const float* ts;
-  const glm::vec3* truth;  // the surface at ts[k], evaluated in one batch
-  int n;
-  glm::vec3* out;
-
-  // Places every parameter ts[k] within [a, b] (k from first to last).
-  void place(float a, float b, const glm::vec3& pa, const glm::vec3& pb, int first, int last, int depth) {
-    while (first <= last && ts[first] == a) out[first++] = pa;
-    while (last >= first && ts[last] == b) out[last--] = pb;
-    if (first > last) return;
-    const float m = 0.5f * (a + b);
-    int split = first;
-    while (split <= last && ts[split] < m) ++split;
-    const glm::vec3 pm = split <= last && ts[split] == m ? truth[split] : surfacePoint(surface, seam, m);
-    // Twice the micropolygon edge: a grid's own spacing is at most about one
-    // edge, so the seam never needs vertices the grids on it do not have.
-    if (depth >= 40 || !(rasterLength(camera, pa, pm, pb) > 2 * edge)) {
-      // Straight between the ends: the coarser side's edge.
-      const float inv = 1.0f / (b - a);
-      for (int k = first; k <= last; ++k) {
-        const float f = (ts[k] - a) * inv;
-        out[k] = pa + f * (pb - pa);
-      }
-      return;
-    }
-    place(a, m, pa, pm, first, split - 1, depth + 1);
-    place(m, b, pm, pb, split, last, depth + 1);
-  }
-};
-
 }  // namespace
 
 void Seam::ofSurface(const Surface& surface, std::shared_ptr<const Seam> out[4]) {
   const float corners[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
   glm::vec3 p[4];
   for (int k = 0; k < 4; ++k) surface.evaluatePositions(&corners[k][0], &corners[k][1], 1, &p[k]);
-  out[0] = std::make_shared<Seam>(Seam{true, 0, 0, 1, p[0], p[1]});
-  out[1] = std::make_shared<Seam>(Seam{true, 1, 0, 1, p[2], p[3]});
-  out[2] = std::make_shared<Seam>(Seam{false, 0, 0, 1, p[0], p[2]});
-  out[3] = std::make_shared<Seam>(Seam{false, 1, 0, 1, p[1], p[3]});
+  out[0] = std::make_shared<Seam>(true, 0.0f, 0.0f, 1.0f, p[0], p[1]);
+  out[1] = std::make_shared<Seam>(true, 1.0f, 0.0f, 1.0f, p[2], p[3]);
+  out[2] = std::make_shared<Seam>(false, 0.0f, 0.0f, 1.0f, p[0], p[2]);
+  out[3] = std::make_shared<Seam>(false, 1.0f, 0.0f, 1.0f, p[1], p[3]);
 }
 
-void seamPositions(const Seam& seam, const Surface& surface, const Camera& camera, float edge, const float* ts, int n,
-                   glm::vec3* out) {
+void Seam::expand(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,
+                  int depth) const {
+  if (nodes_[size_t(node)].child != kUnknown) return;
+  const glm::vec3 pm = surfacePoint(metric.surface, alongU, fixed, 0.5f * (a + b));
+  nodes_[size_t(node)].mid = pm;
+  // Twice the micropolygon edge: grids along the seam are diced with a
+  // vertex at every bisection point, and about one edge apart.
+  if (depth >= kMaxDepth || !(rasterLength(metric.camera, pa, pm, pb) > 2 * metric.edge)) {
+    nodes_[size_t(node)].child = kLeaf;
+    return;
+  }
+  const int first = int(nodes_.size());
+  nodes_.resize(nodes_.size() + 2);
+  nodes_[size_t(node)].child = first;
+}
+
+void Seam::place(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,
+                 const float* ts, int first, int last, int depth, glm::vec3* out) const {
+  while (first <= last && ts[first] == a) out[first++] = pa;
+  while (last >= first && ts[last] == b) out[last--] = pb;
+  if (first > last) return;
+  expand(metric, node, a, b, pa, pb, depth);
+  const Node n = nodes_[size_t(node)];
+  if (n.child == kLeaf) {
+    // Straight between the ends.
+    const float inv = 1.0f / (b - a);
+    for (int k = first; k <= last; ++k) {
+      const float f = (ts[k] - a) * inv;
+      out[k] = pa + f * (pb - pa);
+    }
+    return;
+  }
+  const float m = 0.5f * (a + b);
+  int split = first;
+  while (split <= last && ts[split] < m) ++split;
+  place(metric, n.child, a, m, pa, n.mid, ts, first, split - 1, depth + 1, out);
+  place(metric, n.child + 1, m, b, n.mid, pb, ts, split, last, depth + 1, out);
+}
+
+void Seam::positions(const SeamMetric& metric, const float* ts, int n, glm::vec3* out) const {
   if (n <= 0) return;
-  thread_local std::vector<glm::vec3> truth;
-  truth.resize(size_t(n));
-  if (seam.alongU)
-    surface.evaluateLatticePositions(ts, n, &seam.fixed, 1, truth.data());
-  else
-    surface.evaluateLatticePositions(&seam.fixed, 1, ts, n, truth.data());
-  Bisection b{seam, surface, camera, edge, ts, truth.data(), n, out};
-  b.place(seam.t0, seam.t1, seam.p0, seam.p1, 0, n - 1, 0);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (nodes_.empty()) nodes_.resize(1);
+  place(metric, 0, t0, t1, p0, p1, ts, 0, n - 1, 0, out);
+}
+
+float Seam::finestLeaf(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa,
+                       const glm::vec3& pb, float lo, float hi, float coarsest, int depth) const {
+  if (!(b > lo) || !(a < hi)) return INFINITY;  // outside [lo, hi]
+  // Finer than any grid on [lo, hi] may be: no need to look deeper.
+  if (b - a < coarsest) return b - a;
+  expand(metric, node, a, b, pa, pb, depth);
+  const Node n = nodes_[size_t(node)];
+  if (n.child == kLeaf) return b - a;
+  const float m = 0.5f * (a + b);
+  return std::min(finestLeaf(metric, n.child, a, m, pa, n.mid, lo, hi, coarsest, depth + 1),
+                  finestLeaf(metric, n.child + 1, m, b, n.mid, pb, lo, hi, coarsest, depth + 1));
+}
+
+int Seam::segmentsNeeded(const SeamMetric& metric, float a, float b, int most) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (nodes_.empty()) nodes_.resize(1);
+  const float leaf = finestLeaf(metric, 0, t0, t1, p0, p1, a, b, (b - a) / float(most), 0);
+  int segments = 1;
+  // Dyadic lengths: the ratio is a power of two.
+  while (segments <= most && float(segments) * leaf < (b - a)) segments <<= 1;
+  return std::min(segments, most + 1);
 }
 
 }  // namespace reyes

@@ -5,31 +5,72 @@
 // finer grid on the true surface where the coarser grid has a straight edge.
 // So every grid places its boundary vertices by one rule that belongs to the
 // seam, not to the grid: the seam is bisected (true surface points at the
-// midpoints) while a segment is longer than a micropolygon edge in raster
-// space, and a point between the bisection points lies on the straight line
-// joining them. Both sides compute the same polyline, bit for bit.
-#include <glm/glm.hpp>
+// midpoints) while a segment is longer than twice a micropolygon edge in
+// raster space, and a point between the bisection points lies on the straight
+// line joining them. The bisection is computed once, cached in the seam and
+// shared by every grid on either side, and a grid along the seam is diced
+// finely enough to have a vertex at every bisection point (segmentsNeeded), so
+// both sides' boundaries are the same polyline, bit for bit.
 #include <memory>
+#include <mutex>
+#include <vector>
+
+#include <glm/glm.hpp>
 
 #include "core/geometry/surface.h"
 #include "core/scene/camera.h"
 
 namespace reyes {
 
-struct Seam {
-  bool alongU = true;      // u varies along the seam (v is fixed), else v varies
-  float fixed = 0;         // the fixed parameter
-  float t0 = 0, t1 = 1;    // the seam's extent in the varying parameter
-  glm::vec3 p0{0}, p1{0};  // camera-space positions of its ends
+// What the bisection of a seam depends on, besides the seam: all fixed for the
+// surface it lies on.
+struct SeamMetric {
+  const Surface& surface;
+  const Camera& camera;
+  float edge;  // the micropolygon edge length in pixels
+};
+
+class Seam {
+ public:
+  Seam(bool alongU, float fixed, float t0, float t1, const glm::vec3& p0, const glm::vec3& p1)
+      : alongU(alongU), fixed(fixed), t0(t0), t1(t1), p0(p0), p1(p1) {}
+  Seam(const Seam&) = delete;
+  Seam& operator=(const Seam&) = delete;
+
+  const bool alongU;     // u varies along the seam (v is fixed), else v varies
+  const float fixed;     // the fixed parameter
+  const float t0, t1;    // the seam's extent in the varying parameter
+  const glm::vec3 p0, p1;  // camera-space positions of its ends
 
   // The four seams of a whole surface: v = 0, v = 1, u = 0, u = 1.
   static void ofSurface(const Surface& surface, std::shared_ptr<const Seam> out[4]);
-};
 
-// Positions of the seam at parameters ts[0..n) (increasing, within [t0, t1]),
-// bisecting while a segment is longer than `edge` pixels. Depends only on the
-// seam, never on the grid asking.
-void seamPositions(const Seam& seam, const Surface& surface, const Camera& camera, float edge, const float* ts, int n,
-                   glm::vec3* out);
+  // Positions of the seam at parameters ts[0..n) (increasing, within [t0, t1]).
+  void positions(const SeamMetric& metric, const float* ts, int n, glm::vec3* out) const;
+
+  // The fewest equal segments over [a, b] (a piece's extent along the seam: a
+  // dyadic part of [t0, t1]) that put a vertex on every bisection point
+  // inside it: a power of two, or most + 1 when more than `most` are needed.
+  int segmentsNeeded(const SeamMetric& metric, float a, float b, int most) const;
+
+ private:
+  struct Node {
+    glm::vec3 mid;        // the surface at the node's midpoint
+    int child = kUnknown;  // index of the first of two children, or kLeaf / kUnknown
+  };
+  static constexpr int kUnknown = -1, kLeaf = 0;
+  static constexpr int kMaxDepth = 40;
+
+  // Computes the node's midpoint and whether it is bisected (under mutex_).
+  void expand(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,
+              int depth) const;
+  void place(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,
+             const float* ts, int first, int last, int depth, glm::vec3* out) const;
+  float finestLeaf(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,
+                   float lo, float hi, float coarsest, int depth) const;
+
+  mutable std::mutex mutex_;
+  mutable std::vector<Node> nodes_;  // nodes_[0] is [t0, t1]
+};
 
 }  // namespace reyes
