@@ -1,0 +1,359 @@
+#!/usr/bin/env python3
+"""Farm efficiency benchmark.
+
+Renders each benchmark scene once with the single process (`reyes --threads 1`)
+and with the farm at 1, 2, 4 and 8 single-threaded local servers
+(`reyes-dispatch --local N --server-threads 1`), each `--runs` times (median),
+and reports for every farm size:
+
+- wall time and speedup T1/TN against the single process;
+- parallel efficiency T1/(N*TN): only meaningful while N <= the cores of this
+  machine (more servers than cores just take turns on the same cores);
+- work efficiency: the single process's CPU time / (CPU time of all servers +
+  the dispatcher's), meaningful for every N because it counts work, not time;
+- the redundant work split out: scene load and sort (every server loads and
+  sorts the whole scene), grids diced more than once (a grid that straddles
+  buckets rendered by different servers is diced by each), bytes moved;
+- whether the farm's image equals the single-process image bit for bit.
+
+Writes out/bench/farm_efficiency.json and out/bench/farm_efficiency.md and
+prints the table.
+
+    python3 tests/bench/farm_efficiency.py [--runs R] [--servers 1 2 4 8]
+        [--scenes scenes/bench/spheres4000.rib scenes/demo.rib]
+        [--build build | --bin-dir DIR] [--out out/bench] [--dry-run]
+
+--dry-run checks that the binaries and scenes exist and prints the commands
+without running them.
+"""
+import argparse
+import json
+import os
+import shlex
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+DEFAULT_SCENES = ["scenes/bench/spheres4000.rib", "scenes/demo.rib"]
+DEFAULT_SERVERS = [1, 2, 4, 8]
+# Goals, and what the peers reached on this kind of machine.
+WORK_GOAL, WORK_GOAL_SERVERS = 0.95, 8
+PARALLEL_GOAL, PARALLEL_GOAL_SERVERS = 0.95, 2
+PEERS = "NetRenderMan reported 70-80% parallel efficiency; openRender's multi-process mode reaches 84% here"
+
+# The dispatcher's --stats keys this script reads; a missing one is reported by name.
+DISPATCH_KEYS = ("wall_seconds", "dispatcher_cpu_seconds", "dispatcher_overhead_seconds", "frames", "servers", "totals")
+SERVER_KEYS = ("name", "threads", "buckets", "cpu_seconds", "wall_seconds", "load_sort_seconds", "bytes_sent",
+               "bytes_received", "grids_diced", "micropolygons", "duplicate_tiles")
+TOTAL_KEYS = ("server_cpu_seconds", "bytes_moved", "grids_diced", "buckets")
+
+
+class RunFailed(Exception):
+    pass
+
+
+def require(mapping, keys, what):
+    missing = [k for k in keys if k not in mapping]
+    if missing:
+        raise RunFailed(f"{what} lacks {', '.join(missing)}")
+
+
+def run_timed(cmd, log_path, timeout):
+    """Runs cmd, stderr and stdout to log_path; returns the wall seconds it took."""
+    start = time.monotonic()
+    with open(log_path, "w") as log:
+        try:
+            r = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=ROOT, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            raise RunFailed(f"timed out after {timeout} s: {shlex.join(cmd)} (log: {log_path})")
+    wall = time.monotonic() - start
+    if r.returncode != 0:
+        with open(log_path) as log:
+            tail = "".join(log.readlines()[-15:])
+        raise RunFailed(f"exit status {r.returncode}: {shlex.join(cmd)}\n{tail}")
+    return wall
+
+
+def load_json(path, what):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        raise RunFailed(f"cannot read the {what} stats {path}: {e}")
+
+
+def frame_images(stats, fallback):
+    """The images a run wrote, frame by frame (a -o override writes one a frame)."""
+    images = [img for f in stats.get("frames", []) for img in f.get("images", [])]
+    return [img if os.path.isabs(img) else os.path.join(ROOT, img) for img in images] or [fallback]
+
+
+def images_identical(a, b):
+    """True when the two images have exactly the same pixels (float for float)."""
+    if not (os.path.exists(a) and os.path.exists(b)):
+        return False
+    with open(a, "rb") as fa, open(b, "rb") as fb:
+        if fa.read() == fb.read():
+            return True
+    # EXR headers may differ (time stamps, compression); compare the pixels.
+    r = subprocess.run(["idiff", "-fail", "0", "-warn", "0", a, b], capture_output=True, text=True)
+    return r.returncode == 0
+
+
+def reyes_command(bins, scene, out, stats):
+    return [bins["reyes"], scene, "-o", out, "--threads", "1", "--stats", stats, "--quiet"]
+
+
+def farm_command(bins, scene, out, stats, servers):
+    return [bins["reyes-dispatch"], scene, "-o", out, "--local", str(servers), "--server-threads", "1",
+            "--stats", stats]
+
+
+def reyes_run(bins, scene, work, tag, timeout):
+    out, stats, log = (os.path.join(work, tag + ext) for ext in (".exr", ".json", ".log"))
+    wall = run_timed(reyes_command(bins, scene, out, stats), log, timeout)
+    s = load_json(stats, "reyes")
+    require(s, ("wall_seconds", "cpu_seconds", "totals"), f"reyes stats {stats}")
+    require(s["totals"], ("diced",), f"reyes stats {stats} totals")
+    return {"wall_seconds": wall, "stats_wall_seconds": s["wall_seconds"], "cpu_seconds": s["cpu_seconds"],
+            "grids_diced": s["totals"]["diced"], "images": frame_images(s, out)}
+
+
+def farm_run(bins, scene, servers, work, tag, timeout, reference_images):
+    out, stats, log = (os.path.join(work, tag + ext) for ext in (".exr", ".json", ".log"))
+    wall = run_timed(farm_command(bins, scene, out, stats, servers), log, timeout)
+    s = load_json(stats, "dispatcher")
+    require(s, DISPATCH_KEYS, f"dispatcher stats {stats}")
+    require(s["totals"], TOTAL_KEYS, f"dispatcher stats {stats} totals")
+    for srv in s["servers"]:
+        require(srv, SERVER_KEYS, f"dispatcher stats {stats} server entry")
+    if len(s["servers"]) != servers:
+        raise RunFailed(f"--local {servers} but the stats list {len(s['servers'])} servers ({stats})")
+    images = frame_images(s, out)
+    identical = len(images) == len(reference_images) and all(
+        images_identical(a, b) for a, b in zip(reference_images, images))
+    server_cpu = s["totals"]["server_cpu_seconds"]
+    return {
+        "wall_seconds": wall,
+        "stats_wall_seconds": s["wall_seconds"],
+        "server_cpu_seconds": server_cpu,
+        "dispatcher_cpu_seconds": s["dispatcher_cpu_seconds"],
+        "dispatcher_overhead_seconds": s["dispatcher_overhead_seconds"],
+        "cpu_seconds": server_cpu + s["dispatcher_cpu_seconds"],
+        "load_sort_seconds": sum(srv["load_sort_seconds"] for srv in s["servers"]),
+        "grids_diced": s["totals"]["grids_diced"],
+        "bytes_moved": s["totals"]["bytes_moved"],
+        "duplicate_tiles": sum(srv["duplicate_tiles"] for srv in s["servers"]),
+        "buckets": s["totals"]["buckets"],
+        "buckets_per_server": [srv["buckets"] for srv in s["servers"]],
+        "identical": identical,
+    }
+
+
+def median_of(runs):
+    """The median of every number over the runs; flags must hold in every run."""
+    out = {}
+    for key, value in runs[0].items():
+        values = [r[key] for r in runs]
+        if isinstance(value, bool):
+            out[key] = all(values)
+        elif isinstance(value, (int, float)):
+            out[key] = statistics.median(values)
+        else:
+            out[key] = value
+    out["runs_wall_seconds"] = [r["wall_seconds"] for r in runs]
+    return out
+
+
+def derive(single, farm, servers, one_server_load_sort):
+    t1, tn = single["wall_seconds"], farm["wall_seconds"]
+    farm["servers"] = servers
+    farm["speedup"] = t1 / tn
+    farm["parallel_efficiency"] = t1 / (servers * tn)
+    farm["parallel_efficiency_meaningful"] = servers <= (os.cpu_count() or 1)
+    farm["work_efficiency"] = single["cpu_seconds"] / farm["cpu_seconds"]
+    farm["extra_grids_diced"] = farm["grids_diced"] - single["grids_diced"]
+    if one_server_load_sort is not None:
+        farm["extra_load_sort_seconds"] = farm["load_sort_seconds"] - one_server_load_sort
+    return farm
+
+
+def bench_scene(bins, scene, args, work):
+    name = os.path.splitext(os.path.basename(scene))[0]
+    result = {"scene": os.path.relpath(scene, ROOT), "farm": [], "errors": []}
+    print(f"farm_efficiency: {result['scene']}: reyes --threads 1 x{args.runs}", file=sys.stderr)
+    try:
+        single = median_of([reyes_run(bins, scene, work, f"{name}-reyes-{k}", args.timeout) for k in range(args.runs)])
+    except RunFailed as e:
+        result["errors"].append(f"reyes: {e}")
+        return result
+    # Later runs overwrite the image; keep the reference apart.
+    reference = []
+    for k, img in enumerate(single["images"]):
+        keep = os.path.join(work, f"{name}-reference-{k}{os.path.splitext(img)[1]}")
+        shutil.copyfile(img, keep)
+        reference.append(keep)
+    result["single"] = single
+    one_server_load_sort = None
+    for n in args.servers:
+        print(f"farm_efficiency: {result['scene']}: farm, {n} local server(s) x{args.runs}", file=sys.stderr)
+        try:
+            runs = [farm_run(bins, scene, n, work, f"{name}-farm{n}-{k}", args.timeout, reference)
+                    for k in range(args.runs)]
+        except RunFailed as e:
+            result["errors"].append(f"farm with {n} servers: {e}")
+            continue
+        farm = median_of(runs)
+        if n == 1:
+            one_server_load_sort = farm["load_sort_seconds"]
+        result["farm"].append(derive(single, farm, n, one_server_load_sort))
+    return result
+
+
+def goals(results):
+    """Goal verdicts over all scenes: met only where measured and met everywhere."""
+    def verdict(servers, key, goal):
+        values = [f[key] for r in results for f in r["farm"] if f["servers"] == servers]
+        complete = values and all(not r["errors"] for r in results)
+        return {"servers": servers, "goal": goal, "values": values,
+                "met": bool(complete) and all(v >= goal for v in values)}
+    return {"work_efficiency": verdict(WORK_GOAL_SERVERS, "work_efficiency", WORK_GOAL),
+            "parallel_efficiency": verdict(PARALLEL_GOAL_SERVERS, "parallel_efficiency", PARALLEL_GOAL)}
+
+
+def percent(x):
+    return f"{100 * x:.1f}%"
+
+
+def markdown(report):
+    cores = report["cores"]
+    lines = [f"# Farm efficiency: single-threaded local servers on a {cores}-core machine", ""]
+    for r in report["scenes"]:
+        lines += [f"## {r['scene']}", ""]
+        if "single" in r:
+            s = r["single"]
+            lines += ["| run | wall (s) | speedup T1/TN | parallel eff. | CPU (s) | work eff. | load+sort Σ (s) "
+                      "| extra load+sort (s) | extra grids diced | MiB moved | duplicate tiles | image |",
+                      "|---|---|---|---|---|---|---|---|---|---|---|---|",
+                      f"| reyes --threads 1 | {s['wall_seconds']:.2f} | 1.00 | | {s['cpu_seconds']:.2f} | | | | "
+                      f"({s['grids_diced']:.0f} grids) | | | reference |"]
+            for f in r["farm"]:
+                par = percent(f["parallel_efficiency"]) + ("" if f["parallel_efficiency_meaningful"] else " *")
+                extra_ls = f"{f['extra_load_sort_seconds']:.2f}" if "extra_load_sort_seconds" in f else ""
+                lines.append(
+                    f"| farm, {f['servers']} server{'s' if f['servers'] > 1 else ''} | {f['wall_seconds']:.2f} "
+                    f"| {f['speedup']:.2f} | {par} | {f['cpu_seconds']:.2f} | {percent(f['work_efficiency'])} "
+                    f"| {f['load_sort_seconds']:.2f} | {extra_ls} | {f['extra_grids_diced']:.0f} "
+                    f"| {f['bytes_moved'] / 2**20:.1f} | {f['duplicate_tiles']:.0f} "
+                    f"| {'identical' if f['identical'] else 'DIFFERS'} |")
+        for e in r["errors"]:
+            lines.append(f"\nFAILED: {e}")
+        lines.append("")
+    g = report["goals"]
+    lines += [
+        "Notes:",
+        "",
+        f"- Median of {report['runs']} run(s) each. Wall time is measured around the whole command (process start,"
+        " scene load, render, image write, server shutdown); CPU is the single process's own, and for the farm"
+        " the sum over all servers plus the dispatcher's.",
+        f"- Parallel efficiency T1/(N·TN) is meaningful only up to N = {cores} on this {cores}-core machine;"
+        " the values marked * run more servers than cores, so they share cores and say nothing about scaling.",
+        "- Work efficiency = single-process CPU / (all servers' CPU + dispatcher CPU): meaningful for every N,"
+        " since it counts work done, not time.",
+        "- Redundant work: every server loads and sorts the whole scene (load+sort Σ; 'extra' is Σ minus the one"
+        " server's load+sort), a grid straddling buckets of different servers is diced by each"
+        " ('extra grids diced' = Σ servers' grids − reyes's), and bytes moved = scene out + tiles back.",
+        "- Image: the farm's EXR compared with reyes's pixel for pixel (exact float equality).",
+        f"- Goal: work efficiency ≥ {percent(WORK_GOAL)} at {WORK_GOAL_SERVERS} servers: "
+        f"{'met' if g['work_efficiency']['met'] else 'NOT met'} "
+        f"({', '.join(percent(v) for v in g['work_efficiency']['values']) or 'not measured'}).",
+        f"- Goal: parallel efficiency ≥ {percent(PARALLEL_GOAL)} at {PARALLEL_GOAL_SERVERS} servers: "
+        f"{'met' if g['parallel_efficiency']['met'] else 'NOT met'} "
+        f"({', '.join(percent(v) for v in g['parallel_efficiency']['values']) or 'not measured'}).",
+        f"- For comparison: {PEERS}.",
+    ]
+    if not report["all_identical"]:
+        lines.append("- Some farm images DIFFER from the single-process image: the farm is broken.")
+    return "\n".join(lines) + "\n"
+
+
+def find_binaries(bin_dir):
+    bins = {name: os.path.join(bin_dir, name) for name in ("reyes", "reyes-dispatch", "reyes-server")}
+    missing = [p for p in bins.values() if not os.access(p, os.X_OK)]
+    return bins, missing
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--runs", type=int, default=3, help="runs per configuration; the median is reported")
+    parser.add_argument("--scenes", nargs="+", default=DEFAULT_SCENES, help="RIB scenes (relative to the source tree)")
+    parser.add_argument("--servers", type=int, nargs="+", default=DEFAULT_SERVERS, help="farm sizes to measure")
+    parser.add_argument("--build", "--build-dir", dest="build", default=os.path.join(ROOT, "build"),
+                        help="CMake build directory (binaries in BUILD/bin)")
+    parser.add_argument("--bin-dir", help="directory of reyes, reyes-dispatch, reyes-server (default BUILD/bin)")
+    parser.add_argument("--out", default=os.path.join(ROOT, "out", "bench"))
+    parser.add_argument("--timeout", type=float, default=900, help="seconds allowed for one render")
+    parser.add_argument("--keep", action="store_true", help="keep the work directory (images, stats, logs)")
+    parser.add_argument("--dry-run", action="store_true", help="check inputs and print the commands only")
+    args = parser.parse_args()
+    if args.runs < 1 or any(n < 1 for n in args.servers):
+        parser.error("--runs and --servers must be positive")
+
+    bins, missing = find_binaries(os.path.abspath(args.bin_dir or os.path.join(args.build, "bin")))
+    scenes = [s if os.path.isabs(s) else os.path.join(ROOT, s) for s in args.scenes]
+    absent = [s for s in scenes if not os.path.isfile(s)]
+    problems = [f"missing binary {p} (build it: cmake --build {args.build} --target reyes reyes-server reyes-dispatch)"
+                for p in missing] + [f"missing scene {s}" for s in absent]
+    if shutil.which("idiff") is None:
+        problems.append("idiff not found (openimageio-tools; bash deploy/install-deps.sh)")
+
+    if args.dry_run:
+        for s in scenes:
+            print(shlex.join(reyes_command(bins, s, "WORK/reyes.exr", "WORK/reyes.json")))
+            for n in args.servers:
+                print(shlex.join(farm_command(bins, s, f"WORK/farm{n}.exr", f"WORK/farm{n}.json", n)))
+        print(f"farm_efficiency: {args.runs} run(s) each; report to {args.out}")
+        for p in problems:
+            print("farm_efficiency: " + p, file=sys.stderr)
+        return 1 if problems else 0
+    if problems:
+        for p in problems:
+            print("farm_efficiency: " + p, file=sys.stderr)
+        return 2
+
+    os.makedirs(args.out, exist_ok=True)
+    work = tempfile.mkdtemp(prefix="farm_efficiency-")
+    try:
+        results = [bench_scene(bins, s, args, work) for s in scenes]
+    finally:
+        if args.keep:
+            print(f"farm_efficiency: work directory kept: {work}", file=sys.stderr)
+        else:
+            shutil.rmtree(work, ignore_errors=True)
+
+    report = {
+        "cores": os.cpu_count(),
+        "runs": args.runs,
+        "servers": args.servers,
+        "server_threads": 1,
+        "scenes": results,
+        "all_identical": all(f["identical"] for r in results for f in r["farm"]),
+        "errors": [e for r in results for e in r["errors"]],
+    }
+    report["goals"] = goals(results)
+    text = markdown(report)
+    with open(os.path.join(args.out, "farm_efficiency.json"), "w") as f:
+        json.dump(report, f, indent=2)
+    with open(os.path.join(args.out, "farm_efficiency.md"), "w") as f:
+        f.write(text)
+    print(text)
+    # A failed run or a differing image is a failure; missed goals are reported, not fatal.
+    return 1 if report["errors"] or not report["all_identical"] else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
