@@ -276,6 +276,10 @@ def markdown(report):
         f"({', '.join(percent(v) for v in g['parallel_efficiency']['values']) or 'not measured'}).",
         f"- For comparison: {PEERS}.",
     ]
+    if report["load_average_before"] > 0.5:
+        lines.append(f"- WARNING: the machine was busy (1-minute load average {report['load_average_before']:.1f}"
+                     " before the benchmark): wall times, speedups and parallel efficiencies are not trustworthy;"
+                     " rerun on an idle machine.")
     if not report["all_identical"]:
         lines.append("- Some farm images DIFFER from the single-process image: the farm is broken.")
     return "\n".join(lines) + "\n"
@@ -326,6 +330,8 @@ def main():
         return 2
 
     os.makedirs(args.out, exist_ok=True)
+    # Other processes on the cores make every wall time (and so speedup) meaningless.
+    load_before = os.getloadavg()[0]
     work = tempfile.mkdtemp(prefix="farm_efficiency-")
     try:
         results = [bench_scene(bins, s, args, work) for s in scenes]
@@ -337,6 +343,8 @@ def main():
 
     report = {
         "cores": os.cpu_count(),
+        "load_average_before": load_before,
+        "load_average_after": os.getloadavg()[0],
         "runs": args.runs,
         "servers": args.servers,
         "server_threads": 1,
