@@ -1,0 +1,34 @@
+# NetReyes image: reyes, reyes-server and reyes-dispatch on Debian 12.
+# Build from the source tree's root:
+#   docker build -f deploy/docker/Dockerfile -t netreyes:latest .
+# The Kubernetes manifests (deploy/kubernetes) run this image.
+
+FROM debian:12 AS build
+WORKDIR /src
+# Dependencies first, so a source change does not reinstall them.
+COPY deploy/install-deps.sh deploy/install-deps.sh
+RUN bash deploy/install-deps.sh && rm -rf /var/lib/apt/lists/*
+COPY . .
+ARG JOBS=2
+RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DNETREYES_BUILD_TESTS=OFF \
+ && cmake --build /build -j "$JOBS" --target reyes reyes-server reyes-dispatch \
+ && mkdir -p /out/bin \
+ && install -m 0755 /build/bin/reyes /build/bin/reyes-server /build/bin/reyes-dispatch /out/bin/ \
+ && bash deploy/docker/runtime-packages.sh /out/bin/* > /out/runtime-packages.txt
+
+FROM debian:12-slim
+COPY --from=build /out/runtime-packages.txt /tmp/runtime-packages.txt
+# The libraries the binaries link (found in the build stage), and idiff and
+# oiiotool to inspect images inside a cluster.
+RUN apt-get update -qq \
+ && xargs -a /tmp/runtime-packages.txt apt-get install -y -qq --no-install-recommends \
+ && apt-get install -y -qq --no-install-recommends openimageio-tools \
+ && rm -rf /var/lib/apt/lists/* /tmp/runtime-packages.txt \
+ && useradd --system --uid 10001 --user-group --home-dir /data --no-create-home netreyes
+# reyes-dispatch --local starts the reyes-server beside it: keep them together.
+COPY --from=build /out/bin/ /usr/local/bin/
+COPY scenes/ /usr/local/share/netreyes/scenes/
+USER 10001:10001
+WORKDIR /data
+EXPOSE 7700
+CMD ["reyes", "--help"]

@@ -1,0 +1,12 @@
+# The standing farm: render servers, the address they connect to, and the
+# volume scenes and images live on.
+#   kubectl apply -k deploy/kubernetes/farm
+apiVersion: kustomize.config.k8s.io/v1beta1
+kind: Kustomization
+resources:
+  - data-pvc.yaml
+  - dispatch-service.yaml
+  - server-deployment.yaml
+# CURVE encryption and authentication (create the Secret first, see docs/deploy.md):
+# components:
+#   - ../curve-keys
