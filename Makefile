@@ -1,8 +1,9 @@
-# Thin wrapper: make demo | make test | make bench. Each installs what is
-# missing (deploy/install-deps.sh, Debian packages) and builds with CMake.
+# Thin wrapper: make demo | make test | make bench (= bench-render + bench-farm).
+# Each installs what is missing (deploy/install-deps.sh, Debian packages) and
+# builds with CMake.
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench bench-render bench-farm clean
 
 all: build
 
@@ -22,8 +23,14 @@ demo: build
 	mkdir -p out
 	build/bin/reyes scenes/demo.rib --progress --stats out/demo-stats.json
 
-bench: build
+bench: bench-render bench-farm
+
+bench-render: build
 	python3 tests/bench/render_benchmark.py
+
+# Single process vs the farm at 1, 2, 4, 8 local servers (out/bench/farm_efficiency.md).
+bench-farm: build
+	python3 tests/bench/farm_efficiency.py
 
 clean:
 	rm -rf build out

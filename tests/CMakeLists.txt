@@ -30,3 +30,8 @@ reyes_layer_tests(render_tests reyes_core scene render film io)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/cli_test.py
          $<TARGET_FILE_DIR:reyes> ${PROJECT_SOURCE_DIR})
+
+# The deployment files (systemd, Slurm, Kubernetes, Docker) against the binaries.
+add_test(NAME deploy_files COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/deploy_files_test.py
+         $<TARGET_FILE_DIR:reyes> ${PROJECT_SOURCE_DIR})
+set_tests_properties(deploy_files PROPERTIES TIMEOUT 60)
