@@ -31,6 +31,7 @@ import json
 import os
 import shlex
 import shutil
+import signal
 import statistics
 import subprocess
 import sys
@@ -62,19 +63,49 @@ def require(mapping, keys, what):
         raise RunFailed(f"{what} lacks {', '.join(missing)}")
 
 
+def group_alive(pgid):
+    try:
+        os.killpg(pgid, 0)
+        return True
+    except ProcessLookupError:
+        return False
+
+
+def stop_group(pgid, grace):
+    """Ends what the command left running (local servers), which would steal
+    the cores from the next measurement. Returns True if anything was left."""
+    deadline = time.monotonic() + grace
+    while group_alive(pgid) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    if not group_alive(pgid):
+        return False
+    for sig in (signal.SIGTERM, signal.SIGKILL):
+        try:
+            os.killpg(pgid, sig)
+        except ProcessLookupError:
+            break
+        time.sleep(1)
+    return True
+
+
 def run_timed(cmd, log_path, timeout):
-    """Runs cmd, stderr and stdout to log_path; returns the wall seconds it took."""
+    """Runs cmd in its own process group, output to log_path; returns its wall seconds."""
     start = time.monotonic()
     with open(log_path, "w") as log:
+        proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=ROOT, start_new_session=True)
         try:
-            r = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=ROOT, timeout=timeout)
+            status = proc.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
+            stop_group(proc.pid, 0)
+            proc.wait()
             raise RunFailed(f"timed out after {timeout} s: {shlex.join(cmd)} (log: {log_path})")
     wall = time.monotonic() - start
-    if r.returncode != 0:
+    if stop_group(proc.pid, 5):
+        print(f"farm_efficiency: {os.path.basename(cmd[0])} left processes running; stopped them", file=sys.stderr)
+    if status != 0:
         with open(log_path) as log:
             tail = "".join(log.readlines()[-15:])
-        raise RunFailed(f"exit status {r.returncode}: {shlex.join(cmd)}\n{tail}")
+        raise RunFailed(f"exit status {status}: {shlex.join(cmd)}\n{tail}")
     return wall
 
 
