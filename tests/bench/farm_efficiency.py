@@ -29,6 +29,7 @@ without running them.
 import argparse
 import json
 import os
+import resource
 import shlex
 import shutil
 import signal
@@ -51,6 +52,9 @@ DISPATCH_KEYS = ("wall_seconds", "dispatcher_cpu_seconds", "dispatcher_overhead_
 SERVER_KEYS = ("name", "threads", "buckets", "cpu_seconds", "wall_seconds", "load_sort_seconds", "bytes_sent",
                "bytes_received", "grids_diced", "micropolygons", "duplicate_tiles")
 TOTAL_KEYS = ("server_cpu_seconds", "bytes_moved", "grids_diced", "buckets")
+
+
+PROCESS_START_CPU = [0.0]  # measured once in main()
 
 
 class RunFailed(Exception):
@@ -88,8 +92,16 @@ def stop_group(pgid, grace):
     return True
 
 
+def children_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def run_timed(cmd, log_path, timeout):
-    """Runs cmd in its own process group, output to log_path; returns its wall seconds."""
+    """Runs cmd in its own process group, output to log_path; returns its wall
+    seconds and the CPU seconds of it and the children it waited for (the
+    local servers), as the kernel counts them: a check on the stats."""
+    cpu_start = children_cpu()
     start = time.monotonic()
     with open(log_path, "w") as log:
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=ROOT, start_new_session=True)
@@ -98,7 +110,7 @@ def run_timed(cmd, log_path, timeout):
         except subprocess.TimeoutExpired:
             stop_group(proc.pid, 0)
             proc.wait()
-            raise RunFailed(f"timed out after {timeout} s: {shlex.join(cmd)} (log: {log_path})")
+            raise RunFailed(f"timed out after {timeout} s: {shlex.join(cmd)} (--keep keeps the log {log_path})")
     wall = time.monotonic() - start
     if stop_group(proc.pid, 5):
         print(f"farm_efficiency: {os.path.basename(cmd[0])} left processes running; stopped them", file=sys.stderr)
@@ -106,7 +118,7 @@ def run_timed(cmd, log_path, timeout):
         with open(log_path) as log:
             tail = "".join(log.readlines()[-15:])
         raise RunFailed(f"exit status {status}: {shlex.join(cmd)}\n{tail}")
-    return wall
+    return wall, children_cpu() - cpu_start
 
 
 def load_json(path, what):
@@ -146,17 +158,18 @@ def farm_command(bins, scene, out, stats, servers):
 
 def reyes_run(bins, scene, work, tag, timeout):
     out, stats, log = (os.path.join(work, tag + ext) for ext in (".exr", ".json", ".log"))
-    wall = run_timed(reyes_command(bins, scene, out, stats), log, timeout)
+    wall, measured_cpu = run_timed(reyes_command(bins, scene, out, stats), log, timeout)
     s = load_json(stats, "reyes")
     require(s, ("wall_seconds", "cpu_seconds", "totals"), f"reyes stats {stats}")
     require(s["totals"], ("diced",), f"reyes stats {stats} totals")
     return {"wall_seconds": wall, "stats_wall_seconds": s["wall_seconds"], "cpu_seconds": s["cpu_seconds"],
+            "measured_cpu_seconds": measured_cpu,
             "grids_diced": s["totals"]["diced"], "images": frame_images(s, out)}
 
 
 def farm_run(bins, scene, servers, work, tag, timeout, reference_images):
     out, stats, log = (os.path.join(work, tag + ext) for ext in (".exr", ".json", ".log"))
-    wall = run_timed(farm_command(bins, scene, out, stats, servers), log, timeout)
+    wall, measured_cpu = run_timed(farm_command(bins, scene, out, stats, servers), log, timeout)
     s = load_json(stats, "dispatcher")
     require(s, DISPATCH_KEYS, f"dispatcher stats {stats}")
     require(s["totals"], TOTAL_KEYS, f"dispatcher stats {stats} totals")
@@ -175,6 +188,7 @@ def farm_run(bins, scene, servers, work, tag, timeout, reference_images):
         "dispatcher_cpu_seconds": s["dispatcher_cpu_seconds"],
         "dispatcher_overhead_seconds": s["dispatcher_overhead_seconds"],
         "cpu_seconds": server_cpu + s["dispatcher_cpu_seconds"],
+        "measured_cpu_seconds": measured_cpu,
         "load_sort_seconds": sum(srv["load_sort_seconds"] for srv in s["servers"]),
         "grids_diced": s["totals"]["grids_diced"],
         "bytes_moved": s["totals"]["bytes_moved"],
@@ -208,9 +222,23 @@ def derive(single, farm, servers, one_server_load_sort):
     farm["parallel_efficiency_meaningful"] = servers <= (os.cpu_count() or 1)
     farm["work_efficiency"] = single["cpu_seconds"] / farm["cpu_seconds"]
     farm["extra_grids_diced"] = farm["grids_diced"] - single["grids_diced"]
+    # N servers and a dispatcher start where the single process starts once.
+    farm["extra_process_start_cpu_seconds"] = servers * PROCESS_START_CPU[0]
     if one_server_load_sort is not None:
         farm["extra_load_sort_seconds"] = farm["load_sort_seconds"] - one_server_load_sort
     return farm
+
+
+def process_start_cpu(binary, runs=5):
+    """CPU seconds a process spends before doing anything (dynamic linking of
+    the libraries, static constructors): `BINARY --help`. Every farm process
+    pays it once; the single process pays it once in all."""
+    samples = []
+    for _ in range(runs):
+        before = children_cpu()
+        subprocess.run([binary, "--help"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=60)
+        samples.append(children_cpu() - before)
+    return statistics.median(samples)
 
 
 def bench_scene(bins, scene, args, work):
@@ -268,9 +296,9 @@ def markdown(report):
         if "single" in r:
             s = r["single"]
             lines += ["| run | wall (s) | speedup T1/TN | parallel eff. | CPU (s) | work eff. | load+sort Σ (s) "
-                      "| extra load+sort (s) | extra grids diced | MiB moved | duplicate tiles | image |",
-                      "|---|---|---|---|---|---|---|---|---|---|---|---|",
-                      f"| reyes --threads 1 | {s['wall_seconds']:.2f} | 1.00 | | {s['cpu_seconds']:.2f} | | | | "
+                      "| extra load+sort (s) | extra process start (s) | extra grids diced | MiB moved | duplicate tiles | image |",
+                      "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+                      f"| reyes --threads 1 | {s['wall_seconds']:.2f} | 1.00 | | {s['cpu_seconds']:.2f} | | | | | "
                       f"({s['grids_diced']:.0f} grids) | | | reference |"]
             for f in r["farm"]:
                 par = percent(f["parallel_efficiency"]) + ("" if f["parallel_efficiency_meaningful"] else " *")
@@ -278,7 +306,8 @@ def markdown(report):
                 lines.append(
                     f"| farm, {f['servers']} server{'s' if f['servers'] > 1 else ''} | {f['wall_seconds']:.2f} "
                     f"| {f['speedup']:.2f} | {par} | {f['cpu_seconds']:.2f} | {percent(f['work_efficiency'])} "
-                    f"| {f['load_sort_seconds']:.2f} | {extra_ls} | {f['extra_grids_diced']:.0f} "
+                    f"| {f['load_sort_seconds']:.2f} | {extra_ls} | {f['extra_process_start_cpu_seconds']:.2f} "
+                    f"| {f['extra_grids_diced']:.0f} "
                     f"| {f['bytes_moved'] / 2**20:.1f} | {f['duplicate_tiles']:.0f} "
                     f"| {'identical' if f['identical'] else 'DIFFERS'} |")
         for e in r["errors"]:
@@ -298,6 +327,9 @@ def markdown(report):
         "- Redundant work: every server loads and sorts the whole scene (load+sort Σ; 'extra' is Σ minus the one"
         " server's load+sort), a grid straddling buckets of different servers is diced by each"
         " ('extra grids diced' = Σ servers' grids − reyes's), and bytes moved = scene out + tiles back.",
+        f"- Extra process start: each process spends {report['process_start_cpu_seconds']:.3f} s of CPU before"
+        " main (dynamic linking, static constructors; measured as `reyes-server --help`); the farm starts N"
+        " servers and a dispatcher where the single process starts once. It is inside the servers' CPU.",
         "- Image: the farm's EXR compared with reyes's pixel for pixel (exact float equality).",
         f"- Goal: work efficiency ≥ {percent(WORK_GOAL)} at {WORK_GOAL_SERVERS} servers: "
         f"{'met' if g['work_efficiency']['met'] else 'NOT met'} "
@@ -311,6 +343,12 @@ def markdown(report):
         lines.append(f"- WARNING: the machine was busy (1-minute load average {report['load_average_before']:.1f}"
                      " before the benchmark): wall times, speedups and parallel efficiencies are not trustworthy;"
                      " rerun on an idle machine.")
+    for r in report["scenes"]:
+        for f in r["farm"]:
+            if abs(f["measured_cpu_seconds"] - f["cpu_seconds"]) > 0.1 * f["cpu_seconds"] + 0.05:
+                lines.append(f"- WARNING: {r['scene']}, {f['servers']} servers: the stats say {f['cpu_seconds']:.2f} s"
+                             f" CPU, the kernel counted {f['measured_cpu_seconds']:.2f} s for the dispatcher and"
+                             " the servers it waited for.")
     if not report["all_identical"]:
         lines.append("- Some farm images DIFFER from the single-process image: the farm is broken.")
     return "\n".join(lines) + "\n"
@@ -363,6 +401,7 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     # Other processes on the cores make every wall time (and so speedup) meaningless.
     load_before = os.getloadavg()[0]
+    PROCESS_START_CPU[0] = process_start_cpu(bins["reyes-server"])
     work = tempfile.mkdtemp(prefix="farm_efficiency-")
     try:
         results = [bench_scene(bins, s, args, work) for s in scenes]
@@ -376,6 +415,7 @@ def main():
         "cores": os.cpu_count(),
         "load_average_before": load_before,
         "load_average_after": os.getloadavg()[0],
+        "process_start_cpu_seconds": PROCESS_START_CPU[0],
         "runs": args.runs,
         "servers": args.servers,
         "server_threads": 1,
