@@ -37,9 +37,14 @@ target_link_libraries(reyes_shading PUBLIC reyes_geometry)
 # The RenderMan interface: graphics state, requests to a Scene.
 reyes_layer(reyes_ri ri)
 target_link_libraries(reyes_ri PUBLIC reyes_rib reyes_geometry reyes_shading)
-# Bucketing, split/dice, hiding, filtering, the film and image output.
-reyes_layer(reyes_render scene render film io)
-target_link_libraries(reyes_render PUBLIC reyes_shading PRIVATE PkgConfig::OIIO TBB::tbb Threads::Threads)
+# Bucketing, split/dice, hiding, filtering and the film. No image I/O here:
+# render servers link this without OpenImageIO, whose couple of hundred
+# shared libraries cost each process about 0.2 s of start-up.
+reyes_layer(reyes_render scene render film)
+target_link_libraries(reyes_render PUBLIC reyes_ri reyes_shading PRIVATE TBB::tbb Threads::Threads)
+# Image output through OpenImageIO: the images a Display asks for.
+reyes_layer(reyes_output io)
+target_link_libraries(reyes_output PUBLIC reyes_render PRIVATE PkgConfig::OIIO)
 
 add_library(reyes_core INTERFACE)
-target_link_libraries(reyes_core INTERFACE reyes_ri reyes_render)
+target_link_libraries(reyes_core INTERFACE reyes_ri reyes_render reyes_output)

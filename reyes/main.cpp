@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "core/film/display_output.h"
+#include "core/io/display_output.h"
 #include "core/render/frame_renderer.h"
 #include "core/ri/context.h"
 #include "core/rib/filesystem.h"

@@ -1,4 +1,4 @@
-#include "core/film/display_output.h"
+#include "core/io/display_output.h"
 
 #include "core/film/frame_name.h"
 #include "core/io/image_buffer.h"
