@@ -25,6 +25,11 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(core)
 add_subdirectory(reyes)
+# The render farm: wire messages, shared transport, server, dispatcher.
+add_subdirectory(proto)
+add_subdirectory(farm)
+add_subdirectory(server)
+add_subdirectory(dispatcher)
 
 if(NETREYES_BUILD_TESTS)
   enable_testing()

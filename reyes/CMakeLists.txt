@@ -1,5 +1,9 @@
-add_executable(reyes main.cpp progress_bar.cpp)
-target_link_libraries(reyes PRIVATE reyes_core)
+# The progress bar is shared with reyes-dispatch.
+add_library(reyes_progress STATIC progress_bar.cpp)
+target_include_directories(reyes_progress PUBLIC ${PROJECT_SOURCE_DIR})
+
+add_executable(reyes main.cpp)
+target_link_libraries(reyes PRIVATE reyes_core reyes_progress)
 if(CLI11_FOUND)
   target_link_libraries(reyes PRIVATE CLI11::CLI11)
 endif()

@@ -1,5 +1,6 @@
 #pragma once
-// A one-line progress bar on stderr: buckets done / total and the time left.
+// A one-line progress bar on stderr: buckets done / total, the time left and
+// an optional note (the farm dispatcher shows its servers there).
 #include <chrono>
 #include <string>
 
@@ -8,7 +9,7 @@ namespace reyes {
 class ProgressBar {
  public:
   explicit ProgressBar(std::string label);
-  void update(int done, int total);
+  void update(int done, int total, const std::string& note = {});
   void finish();
 
  private:

@@ -1,0 +1,514 @@
+#include "dispatcher/farm_dispatcher.h"
+
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <zmq.hpp>
+
+#include "core/film/display_output.h"
+#include "core/render/frame_context.h"
+#include "dispatcher/bucket_scheduler.h"
+#include "dispatcher/farm_stats.h"
+#include "dispatcher/local_servers.h"
+#include "dispatcher/scene_package.h"
+#include "dispatcher/tile_journal.h"
+#include "farm/process_time.h"
+#include "farm/socket_setup.h"
+#include "farm/tile_codec.h"
+#include "farm/zap_authenticator.h"
+#include "reyes/progress_bar.h"
+
+namespace reyes::farm {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+bool operator==(const PixelRect& a, const PixelRect& b) {
+  return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1;
+}
+
+// The farm gave up (a server cannot load the scene, no servers): exit non-zero.
+struct FarmFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A connected server, by its ROUTER routing id.
+struct Link {
+  BucketScheduler::ServerId id;
+  std::string name;
+  Clock::time_point lastHeard;
+  uint64_t requestsSent = 0;      // bucket requests sent on this connection
+  uint64_t requestsReceived = 0;  // ... of which it had received (its last credit)
+  uint32_t freeSlots = 0;
+  int credit() const { return int(freeSlots) - int(requestsSent - requestsReceived); }
+};
+
+// The counters a server reported first and last in this run.
+struct ServerTally {
+  ServerRecord record;
+  wire::ServerCounters first, last;
+};
+
+// The frame being rendered.
+struct ActiveFrame {
+  const FramePlan* plan;
+  std::unique_ptr<FrameContext> context;
+  std::unique_ptr<Film> film;
+  std::unique_ptr<BucketScheduler> scheduler;
+  std::unique_ptr<TileJournal> journal;
+};
+
+class Dispatcher {
+ public:
+  explicit Dispatcher(const DispatchOptions& options);
+  int run();
+
+ private:
+  void log(const std::string& message) {
+    if (bar_) bar_->finish();
+    if (!options_.quiet) std::cerr << "reyes-dispatch: " << message << std::endl;
+  }
+  void bindSockets();
+  void send(const std::string& identity, wire::Envelope& envelope);
+  void pump(int timeoutMs);
+  void receive(const std::string& identity, const zmq::message_t& payload);
+  void handleHello(const std::string& identity, const wire::Hello& hello);
+  void handleTile(const std::string& identity, Link& link, const wire::Tile& tile);
+  void takeCounters(Link& link, const wire::Credit& credit, const wire::ServerCounters& counters);
+  void refuse(const std::string& from, const std::string& why);
+  void dropDeadServers();
+  void handOutBuckets();
+  void waitForServers(size_t wanted, const std::string& why);
+  void renderFrame(const FramePlan& plan);
+  std::string linkName(const std::string& identity) const;
+  FarmStats stats(double wall) const;
+
+  DispatchOptions options_;
+  DiagnosticSink sink_;
+  ScenePackage package_;
+  std::string sceneBytes_;  // the encoded Scene message, made on first request
+  zmq::context_t context_;
+  std::unique_ptr<ZapAuthenticator> zap_;
+  zmq::socket_t router_;
+  std::unique_ptr<LocalServers> localServers_;
+  std::string localEndpoint_;
+
+  std::map<std::string, Link> links_;  // by routing id
+  std::map<std::string, ServerTally> tallies_;  // by server name
+  BucketScheduler::ServerId nextId_ = 1;
+  Clock::time_point lastHeartbeat_ = Clock::now();
+  std::optional<ActiveFrame> frame_;
+  std::map<uint32_t, std::vector<wire::Tile>> journaled_;  // --resume: tiles by frame index
+  std::string journalPath_;
+  std::unique_ptr<ProgressBar> bar_;
+  std::vector<FrameRecord> frames_;
+};
+
+Dispatcher::Dispatcher(const DispatchOptions& options)
+    : options_(options),
+      sink_([quiet = options.quiet](const Diagnostic& d) {
+        if (quiet && d.severity < Severity::Error) return;
+        std::cerr << d.format() << "\n";
+      }),
+      router_(context_, zmq::socket_type::router) {
+  journalPath_ = options.journalPath;
+  if (journalPath_.empty())
+    journalPath_ = (options.output.empty() ? (options.input == "-" ? "reyes-dispatch" : options.input) : options.output) +
+                   ".journal";
+}
+
+void Dispatcher::bindSockets() {
+  setCommonOptions(router_, kMaxDispatcherMessageBytes);
+  router_.set(zmq::sockopt::router_mandatory, 1);
+  if (!options_.curveKeysDir.empty()) {
+    if (!curveAvailable()) throw std::runtime_error("this libzmq has no CURVE support");
+    const DispatcherKeys keys = loadDispatcherKeys(options_.curveKeysDir);
+    zap_ = std::make_unique<ZapAuthenticator>(context_, keys.allowedServers, [this](const std::string& m) { log(m); });
+    setCurveServer(router_, keys);
+  }
+  if (!options_.listen.empty()) {
+    router_.bind(options_.listen);
+    log("listening on " + router_.get(zmq::sockopt::last_endpoint));
+  }
+  if (options_.localServers > 0) {
+    router_.bind("tcp://127.0.0.1:*");
+    localEndpoint_ = router_.get(zmq::sockopt::last_endpoint);
+  }
+}
+
+void Dispatcher::send(const std::string& identity, wire::Envelope& envelope) {
+  const std::string bytes = encode(envelope);
+  try {
+    if (!router_.send(zmq::buffer(identity), zmq::send_flags::sndmore | zmq::send_flags::dontwait)) return;
+    (void)router_.send(zmq::buffer(bytes), zmq::send_flags::dontwait);
+  } catch (const zmq::error_t&) {
+    return;  // the peer is gone (ROUTER_MANDATORY); its heartbeat timeout handles it
+  }
+  if (auto it = links_.find(identity); it != links_.end()) tallies_[it->second.name].record.bytesSent += bytes.size();
+}
+
+std::string Dispatcher::linkName(const std::string& identity) const {
+  auto it = links_.find(identity);
+  return it != links_.end() ? it->second.name : "an unknown peer";
+}
+
+void Dispatcher::refuse(const std::string& from, const std::string& why) {
+  log("dropped a message from " + from + ": " + why);
+}
+
+void Dispatcher::pump(int timeoutMs) {
+  zmq::pollitem_t item{router_.handle(), 0, ZMQ_POLLIN, 0};
+  zmq::poll(&item, 1, std::chrono::milliseconds(timeoutMs));
+  for (int n = 0; n < 10000; ++n) {
+    zmq::message_t identity, payload;
+    if (!router_.recv(identity, zmq::recv_flags::dontwait)) break;
+    bool more = identity.more();
+    if (!more) continue;
+    (void)router_.recv(payload, zmq::recv_flags::none);
+    more = payload.more();
+    if (more) {
+      while (more) {
+        zmq::message_t extra;
+        (void)router_.recv(extra, zmq::recv_flags::none);
+        more = extra.more();
+      }
+      refuse(linkName(identity.to_string()), "multi-part message");
+      continue;
+    }
+    receive(identity.to_string(), payload);
+  }
+  dropDeadServers();
+  if (secondsSince(lastHeartbeat_) >= 1.0) {
+    lastHeartbeat_ = Clock::now();
+    for (auto& [identity, link] : links_) {
+      wire::Envelope e;
+      e.mutable_heartbeat();
+      send(identity, e);
+    }
+  }
+  handOutBuckets();
+}
+
+void Dispatcher::receive(const std::string& identity, const zmq::message_t& payload) {
+  auto linkIt = links_.find(identity);
+  if (linkIt != links_.end()) tallies_[linkIt->second.name].record.bytesReceived += payload.size();
+  Decoded d = decode(payload.data(), payload.size(), size_t(kMaxDispatcherMessageBytes));
+  if (d.versionMismatch) {
+    const std::string who = d.envelope.has_hello() ? "server " + d.envelope.hello().name() : linkName(identity);
+    log("refused " + who + ": it speaks protocol version " + std::to_string(d.envelope.version()) +
+        ", this dispatcher version " + std::to_string(kProtocolVersion));
+    wire::Envelope e;
+    e.mutable_error()->set_message("protocol version " + std::to_string(d.envelope.version()) +
+                                   " refused: the dispatcher speaks version " + std::to_string(kProtocolVersion));
+    e.mutable_error()->set_fatal(true);
+    send(identity, e);
+    return;
+  }
+  if (!d.ok) return refuse(linkName(identity), d.error);
+  wire::Envelope& e = d.envelope;
+  if (e.has_hello()) return handleHello(identity, e.hello());
+  if (linkIt == links_.end()) {
+    // A server we do not know (we restarted, or took it for dead): start over.
+    wire::Envelope again;
+    again.mutable_hello_again();
+    send(identity, again);
+    return;
+  }
+  Link& link = linkIt->second;
+  link.lastHeard = Clock::now();
+  switch (e.body_case()) {
+    case wire::Envelope::kHeartbeat:
+      takeCounters(link, e.heartbeat().credit(), e.heartbeat().counters());
+      break;
+    case wire::Envelope::kTile:
+      takeCounters(link, e.tile().credit(), e.tile().counters());
+      handleTile(identity, link, e.tile());
+      break;
+    case wire::Envelope::kSceneWanted:
+      if (e.scene_wanted().hash() != package_.scene.hash()) {
+        refuse(link.name, "asks for unknown scene " + e.scene_wanted().hash());
+        break;
+      }
+      if (sceneBytes_.empty()) {
+        wire::Envelope scene;
+        *scene.mutable_scene() = package_.scene;
+        sceneBytes_ = encode(scene);
+      }
+      try {
+        if (router_.send(zmq::buffer(identity), zmq::send_flags::sndmore | zmq::send_flags::dontwait) &&
+            router_.send(zmq::buffer(sceneBytes_), zmq::send_flags::dontwait))
+          tallies_[link.name].record.bytesSent += sceneBytes_.size();
+      } catch (const zmq::error_t&) {
+      }
+      break;
+    case wire::Envelope::kError:
+      if (e.error().scene_hash() == package_.scene.hash() || e.error().fatal())
+        throw FarmFailure("server " + link.name + " cannot render the scene: " + e.error().message());
+      log("server " + link.name + " reports: " + e.error().message());
+      break;
+    default:
+      refuse(link.name, "unexpected " + bodyName(e) + " message");
+  }
+}
+
+void Dispatcher::handleHello(const std::string& identity, const wire::Hello& hello) {
+  if (hello.name().empty() || hello.name().size() > 256 || hello.threads() == 0 || hello.threads() > 65536)
+    return refuse("a peer", "hello with an impossible name or thread count");
+  auto it = links_.find(identity);
+  if (it != links_.end()) {
+    // Hello again on a known connection: the server forgot what it held.
+    if (frame_) frame_->scheduler->lose(it->second.id);
+    links_.erase(it);
+  }
+  Link link{nextId_++, hello.name(), Clock::now()};
+  auto& tally = tallies_[hello.name()];
+  if (tally.record.name.empty()) {
+    tally.record.name = hello.name();
+    tally.first = hello.counters();
+  }
+  tally.record.threads = int(hello.threads());
+  tally.last = hello.counters();
+  link.requestsReceived = hello.credit().requests_received();
+  link.freeSlots = hello.credit().free_slots();
+  links_.emplace(identity, link);
+  tally.record.bytesReceived += hello.ByteSizeLong();
+  log("server " + hello.name() + " joined (" + std::to_string(hello.threads()) + " threads, " +
+      std::to_string(links_.size()) + " connected)");
+  wire::Envelope welcome;
+  welcome.mutable_welcome();
+  send(identity, welcome);
+}
+
+void Dispatcher::takeCounters(Link& link, const wire::Credit& credit, const wire::ServerCounters& counters) {
+  // Credit only grows stale, never goes backwards within a connection.
+  if (credit.requests_received() <= link.requestsSent && credit.requests_received() >= link.requestsReceived) {
+    link.requestsReceived = credit.requests_received();
+    link.freeSlots = credit.free_slots();
+  }
+  auto& tally = tallies_[link.name];
+  if (counters.cpu_seconds() >= tally.last.cpu_seconds()) tally.last = counters;
+}
+
+void Dispatcher::handleTile(const std::string& identity, Link& link, const wire::Tile& wireTile) {
+  auto& tally = tallies_[link.name].record;
+  if (wireTile.scene_hash() != package_.scene.hash())
+    return refuse(link.name, "tile for another scene (" + wireTile.scene_hash() + ")");
+  if (!frame_ || wireTile.frame() != frame_->plan->index) {
+    if (wireTile.frame() < (frame_ ? frame_->plan->index : uint32_t(package_.frames.size()))) {
+      ++tally.duplicateTiles;  // a late answer for a frame already written
+      return;
+    }
+    return refuse(link.name, "tile for frame index " + std::to_string(wireTile.frame()) + ", not being rendered");
+  }
+  std::string error;
+  std::optional<Tile> tile = tileFromWire(wireTile, &error);
+  if (!tile) return refuse(link.name, error);
+  const BucketLayout& layout = frame_->context->layout;
+  const int b = tile->bucket;
+  if (b >= layout.count() || !(tile->rect == layout.tileRect(b)) || !(tile->bucketRect == layout.bucketRect(b)) ||
+      tile->depth.empty() == frame_->context->wantDepth)
+    return refuse(link.name, "tile " + std::to_string(b) + " with an impossible rectangle or channels");
+  if (frame_->scheduler->isDone(b)) {
+    ++tally.duplicateTiles;
+    return;
+  }
+  frame_->journal->append(package_.scene.hash(), frame_->plan->index, wireTile);
+  frame_->film->add(std::move(*tile));
+  frame_->scheduler->finish(b);
+  ++tally.buckets;
+  (void)identity;
+}
+
+void Dispatcher::dropDeadServers() {
+  for (auto it = links_.begin(); it != links_.end();) {
+    if (secondsSince(it->second.lastHeard) <= options_.heartbeatTimeout) {
+      ++it;
+      continue;
+    }
+    log("server " + it->second.name + " missed its heartbeats for " + std::to_string(options_.heartbeatTimeout) +
+        " s; its buckets go to the others");
+    if (frame_) frame_->scheduler->lose(it->second.id);
+    it = links_.erase(it);
+  }
+}
+
+void Dispatcher::handOutBuckets() {
+  if (!frame_) return;
+  for (auto& [identity, link] : links_) {
+    for (int credit = link.credit(); credit > 0; --credit) {
+      const int b = frame_->scheduler->next(link.id);
+      if (b < 0) break;
+      wire::Envelope e;
+      auto* request = e.mutable_bucket_request();
+      request->set_scene_hash(package_.scene.hash());
+      request->set_frame(frame_->plan->index);
+      request->set_bucket(uint32_t(b));
+      send(identity, e);
+      ++link.requestsSent;
+    }
+  }
+}
+
+void Dispatcher::waitForServers(size_t wanted, const std::string& why) {
+  if (links_.size() >= wanted) return;
+  log(why + ": waiting up to " + std::to_string(int(options_.serverTimeout)) + " s for " +
+      std::to_string(wanted) + " server(s) (" + std::to_string(links_.size()) + " connected)");
+  const auto start = Clock::now();
+  while (links_.size() < wanted) {
+    if (secondsSince(start) > options_.serverTimeout)
+      throw FarmFailure("no render servers after " + std::to_string(int(options_.serverTimeout)) +
+                        " s (--server-timeout); giving up");
+    pump(100);
+  }
+}
+
+void Dispatcher::renderFrame(const FramePlan& plan) {
+  ActiveFrame f;
+  f.plan = &plan;
+  f.context = std::make_unique<FrameContext>(plan.options, plan.frameNumber, sink_);
+  const Camera& camera = f.context->camera;
+  const int buckets = f.context->layout.count();
+  f.film = std::make_unique<Film>(camera.xResolution(), camera.yResolution(), camera.cropRect(), buckets,
+                                  f.context->wantDepth);
+  // Tiles journaled by a killed run of this dispatcher.
+  std::vector<bool> done(size_t(buckets), false);
+  int resumed = 0;
+  for (const wire::Tile& t : journaled_[plan.index]) {
+    std::string error;
+    auto tile = tileFromWire(t, &error);
+    const int b = tile ? tile->bucket : -1;
+    if (!tile || b >= buckets || done[size_t(b)] || !(tile->rect == f.context->layout.tileRect(b))) continue;
+    if (f.film->add(std::move(*tile))) {
+      done[size_t(b)] = true;
+      ++resumed;
+    }
+  }
+  journaled_.erase(plan.index);
+  if (resumed) log("resumed " + std::to_string(resumed) + " of " + std::to_string(buckets) + " buckets from " + journalPath_);
+  f.scheduler = std::make_unique<BucketScheduler>(buckets, done);
+  f.journal = std::make_unique<TileJournal>(journalPath_);
+  // Re-journal what was resumed only if the file was lost; it is still there.
+  frame_ = std::move(f);
+
+  const auto start = Clock::now();
+  if (options_.progress) bar_ = std::make_unique<ProgressBar>("frame " + std::to_string(plan.frameNumber));
+  std::optional<Clock::time_point> alone;
+  while (!frame_->scheduler->complete()) {
+    if (links_.empty()) {
+      if (!alone) {
+        alone = Clock::now();
+        log("no render servers connected; waiting up to " + std::to_string(int(options_.serverTimeout)) +
+            " s for servers to come back (the journal " + journalPath_ + " keeps the finished tiles)");
+      } else if (secondsSince(*alone) > options_.serverTimeout) {
+        throw FarmFailure("no render servers for " + std::to_string(int(options_.serverTimeout)) +
+                          " s (--server-timeout); giving up. Run again with --resume to continue the frame.");
+      }
+    } else {
+      alone.reset();
+    }
+    pump(20);
+    if (bar_)
+      bar_->update(buckets - frame_->scheduler->remaining(), buckets,
+                   "| " + std::to_string(links_.size()) + " servers");
+  }
+  if (bar_) {
+    bar_->update(buckets, buckets, "| " + std::to_string(links_.size()) + " servers");
+    bar_->finish();
+    bar_.reset();
+  }
+  FrameRecord record{plan.frameNumber, 0, buckets, {}};
+  const FilmImage image = frame_->film->resolve(plan.options.exposureGain, plan.options.exposureGamma);
+  record.images = writeDisplays(image, plan.options, plan.frameNumber, options_.output, sink_);
+  frame_->journal->remove();
+  frame_.reset();
+  record.wallSeconds = secondsSince(start);
+  if (!options_.quiet)
+    std::cerr << "reyes-dispatch: frame " << plan.frameNumber << " rendered in " << record.wallSeconds << " s on "
+              << links_.size() << " servers\n";
+  frames_.push_back(std::move(record));
+}
+
+FarmStats Dispatcher::stats(double wall) const {
+  FarmStats s;
+  s.input = options_.input;
+  s.wallSeconds = wall;
+  s.dispatcherCpuSeconds = processCpuSeconds();
+  s.frames = frames_;
+  for (const auto& [name, tally] : tallies_) {
+    ServerRecord r = tally.record;
+    r.cpuSeconds = tally.last.cpu_seconds() - tally.first.cpu_seconds();
+    r.wallSeconds = tally.last.wall_seconds() - tally.first.wall_seconds();
+    r.loadSortSeconds = tally.last.load_sort_seconds() - tally.first.load_sort_seconds();
+    r.gridsDiced = tally.last.grids_diced() - tally.first.grids_diced();
+    r.micropolygons = tally.last.micropolygons() - tally.first.micropolygons();
+    s.servers.push_back(r);
+  }
+  return s;
+}
+
+int Dispatcher::run() {
+  const auto start = Clock::now();
+  int code = 0;
+  try {
+    package_ = packageScene(options_.input, sink_);
+    if (options_.resume) {
+      for (auto& record : readJournal(journalPath_))
+        if (record.scene_hash() == package_.scene.hash())
+          journaled_[record.frame()].push_back(std::move(*record.mutable_tile()));
+    } else {
+      std::remove(journalPath_.c_str());
+    }
+    bindSockets();
+    if (options_.localServers > 0)
+      localServers_ = std::make_unique<LocalServers>(options_.localServers, localEndpoint_, options_.serverThreads,
+                                                     options_.curveKeysDir, options_.quiet);
+    if (!package_.frames.empty()) waitForServers(size_t(std::max(1, options_.minServers)), "starting");
+    for (const FramePlan& plan : package_.frames) {
+      try {
+        renderFrame(plan);
+      } catch (const RibError& e) {
+        sink_.report(e.diagnostic());
+        code = 1;
+      } catch (const FarmFailure&) {
+        throw;
+      } catch (const zmq::error_t&) {
+        throw;
+      } catch (const std::exception& e) {
+        // A frame that cannot be set up or written, as the reyes command reports it.
+        if (bar_) bar_->finish();
+        bar_.reset();
+        frame_.reset();
+        sink_.report({Severity::Severe, plan.worldEndLoc, "WorldEnd", e.what()});
+        code = 1;
+      }
+    }
+    if (!package_.readable) code = 1;
+  } catch (const FarmFailure& e) {
+    if (bar_) bar_->finish();
+    std::cerr << "reyes-dispatch: " << e.what() << std::endl;
+    code = 1;
+  } catch (const std::exception& e) {
+    if (bar_) bar_->finish();
+    std::cerr << "reyes-dispatch: " << e.what() << std::endl;
+    code = 2;
+  }
+  if (!options_.statsPath.empty() && !writeFarmStats(options_.statsPath, stats(secondsSince(start)))) {
+    std::cerr << "reyes-dispatch: cannot write " << options_.statsPath << "\n";
+    if (code == 0) code = 1;
+  }
+  return code;
+}
+
+}  // namespace
+
+int runDispatch(const DispatchOptions& options) {
+  Dispatcher dispatcher(options);
+  return dispatcher.run();
+}
+
+}  // namespace reyes::farm

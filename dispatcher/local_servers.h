@@ -1,0 +1,27 @@
+#pragma once
+// --local N: render servers started on this machine, found next to the
+// dispatcher binary. They die with the dispatcher, even when it is killed
+// (PR_SET_PDEATHSIG), and are stopped when it exits.
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace reyes::farm {
+
+class LocalServers {
+ public:
+  // Starts `count` reyes-server processes connecting to `endpoint`. Throws
+  // std::runtime_error when the binary is missing or fork fails.
+  LocalServers(int count, const std::string& endpoint, int threads, const std::string& curveKeysDir, bool quiet);
+  ~LocalServers();
+  LocalServers(const LocalServers&) = delete;
+  LocalServers& operator=(const LocalServers&) = delete;
+
+ private:
+  std::vector<pid_t> pids_;
+};
+
+// The directory of the running executable.
+std::string executableDirectory();
+
+}  // namespace reyes::farm

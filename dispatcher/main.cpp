@@ -1,0 +1,40 @@
+// reyes-dispatch: renders a RIB across render servers. Ships the scene,
+// hands out buckets, assembles the tiles and writes the images the reyes
+// command would write, bit for bit.
+#include <CLI/CLI.hpp>
+
+#include "dispatcher/farm_dispatcher.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"reyes-dispatch: render a RIB scene on a farm of reyes-server processes"};
+  reyes::farm::DispatchOptions o;
+  int minServers = -1;
+  int serverThreads = -1;
+  app.add_option("scene", o.input, "RIB file to render ('-' reads standard input)")->required();
+  app.add_option("-o,--output", o.output, "write the image here instead of the Display's file (.exr .tif .png)");
+  app.add_option("--local", o.localServers, "start N reyes-server processes on this machine")
+      ->check(CLI::Range(0, 256));
+  app.add_option("--server-threads", serverThreads, "threads of each --local server (default 1)")
+      ->check(CLI::Range(1, 1024));
+  app.add_option("--listen", o.listen, "endpoint remote servers connect to, e.g. tcp://*:7700");
+  app.add_option("--min-servers", minServers, "wait for this many servers before rendering (default 1, or N with --local)")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--heartbeat-timeout", o.heartbeatTimeout,
+                 "seconds of silence after which a server's buckets go to the others (default 5)")
+      ->check(CLI::Range(0.2, 3600.0));
+  app.add_option("--server-timeout", o.serverTimeout,
+                 "seconds to wait for servers when none is connected, then fail (default 60)")
+      ->check(CLI::Range(0.1, 1e6));
+  app.add_flag("--resume", o.resume, "continue a frame from the journal of a killed run");
+  app.add_option("--journal", o.journalPath, "journal of finished tiles (default: OUTPUT.journal or SCENE.journal)");
+  app.add_option("--curve-keys", o.curveKeysDir,
+                 "encrypt and authenticate with CURVE: DIR holds dispatcher.key, dispatcher.key_secret, servers/*.key");
+  app.add_flag("--progress", o.progress, "show a progress bar on stderr");
+  app.add_option("--stats", o.statsPath, "write farm statistics to this JSON file");
+  app.add_flag("-q,--quiet", o.quiet, "print errors only");
+  CLI11_PARSE(app, argc, argv);
+  if (o.localServers == 0 && o.listen.empty()) o.listen = "tcp://*:7700";
+  o.serverThreads = serverThreads > 0 ? serverThreads : 1;
+  o.minServers = minServers > 0 ? minServers : std::max(1, o.localServers);
+  return reyes::farm::runDispatch(o);
+}

@@ -1,0 +1,86 @@
+#include "dispatcher/tile_journal.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+#include "farm/crc32.h"
+
+namespace reyes::farm {
+
+namespace {
+constexpr char kMagic[4] = {'R', 'T', 'J', '1'};
+constexpr uint32_t kMaxRecordBytes = uint32_t(kMaxDispatcherMessageBytes);
+
+void putU32(std::string& out, uint32_t v) {
+  for (int i = 0; i < 4; ++i) out += char((v >> (8 * i)) & 0xFF);
+}
+uint32_t getU32(const char* p) {
+  uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) v |= uint32_t(uint8_t(p[i])) << (8 * i);
+  return v;
+}
+}  // namespace
+
+TileJournal::TileJournal(std::string path) : path_(std::move(path)) {
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot open journal " + path_ + ": " + std::strerror(errno));
+}
+
+TileJournal::~TileJournal() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void TileJournal::append(const std::string& sceneHash, uint32_t frame, const wire::Tile& tile) {
+  if (fd_ < 0) return;
+  wire::JournalRecord record;
+  record.set_scene_hash(sceneHash);
+  record.set_frame(frame);
+  *record.mutable_tile() = tile;
+  record.mutable_tile()->clear_credit();
+  record.mutable_tile()->clear_counters();
+  const std::string payload = record.SerializeAsString();
+  std::string bytes(kMagic, 4);
+  putU32(bytes, uint32_t(payload.size()));
+  bytes += payload;
+  putU32(bytes, crc32(payload.data(), payload.size()));
+  // One write per record, so a record is torn only by a crash inside write().
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw std::runtime_error("cannot write journal " + path_ + ": " + std::strerror(errno));
+    done += size_t(n);
+  }
+}
+
+void TileJournal::remove() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  ::unlink(path_.c_str());
+}
+
+std::vector<wire::JournalRecord> readJournal(const std::string& path) {
+  std::vector<wire::JournalRecord> records;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return records;
+  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  size_t at = 0;
+  while (data.size() - at >= 12 && std::memcmp(data.data() + at, kMagic, 4) == 0) {
+    const uint32_t length = getU32(data.data() + at + 4);
+    if (length > kMaxRecordBytes || data.size() - at - 12 < length) break;
+    const char* payload = data.data() + at + 8;
+    if (getU32(payload + length) != crc32(payload, length)) break;
+    wire::JournalRecord record;
+    if (!record.ParseFromArray(payload, int(length))) break;
+    records.push_back(std::move(record));
+    at += 12 + length;
+  }
+  return records;
+}
+
+}  // namespace reyes::farm

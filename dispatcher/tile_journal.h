@@ -1,0 +1,39 @@
+#pragma once
+// The dispatcher's journal of finished tiles, so a killed dispatcher can
+// resume a frame (--resume) and re-render only the missing buckets.
+//
+// Append-only records: "RTJ1", payload length (u32 LE), payload (a
+// JournalRecord: scene hash, frame, tile), CRC-32 of the payload (u32 LE).
+// Reading stops at the first record that is short or fails its checksum: a
+// torn last write is ignored, and so is anything after damage.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "farm/protocol.h"
+
+namespace reyes::farm {
+
+class TileJournal {
+ public:
+  // Opens `path` for appending (creating it). Throws std::runtime_error.
+  explicit TileJournal(std::string path);
+  ~TileJournal();
+  TileJournal(const TileJournal&) = delete;
+  TileJournal& operator=(const TileJournal&) = delete;
+
+  // Written through to the kernel at once: a killed process loses nothing.
+  void append(const std::string& sceneHash, uint32_t frame, const wire::Tile& tile);
+  // Closes and deletes the file.
+  void remove();
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+// Every intact record of `path` (none if it does not exist).
+std::vector<wire::JournalRecord> readJournal(const std::string& path);
+
+}  // namespace reyes::farm

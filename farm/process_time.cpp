@@ -1,0 +1,14 @@
+#include "farm/process_time.h"
+
+#include <sys/resource.h>
+
+namespace reyes::farm {
+
+double processCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+}  // namespace reyes::farm

@@ -1,0 +1,36 @@
+#pragma once
+// Framing of the farm's messages: one protobuf Envelope per ZeroMQ message,
+// stamped with the protocol version. Decoding refuses what is oversized,
+// unparsable, of another version or without a body, with a reason to log.
+#include <cstddef>
+#include <string>
+
+#include "farm.pb.h"
+
+namespace reyes::farm {
+
+namespace wire = reyes::farm::v1;
+
+// Bump when a peer of the previous version could misread a message.
+constexpr uint32_t kProtocolVersion = 1;
+
+// Largest message each side accepts (also ZMQ_MAXMSGSIZE on its socket).
+constexpr int64_t kMaxDispatcherMessageBytes = int64_t(64) << 20;  // tiles, hellos
+constexpr int64_t kMaxServerMessageBytes = int64_t(1) << 30;       // scenes
+
+struct Decoded {
+  bool ok = false;
+  bool versionMismatch = false;  // parsed, but another protocol version
+  wire::Envelope envelope;
+  std::string error;  // why it was refused
+};
+
+// Serializes `envelope` with `version` (the current one unless a test says otherwise).
+std::string encode(wire::Envelope& envelope, uint32_t version = kProtocolVersion);
+// `expectedVersion` is the one this process speaks (tests may pretend another).
+Decoded decode(const void* data, size_t size, size_t maxBytes, uint32_t expectedVersion = kProtocolVersion);
+
+// "tile", "hello", ...: the body's name for logs.
+std::string bodyName(const wire::Envelope& envelope);
+
+}  // namespace reyes::farm

@@ -1,0 +1,5 @@
+add_library(reyes_server_lib STATIC render_server.cpp scene_store.cpp)
+target_link_libraries(reyes_server_lib PUBLIC reyes_farm PRIVATE TBB::tbb Threads::Threads)
+
+add_executable(reyes-server main.cpp)
+target_link_libraries(reyes-server PRIVATE reyes_server_lib CLI11::CLI11)

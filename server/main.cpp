@@ -1,0 +1,24 @@
+// reyes-server: a render server. Connects to a dispatcher, announces itself
+// and renders the buckets it is asked for, across scenes and frames, until
+// killed. Any number may join or leave at any time.
+#include <CLI/CLI.hpp>
+
+#include "server/render_server.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"reyes-server: render buckets for a reyes-dispatch farm"};
+  reyes::farm::ServerOptions options;
+  app.add_option("--connect", options.endpoint, "the dispatcher, e.g. tcp://dispatcher-host:7700")->required();
+  app.add_option("--threads", options.threads, "render threads (default: all cores)")->check(CLI::Range(0, 1024));
+  app.add_option("--curve-keys", options.curveKeysDir,
+                 "encrypt and authenticate with CURVE: DIR holds server.key, server.key_secret, dispatcher.key");
+  app.add_option("--heartbeat", options.heartbeatSeconds, "seconds between heartbeats")->check(CLI::Range(0.01, 60.0));
+  app.add_option("--dispatcher-timeout", options.dispatcherTimeout,
+                 "seconds without word from the dispatcher before saying hello again");
+  app.add_option("--max-scene-bytes", options.maxSceneBytes, "refuse scenes larger than this");
+  app.add_option("--protocol-version", options.protocolVersion, "speak this protocol version (for tests)")
+      ->group("");
+  app.add_flag("-q,--quiet", options.quiet, "print errors only");
+  CLI11_PARSE(app, argc, argv);
+  return reyes::farm::runRenderServer(options);
+}

@@ -1,0 +1,342 @@
+#include "server/render_server.h"
+
+#include <fcntl.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <deque>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+#include <zmq.hpp>
+
+#include "farm/process_time.h"
+#include "farm/socket_setup.h"
+#include "farm/tile_codec.h"
+#include "server/scene_store.h"
+
+namespace reyes::farm {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string hostAndPid() {
+  char host[256] = "host";
+  gethostname(host, sizeof host - 1);
+  return std::string(host) + ":" + std::to_string(getpid());
+}
+
+// A finished job's message, with the connection generation it belongs to:
+// results of a connection the dispatcher forgot are not sent.
+struct Outgoing {
+  wire::Envelope envelope;
+  uint64_t generation;
+};
+
+class RenderServer {
+ public:
+  explicit RenderServer(const ServerOptions& options)
+      : options_(options),
+        threads_(options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()))),
+        slots_(std::max(2, 2 * threads_)),
+        name_(hostAndPid()),
+        store_(options.maxSceneBytes),
+        parallelism_(tbb::global_control::max_allowed_parallelism, size_t(threads_) + 1),
+        arena_(threads_, 0),
+        socket_(context_, zmq::socket_type::dealer),
+        started_(Clock::now()) {
+    if (pipe2(wake_, O_NONBLOCK | O_CLOEXEC) != 0) throw std::runtime_error("cannot make a pipe");
+    setCommonOptions(socket_, kMaxServerMessageBytes);
+    socket_.set(zmq::sockopt::immediate, 1);  // no hellos queued for a dispatcher not there
+    if (!options.curveKeysDir.empty()) {
+      if (!curveAvailable()) throw std::runtime_error("this libzmq has no CURVE support");
+      setCurveClient(socket_, loadServerKeys(options.curveKeysDir));
+    }
+    socket_.connect(options.endpoint);
+  }
+
+  ~RenderServer() {
+    arena_.terminate();
+    close(wake_[0]);
+    close(wake_[1]);
+  }
+
+  int run();
+
+ private:
+  void log(const std::string& message) {
+    if (!options_.quiet) std::cerr << "reyes-server " << name_ << ": " << message << std::endl;
+  }
+  void send(wire::Envelope& envelope);
+  void fillStatus(wire::Credit* credit, wire::ServerCounters* counters);
+  void sayHello();
+  void receive(const zmq::message_t& message);
+  void startBucket(const wire::BucketRequest& request);
+  void sendFinished();
+  void forgetConnection();
+
+  ServerOptions options_;
+  int threads_;
+  int slots_;  // bucket requests held at once: all threads busy and one queued each
+  std::string name_;
+  SceneStore store_;
+  tbb::global_control parallelism_;
+  tbb::task_arena arena_;
+  zmq::context_t context_;
+  zmq::socket_t socket_;
+  int wake_[2] = {-1, -1};  // render threads write a byte when a result is ready
+  Clock::time_point started_;
+
+  bool welcomed_ = false;
+  int exitCode_ = -1;
+  Clock::time_point lastHeard_, lastSent_;
+  uint64_t requestsReceived_ = 0;
+  int held_ = 0;                        // requests received, their result not yet sent
+  std::atomic<uint64_t> generation_{0};
+  std::map<std::string, std::vector<wire::BucketRequest>> waitingForScene_;
+
+  std::mutex finishedMutex_;
+  std::deque<Outgoing> finished_;
+
+  std::mutex countersMutex_;
+  double loadSortSeconds_ = 0;
+  uint64_t buckets_ = 0, grids_ = 0, micropolygons_ = 0;
+};
+
+void RenderServer::send(wire::Envelope& envelope) {
+  const std::string bytes = encode(envelope, options_.protocolVersion);
+  // Never block: with no dispatcher connected the message is dropped, and
+  // the hello/heartbeat timers make up for it.
+  (void)socket_.send(zmq::buffer(bytes), zmq::send_flags::dontwait);
+  lastSent_ = Clock::now();
+}
+
+void RenderServer::fillStatus(wire::Credit* credit, wire::ServerCounters* counters) {
+  credit->set_requests_received(requestsReceived_);
+  credit->set_free_slots(uint32_t(std::max(0, slots_ - held_)));
+  std::lock_guard lock(countersMutex_);
+  counters->set_cpu_seconds(processCpuSeconds());
+  counters->set_wall_seconds(secondsSince(started_));
+  counters->set_load_sort_seconds(loadSortSeconds_);
+  counters->set_buckets(buckets_);
+  counters->set_grids_diced(grids_);
+  counters->set_micropolygons(micropolygons_);
+}
+
+void RenderServer::sayHello() {
+  wire::Envelope e;
+  auto* hello = e.mutable_hello();
+  hello->set_name(name_);
+  hello->set_threads(uint32_t(threads_));
+  fillStatus(hello->mutable_credit(), hello->mutable_counters());
+  send(e);
+}
+
+// The dispatcher forgot us (restarted, or took us for dead): drop what it
+// asked of this connection; results of running jobs are discarded.
+void RenderServer::forgetConnection() {
+  welcomed_ = false;
+  ++generation_;
+  held_ = 0;  // what is still rendering belongs to the old generation and is not sent
+  waitingForScene_.clear();
+  requestsReceived_ = 0;
+}
+
+void RenderServer::startBucket(const wire::BucketRequest& request) {
+  const uint64_t generation = generation_;
+  arena_.enqueue([this, request, generation] {
+    Outgoing out{{}, generation};
+    if (generation == generation_) {
+      try {
+        double loadSort = 0;
+        auto frame = store_.frame(request.scene_hash(), request.frame(), &loadSort);
+        if (frame) {
+          if (request.bucket() >= uint32_t(frame->context->layout.count()))
+            throw std::runtime_error("bucket " + std::to_string(request.bucket()) + " is not in frame index " +
+                                     std::to_string(request.frame()));
+          RenderStats stats;
+          const Tile tile = renderBucket(*frame->prepared, int(request.bucket()), stats);
+          auto* t = out.envelope.mutable_tile();
+          tileToWire(tile, t);
+          t->set_scene_hash(request.scene_hash());
+          t->set_frame(request.frame());
+          std::lock_guard lock(countersMutex_);
+          loadSortSeconds_ += loadSort;
+          ++buckets_;
+          grids_ += stats.diced;
+          micropolygons_ += stats.micropolygons;
+        }
+      } catch (const std::exception& e) {
+        auto* error = out.envelope.mutable_error();
+        error->set_scene_hash(request.scene_hash());
+        error->set_message(e.what());
+      }
+    }
+    {
+      std::lock_guard lock(finishedMutex_);
+      finished_.push_back(std::move(out));
+    }
+    const char byte = 1;
+    (void)!write(wake_[1], &byte, 1);
+  });
+}
+
+void RenderServer::sendFinished() {
+  char drain[256];
+  while (read(wake_[0], drain, sizeof drain) > 0) {
+  }
+  std::deque<Outgoing> ready;
+  {
+    std::lock_guard lock(finishedMutex_);
+    ready.swap(finished_);
+  }
+  for (auto& out : ready) {
+    if (out.generation != generation_) continue;  // held_ was reset with the generation
+    --held_;
+    if (out.envelope.has_tile()) {
+      fillStatus(out.envelope.mutable_tile()->mutable_credit(), out.envelope.mutable_tile()->mutable_counters());
+      send(out.envelope);
+    } else if (out.envelope.has_error()) {
+      std::cerr << "reyes-server " << name_ << ": cannot render: " << out.envelope.error().message() << std::endl;
+      send(out.envelope);
+    }
+  }
+}
+
+void RenderServer::receive(const zmq::message_t& message) {
+  Decoded d = decode(message.data(), message.size(), size_t(kMaxServerMessageBytes), options_.protocolVersion);
+  if (d.versionMismatch) {
+    if (d.envelope.has_error()) {
+      std::cerr << "reyes-server " << name_ << ": refused by the dispatcher: " << d.envelope.error().message()
+                << std::endl;
+      if (d.envelope.error().fatal()) exitCode_ = 3;
+      return;
+    }
+    log("dropped a message from the dispatcher: " + d.error);
+    wire::Envelope e;
+    e.mutable_error()->set_message("server " + name_ + " speaks protocol version " +
+                                   std::to_string(options_.protocolVersion) + ", not " +
+                                   std::to_string(d.envelope.version()));
+    e.mutable_error()->set_fatal(true);
+    send(e);
+    return;
+  }
+  if (!d.ok) {
+    log("dropped a message from the dispatcher: " + d.error);
+    return;
+  }
+  lastHeard_ = Clock::now();
+  wire::Envelope& e = d.envelope;
+  switch (e.body_case()) {
+    case wire::Envelope::kWelcome:
+      if (!welcomed_) log("connected to " + options_.endpoint);
+      welcomed_ = true;
+      break;
+    case wire::Envelope::kHelloAgain:
+      forgetConnection();
+      sayHello();
+      break;
+    case wire::Envelope::kHeartbeat:
+      break;
+    case wire::Envelope::kScene: {
+      const std::string hash = e.scene().hash();
+      std::string problem = store_.has(hash) ? std::string() : store_.add(e.scene());
+      auto waiting = std::move(waitingForScene_[hash]);
+      waitingForScene_.erase(hash);
+      if (!problem.empty()) {
+        std::cerr << "reyes-server " << name_ << ": cannot load scene " << hash << ": " << problem << std::endl;
+        held_ -= int(waiting.size());
+        wire::Envelope error;
+        error.mutable_error()->set_scene_hash(hash);
+        error.mutable_error()->set_message(problem);
+        send(error);
+        break;
+      }
+      log("received scene " + hash + " (" + std::to_string(e.scene().files_size()) + " files)");
+      for (auto& request : waiting) startBucket(request);
+      break;
+    }
+    case wire::Envelope::kBucketRequest: {
+      if (!welcomed_) break;
+      ++requestsReceived_;
+      ++held_;
+      const auto& request = e.bucket_request();
+      if (store_.has(request.scene_hash())) {
+        startBucket(request);
+      } else {
+        auto& waiting = waitingForScene_[request.scene_hash()];
+        if (waiting.empty()) {
+          wire::Envelope want;
+          want.mutable_scene_wanted()->set_hash(request.scene_hash());
+          send(want);
+        }
+        waiting.push_back(request);
+      }
+      break;
+    }
+    case wire::Envelope::kError:
+      log("the dispatcher says: " + e.error().message());
+      if (e.error().fatal()) exitCode_ = 3;
+      break;
+    default:
+      log("dropped an unexpected " + bodyName(e) + " message from the dispatcher");
+  }
+}
+
+int RenderServer::run() {
+  log("serving with " + std::to_string(threads_) + " threads, connecting to " + options_.endpoint);
+  auto lastHello = Clock::now() - std::chrono::hours(1);
+  lastHeard_ = lastSent_ = Clock::now();
+  while (exitCode_ < 0) {
+    zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}, {nullptr, wake_[0], ZMQ_POLLIN, 0}};
+    zmq::poll(items, 2, std::chrono::milliseconds(50));
+    if (items[0].revents & ZMQ_POLLIN) {
+      zmq::message_t message;
+      while (exitCode_ < 0 && socket_.recv(message, zmq::recv_flags::dontwait)) {
+        // A multi-part message is junk to us: read it whole and drop it.
+        bool more = message.more();
+        if (more) log("dropped a multi-part message from the dispatcher");
+        else receive(message);
+        while (more && socket_.recv(message, zmq::recv_flags::dontwait)) more = message.more();
+      }
+    }
+    sendFinished();
+    if (!welcomed_) {
+      if (secondsSince(lastHello) >= 1.0) {
+        sayHello();
+        lastHello = Clock::now();
+      }
+    } else if (secondsSince(lastHeard_) > options_.dispatcherTimeout) {
+      log("no word from the dispatcher for " + std::to_string(int(options_.dispatcherTimeout)) +
+          " s; saying hello until it answers");
+      forgetConnection();
+    } else if (secondsSince(lastSent_) >= options_.heartbeatSeconds) {
+      wire::Envelope e;
+      fillStatus(e.mutable_heartbeat()->mutable_credit(), e.mutable_heartbeat()->mutable_counters());
+      send(e);
+    }
+  }
+  return exitCode_;
+}
+
+}  // namespace
+
+int runRenderServer(const ServerOptions& options) {
+  try {
+    RenderServer server(options);
+    return server.run();
+  } catch (const std::exception& e) {
+    std::cerr << "reyes-server: " << e.what() << std::endl;
+    return 2;
+  }
+}
+
+}  // namespace reyes::farm

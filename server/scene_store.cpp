@@ -1,0 +1,110 @@
+#include "server/scene_store.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "core/ri/context.h"
+#include "core/rib/memory_filesystem.h"
+#include "core/rib/parser.h"
+#include "farm/content_hash.h"
+#include "farm/scene_hash.h"
+
+namespace reyes::farm {
+
+using Clock = std::chrono::steady_clock;
+
+struct SceneStore::Entry {
+  wire::Scene files;
+  std::mutex mutex;  // guards everything below
+  bool parsed = false;
+  std::string failure;  // why it could not be loaded
+  std::vector<std::shared_ptr<const Scene>> frames;
+  std::map<uint32_t, std::shared_ptr<const PreparedFrame>> prepared;
+};
+
+SceneStore::SceneStore(uint64_t maxSceneBytes, size_t scenesKept)
+    : maxSceneBytes_(maxSceneBytes), scenesKept_(std::max<size_t>(1, scenesKept)) {}
+
+bool SceneStore::has(const std::string& hash) const { return find(hash) != nullptr; }
+
+std::shared_ptr<SceneStore::Entry> SceneStore::find(const std::string& hash) const {
+  std::lock_guard lock(mutex_);
+  auto it = entries_.find(hash);
+  return it == entries_.end() ? nullptr : it->second;
+}
+
+std::string SceneStore::add(const wire::Scene& scene) {
+  uint64_t bytes = 0;
+  bool hasMain = false;
+  for (const auto& f : scene.files()) {
+    bytes += f.contents().size();
+    if (contentHash(f.contents()) != f.hash()) return "file " + f.path() + " does not match its hash";
+    hasMain = hasMain || f.path() == scene.main_path();
+  }
+  if (!hasMain) return "scene without its main file " + scene.main_path();
+  if (sceneHash(scene) != scene.hash()) return "scene does not match its hash";
+  if (bytes > maxSceneBytes_)
+    return "scene of " + std::to_string(bytes) + " bytes is over this server's limit of " +
+           std::to_string(maxSceneBytes_) + " bytes (--max-scene-bytes)";
+  auto entry = std::make_shared<Entry>();
+  entry->files = scene;
+  std::lock_guard lock(mutex_);
+  if (entries_.count(scene.hash())) return {};
+  entries_[scene.hash()] = entry;
+  order_.push_back(scene.hash());
+  while (order_.size() > scenesKept_) {
+    entries_.erase(order_.front());
+    order_.erase(order_.begin());
+  }
+  return {};
+}
+
+std::shared_ptr<const PreparedFrame> SceneStore::frame(const std::string& hash, uint32_t frame,
+                                                       double* loadSortSeconds) {
+  auto entry = find(hash);
+  if (!entry) throw std::runtime_error("scene " + hash + " is not on this server");
+  std::lock_guard lock(entry->mutex);
+  if (!entry->failure.empty()) throw std::runtime_error(entry->failure);
+  if (auto it = entry->prepared.find(frame); it != entry->prepared.end()) return it->second;
+
+  const auto start = Clock::now();
+  if (!entry->parsed) {
+    entry->parsed = true;
+    MemoryFileSystem files;
+    std::string mainText;
+    for (const auto& f : entry->files.files()) {
+      files.add(f.path(), f.contents());
+      if (f.path() == entry->files.main_path()) mainText = f.contents();
+    }
+    DiagnosticSink sink;
+    RiContext ri(sink, [entry](Scene& scene) { entry->frames.push_back(std::make_shared<Scene>(std::move(scene))); });
+    parseRibString(mainText, entry->files.main_path(), ri, sink, files);
+    std::string errors;
+    for (const auto& d : sink.all())
+      if (d.severity >= Severity::Error) errors += "\n" + d.format();
+    if (entry->frames.empty()) entry->failure = "the scene has no frame to render" + errors;
+    entry->files.Clear();  // parsed: the bytes are no longer needed
+  }
+  if (!entry->failure.empty()) throw std::runtime_error(entry->failure);
+  if (frame >= entry->frames.size())
+    throw std::runtime_error("the scene has " + std::to_string(entry->frames.size()) + " frames, not frame index " +
+                             std::to_string(frame));
+
+  if (!entry->frames[frame]) return nullptr;  // already rendered and let go: a late request
+  auto ready = std::make_shared<PreparedFrame>();
+  ready->scene = entry->frames[frame];
+  ready->sink = std::make_unique<DiagnosticSink>();
+  ready->context = std::make_unique<FrameContext>(ready->scene->options, ready->scene->frameNumber, *ready->sink);
+  RenderStats stats;
+  ready->prepared = std::make_unique<PreparedScene>(*ready->scene, *ready->context, stats);
+  // Frames are rendered in order: earlier ones are done with.
+  for (auto it = entry->prepared.begin(); it != entry->prepared.end();)
+    it = it->first < frame ? entry->prepared.erase(it) : std::next(it);
+  for (uint32_t f = 0; f < frame; ++f) entry->frames[f].reset();
+  entry->prepared[frame] = ready;
+  *loadSortSeconds += std::chrono::duration<double>(Clock::now() - start).count();
+  return ready;
+}
+
+}  // namespace reyes::farm

@@ -1,0 +1,53 @@
+#pragma once
+// What a render server keeps: scenes by content hash, parsed from exactly the
+// files shipped with them (a MemoryFileSystem: nothing else can be read), and
+// the sorted scene of the frame being rendered. Thread-safe; the first
+// render job that needs a scene or a frame loads or sorts it, the others wait.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "core/render/prepared_scene.h"
+#include "farm/protocol.h"
+
+namespace reyes::farm {
+
+// One frame, sorted into buckets, ready for renderBucket().
+struct PreparedFrame {
+  std::shared_ptr<const Scene> scene;
+  std::unique_ptr<DiagnosticSink> sink;
+  std::unique_ptr<FrameContext> context;
+  std::unique_ptr<PreparedScene> prepared;
+};
+
+class SceneStore {
+ public:
+  // `maxSceneBytes`: larger scenes are refused (a server protects its memory).
+  explicit SceneStore(uint64_t maxSceneBytes, size_t scenesKept = 2);
+
+  bool has(const std::string& hash) const;
+  // Checks the files against their hashes and keeps the scene (unparsed).
+  // Returns an error message, empty on success.
+  std::string add(const wire::Scene& scene);
+  // The frame (index of its WorldEnd) ready to render, loading and sorting as
+  // needed; adds the seconds spent to *loadSortSeconds. Throws
+  // std::runtime_error with the reason when the scene cannot be loaded.
+  // Null for a frame before one already asked for (frames come in order and
+  // earlier ones are let go): a late request, to be ignored.
+  std::shared_ptr<const PreparedFrame> frame(const std::string& hash, uint32_t frame, double* loadSortSeconds);
+
+ private:
+  struct Entry;
+  std::shared_ptr<Entry> find(const std::string& hash) const;
+
+  uint64_t maxSceneBytes_;
+  size_t scenesKept_;
+  mutable std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<Entry>> entries_;
+  std::vector<std::string> order_;  // oldest first
+};
+
+}  // namespace reyes::farm
