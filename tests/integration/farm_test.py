@@ -1,0 +1,446 @@
+#!/usr/bin/env python3
+"""End-to-end tests of the render farm: reyes-dispatch and reyes-server as
+real processes on loopback (ephemeral ports, so tests can run in parallel).
+
+Usage: farm_test.py BUILD_BIN_DIR SOURCE_DIR [unittest args, e.g. -k Faults]
+
+Every image is compared with the one the single-process `reyes` writes, to
+the bit (idiff -fail 0 on the float EXR pixels).
+"""
+import json
+import os
+import random
+import re
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import unittest
+
+import zmq
+
+BIN = ""
+SRC = ""
+
+# Wide filter (catmull-rom 4x4 reaches 2 pixels into neighbouring buckets),
+# small buckets and transparency: what tile assembly can get wrong.
+WIDE = """Format 96 72 1
+PixelSamples 3 3
+PixelFilter "catmull-rom" 4 4
+Option "limits" "bucketsize" [8 8]
+Projection "perspective" "fov" [40]
+Display "wide.exr" "openexr" "rgbaz"
+Translate 0 0 6
+WorldBegin
+LightSource "ambientlight" 1 "intensity" [0.2]
+LightSource "distantlight" 2 "from" [-1 1 -1] "to" [0 0 0]
+AttributeBegin
+  Color [0.9 0.3 0.2] Surface "plastic"
+  Translate -0.6 0 0.5 Sphere 1 -1 1 360
+AttributeEnd
+AttributeBegin
+  Color [0.2 0.5 0.9] Opacity [0.4 0.4 0.4] Surface "matte"
+  Translate 0.7 0.2 -0.3 Sphere 0.9 -0.9 0.9 360
+AttributeEnd
+AttributeBegin
+  Color [0.8 0.8 0.3] Opacity [0.6 0.6 0.6] Surface "matte"
+  Polygon "P" [-2 -1.2 1  2 -1.2 1  2 -1.2 -2  -2 -1.2 -2]
+AttributeEnd
+WorldEnd
+"""
+
+# Three frames; the geometry comes from an archive (shipped with the scene).
+ARCHIVE = """AttributeBegin
+  Color [0.3 0.8 0.4] Surface "plastic"
+  Sphere 1 -1 1 360
+AttributeEnd
+"""
+MULTI = """Format 64 48 1
+PixelSamples 2 2
+PixelFilter "gaussian" 2 2
+Option "limits" "bucketsize" [16 16]
+Projection "perspective" "fov" [40]
+Display "{out}/multi.%04d.exr" "openexr" "rgba"
+""" + "".join(f"""FrameBegin {n}
+Translate {0.3 * n - 0.3} 0 5
+WorldBegin
+LightSource "distantlight" 1 "from" [-1 1 -1] "to" [0 0 0]
+ReadArchive "parts/ball.rib"
+Translate 0 0 {n} Sphere 0.5 -0.5 0.5 360
+WorldEnd
+FrameEnd
+""" for n in (1, 2, 3))
+
+
+def spheres_scene(count, resolution, samples, seed=7):
+    """A scene slow enough to kill things in the middle of its frame."""
+    rng = random.Random(seed)
+    w, h = resolution
+    lines = [f"Format {w} {h} 1", f"PixelSamples {samples} {samples}", "ShadingRate 0.5",
+             'PixelFilter "catmull-rom" 3 3', 'Option "limits" "bucketsize" [16 16]',
+             'Projection "perspective" "fov" [40]', 'Display "slow.exr" "openexr" "rgba"',
+             "Translate 0 0 30", "WorldBegin", 'LightSource "ambientlight" 1 "intensity" [0.15]',
+             'LightSource "distantlight" 2 "from" [-1 1 -1] "to" [0 0 0]']
+    for _ in range(count):
+        x, y, z = rng.uniform(-20, 20), rng.uniform(-11, 11), rng.uniform(-10, 20)
+        r = rng.uniform(0.3, 1.4)
+        lines += ["AttributeBegin", f"Color [{rng.random():.3f} {rng.random():.3f} {rng.random():.3f}]",
+                  'Surface "plastic"', f"Opacity [{rng.choice([1, 1, 0.5]):.2f} 1 1]",
+                  f"Translate {x:.3f} {y:.3f} {z:.3f}", f"Sphere {r:.3f} {-r:.3f} {r:.3f} 360", "AttributeEnd"]
+    lines.append("WorldEnd")
+    return "\n".join(lines) + "\n"
+
+
+def tool(name):
+    return os.path.join(BIN, name)
+
+
+def same_pixels(test, a, b):
+    d = subprocess.run(["idiff", "-fail", "0", "-warn", "0", a, b], capture_output=True, text=True)
+    test.assertEqual(d.returncode, 0, f"{a} and {b} differ:\n{d.stdout}")
+
+
+class Process:
+    """A farm process whose stderr is collected line by line as it runs."""
+
+    def __init__(self, args, cwd=None):
+        self.args = args
+        self.proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, cwd=cwd)
+        self.lines = []
+        self.lock = threading.Lock()
+        self.reader = threading.Thread(target=self._read, daemon=True)
+        self.reader.start()
+
+    def _read(self):
+        for line in self.proc.stderr:
+            with self.lock:
+                self.lines.append(line)
+
+    def text(self):
+        with self.lock:
+            return "".join(self.lines)
+
+    def wait_for(self, pattern, timeout=30):
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            m = re.search(pattern, self.text())
+            if m:
+                return m
+            if self.proc.poll() is not None:
+                self.reader.join(2)
+                m = re.search(pattern, self.text())
+                if m:
+                    return m
+                raise AssertionError(f"{self.args[0]} exited ({self.proc.returncode}) before '{pattern}':\n"
+                                     + self.text())
+            time.sleep(0.02)
+        raise AssertionError(f"no '{pattern}' within {timeout} s:\n" + self.text())
+
+    def wait(self, timeout=90):
+        code = self.proc.wait(timeout)
+        self.reader.join(5)
+        return code
+
+    def stop(self):
+        if self.proc.poll() is None:
+            try:
+                os.kill(self.proc.pid, signal.SIGCONT)
+                self.proc.kill()
+            except ProcessLookupError:
+                pass
+        self.proc.wait(10)
+        self.reader.join(5)
+        self.proc.stderr.close()
+
+
+class FarmCase(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.tmp = self.dir.name
+        self.processes = []
+
+    def tearDown(self):
+        for p in self.processes:
+            p.stop()
+        self.dir.cleanup()
+
+    def write(self, name, text):
+        path = os.path.join(self.tmp, name)
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def reyes(self, rib, out):
+        r = subprocess.run([tool("reyes"), rib, "-o", out, "-q", "--threads", "2"], capture_output=True, text=True,
+                           timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+
+    def start(self, *args):
+        p = Process([*args])
+        self.processes.append(p)
+        return p
+
+    def dispatcher(self, rib, *args):
+        """A dispatcher listening on a free loopback port; returns (process, endpoint)."""
+        p = self.start(tool("reyes-dispatch"), rib, "--listen", "tcp://127.0.0.1:*", *args)
+        endpoint = p.wait_for(r"listening on (tcp://\S+)").group(1)
+        return p, endpoint
+
+    def server(self, endpoint, *args):
+        return self.start(tool("reyes-server"), "--connect", endpoint, "--threads", "1", *args)
+
+    def stats(self, path):
+        with open(path) as f:
+            return json.load(f)
+
+    def wait_for_journal(self, path, records=3, timeout=60):
+        """Until the journal holds a few tiles: the frame is under way."""
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            if os.path.exists(path):
+                with open(path, "rb") as f:
+                    if f.read().count(b"RTJ1") >= records:
+                        return
+            time.sleep(0.02)
+        self.fail(f"no tiles in {path} within {timeout} s")
+
+
+class Images(FarmCase):
+    def test_1_2_5_local_servers_give_the_reyes_image(self):
+        rib = self.write("wide.rib", WIDE)
+        ref = os.path.join(self.tmp, "ref.exr")
+        self.reyes(rib, ref)
+        for n in (1, 2, 5):
+            out = os.path.join(self.tmp, f"farm{n}.exr")
+            stats = os.path.join(self.tmp, f"stats{n}.json")
+            r = subprocess.run([tool("reyes-dispatch"), rib, "-o", out, "--local", str(n), "--stats", stats, "-q"],
+                               capture_output=True, text=True, timeout=120)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            same_pixels(self, ref, out)
+            s = self.stats(stats)
+            self.assertEqual(len(s["servers"]), n)
+            self.assertEqual(s["totals"]["buckets"], s["frames"][0]["buckets"])
+            self.assertFalse(os.path.exists(out + ".journal"), "journal removed once the image is written")
+
+    def test_stats_have_the_agreed_keys(self):
+        rib = self.write("wide.rib", WIDE)
+        stats = os.path.join(self.tmp, "s.json")
+        r = subprocess.run([tool("reyes-dispatch"), rib, "-o", os.path.join(self.tmp, "o.exr"), "--local", "2",
+                            "--stats", stats, "--progress"], capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("buckets", r.stderr)  # the progress bar
+        s = self.stats(stats)
+        self.assertEqual(set(s), {"input", "wall_seconds", "dispatcher_cpu_seconds", "dispatcher_overhead_seconds",
+                                  "frames", "servers", "totals"})
+        self.assertEqual(set(s["frames"][0]), {"frame", "wall_seconds", "buckets", "images"})
+        self.assertEqual(set(s["servers"][0]), {"name", "threads", "buckets", "cpu_seconds", "wall_seconds",
+                                                "load_sort_seconds", "bytes_sent", "bytes_received", "grids_diced",
+                                                "micropolygons", "duplicate_tiles"})
+        self.assertEqual(set(s["totals"]), {"server_cpu_seconds", "bytes_moved", "grids_diced", "buckets"})
+        for server in s["servers"]:
+            self.assertGreater(server["cpu_seconds"], 0)
+            self.assertGreater(server["bytes_received"], server["bytes_sent"])  # tiles outweigh requests
+        self.assertEqual(s["totals"]["grids_diced"], sum(v["grids_diced"] for v in s["servers"]))
+
+    def test_multi_frame_rib_with_an_archive(self):
+        ref_dir = os.path.join(self.tmp, "ref")
+        farm_dir = os.path.join(self.tmp, "farm")
+        os.makedirs(ref_dir)
+        os.makedirs(farm_dir)
+        self.write("parts/ball.rib", ARCHIVE)
+        ref_rib = self.write("ref.rib", MULTI.format(out=ref_dir))
+        farm_rib = self.write("farm.rib", MULTI.format(out=farm_dir))
+        r = subprocess.run([tool("reyes"), ref_rib, "-q"], capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        stats = os.path.join(self.tmp, "s.json")
+        d, endpoint = self.dispatcher(farm_rib, "--stats", stats, "--min-servers", "2")
+        servers = [self.server(endpoint) for _ in range(2)]
+        self.assertEqual(d.wait(), 0, d.text())
+        for n in (1, 2, 3):
+            same_pixels(self, os.path.join(ref_dir, f"multi.{n:04d}.exr"), os.path.join(farm_dir, f"multi.{n:04d}.exr"))
+        s = self.stats(stats)
+        self.assertEqual([f["frame"] for f in s["frames"]], [1, 2, 3])
+        # The scene (RIB + archive) went to each server once, not once per frame.
+        for srv in servers:
+            self.assertEqual(srv.text().count("received scene"), 1, srv.text())
+            self.assertIn("(2 files)", srv.text())
+
+        # A server keeps scenes by content hash: the same scene again is not reloaded.
+        d2, endpoint2 = self.dispatcher(farm_rib)
+        again = self.server(endpoint2)
+        self.assertEqual(d2.wait(), 0, d2.text())
+        self.assertEqual(again.text().count("received scene"), 1)
+
+
+class Faults(FarmCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.cache = tempfile.TemporaryDirectory()
+        cls.slow_rib = os.path.join(cls.cache.name, "slow.rib")
+        with open(cls.slow_rib, "w") as f:
+            f.write(spheres_scene(800, (560, 420), 7))
+        cls.slow_ref = os.path.join(cls.cache.name, "slow-ref.exr")
+        r = subprocess.run([tool("reyes"), cls.slow_rib, "-o", cls.slow_ref, "-q", "--threads", "2"],
+                           capture_output=True, text=True, timeout=120)
+        assert r.returncode == 0, r.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.cache.cleanup()
+
+    def test_killed_and_stopped_servers(self):
+        out = os.path.join(self.tmp, "o.exr")
+        stats = os.path.join(self.tmp, "s.json")
+        d, endpoint = self.dispatcher(self.slow_rib, "-o", out, "--heartbeat-timeout", "1.5", "--min-servers", "3",
+                                      "--stats", stats)
+        victims = [self.server(endpoint) for _ in range(3)]
+        self.wait_for_journal(out + ".journal")
+        os.kill(victims[0].proc.pid, signal.SIGKILL)
+        os.kill(victims[1].proc.pid, signal.SIGSTOP)
+        self.assertEqual(d.wait(), 0, d.text())
+        self.assertEqual(d.text().count("missed its heartbeats"), 2, d.text())
+        same_pixels(self, self.slow_ref, out)
+        os.kill(victims[1].proc.pid, signal.SIGCONT)
+
+    def test_killed_dispatcher_resumes_from_its_journal(self):
+        out = os.path.join(self.tmp, "o.exr")
+        journal = out + ".journal"
+        first = self.start(tool("reyes-dispatch"), self.slow_rib, "-o", out, "--local", "2")
+        self.wait_for_journal(journal, records=20)
+        os.kill(first.proc.pid, signal.SIGKILL)
+        first.wait()
+        with open(journal, "ab") as f:
+            f.write(b"RTJ1\x40\x00\x00\x00torn")  # a record cut short by the kill
+        stats = os.path.join(self.tmp, "s.json")
+        r = subprocess.run([tool("reyes-dispatch"), self.slow_rib, "-o", out, "--local", "2", "--resume",
+                            "--stats", stats], capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertRegex(r.stderr, r"resumed \d+ of \d+ buckets")
+        same_pixels(self, self.slow_ref, out)
+        s = self.stats(stats)
+        self.assertLess(s["totals"]["buckets"], s["frames"][0]["buckets"])
+        self.assertFalse(os.path.exists(journal))
+
+    def test_all_servers_gone_fails_and_keeps_the_journal(self):
+        out = os.path.join(self.tmp, "o.exr")
+        d, endpoint = self.dispatcher(self.slow_rib, "-o", out, "--heartbeat-timeout", "1", "--server-timeout", "1.5")
+        s = self.server(endpoint)
+        self.wait_for_journal(out + ".journal")
+        os.kill(s.proc.pid, signal.SIGKILL)
+        self.assertNotEqual(d.wait(), 0)
+        self.assertIn("waiting up to", d.text())
+        self.assertIn("--resume", d.text())
+        self.assertTrue(os.path.getsize(out + ".journal") > 0)
+        self.assertFalse(os.path.exists(out))
+
+
+class BadInput(FarmCase):
+    def test_garbage_to_both_sockets(self):
+        rib = self.write("wide.rib", WIDE)
+        ref = os.path.join(self.tmp, "ref.exr")
+        self.reyes(rib, ref)
+        out = os.path.join(self.tmp, "o.exr")
+        d, endpoint = self.dispatcher(rib, "-o", out, "--min-servers", "1")
+        ctx = zmq.Context()
+        # Junk to the dispatcher from a raw DEALER.
+        junk = ctx.socket(zmq.DEALER)
+        junk.setsockopt(zmq.LINGER, 0)
+        junk.connect(endpoint)
+        rng = random.Random(3)
+        for n in (0, 1, 7, 100, 5000):
+            junk.send(bytes(rng.randrange(256) for _ in range(n)))
+        junk.send_multipart([b"two", b"parts"])
+        junk.send(b"\x08\x01\x42\x05" + b"\xff" * 5)  # version 1, a tile field with a bad length
+        # Junk to a server: it talks to the dispatcher through this relay,
+        # which slips garbage in among the dispatcher's messages.
+        relay = ctx.socket(zmq.ROUTER)
+        relay.setsockopt(zmq.LINGER, 0)
+        port = relay.bind_to_random_port("tcp://127.0.0.1")
+        upstream = ctx.socket(zmq.DEALER)
+        upstream.setsockopt(zmq.LINGER, 0)
+        upstream.connect(endpoint)
+        server = self.server(f"tcp://127.0.0.1:{port}")
+        poller = zmq.Poller()
+        poller.register(relay, zmq.POLLIN)
+        poller.register(upstream, zmq.POLLIN)
+        server_id = None
+        injected = 0
+        deadline = time.time() + 60
+        while d.proc.poll() is None and time.time() < deadline:
+            for sock, _ in poller.poll(50):
+                if sock is relay:
+                    server_id, payload = relay.recv_multipart()
+                    upstream.send(payload)
+                else:
+                    payload = upstream.recv()
+                    if server_id is not None:
+                        if injected < 20:
+                            relay.send_multipart([server_id, bytes(rng.randrange(256) for _ in range(50))])
+                            relay.send_multipart([server_id, b"a", b"b"])
+                            injected += 1
+                        relay.send_multipart([server_id, payload])
+        ctx.destroy(linger=0)
+        self.assertEqual(d.wait(), 0, d.text())
+        self.assertGreater(injected, 5)
+        same_pixels(self, ref, out)
+        self.assertIn("dropped a message", d.text())
+        self.assertIn("dropped", server.text())
+
+    def test_version_mismatch_is_refused_on_both_sides(self):
+        rib = self.write("wide.rib", WIDE)
+        d, endpoint = self.dispatcher(rib, "-o", os.path.join(self.tmp, "o.exr"), "--server-timeout", "2")
+        s = self.server(endpoint, "--protocol-version", "99")
+        self.assertEqual(s.wait(30), 3, s.text())
+        self.assertIn("protocol version 99 refused", s.text())
+        self.assertNotEqual(d.wait(), 0)
+        self.assertIn("speaks protocol version 99", d.text())
+
+    def test_scene_a_server_cannot_load(self):
+        rib = self.write("wide.rib", WIDE)
+        d, endpoint = self.dispatcher(rib, "-o", os.path.join(self.tmp, "o.exr"))
+        self.server(endpoint, "--max-scene-bytes", "100")
+        self.assertEqual(d.wait(30), 1, d.text())
+        self.assertIn("cannot render the scene", d.text())
+        self.assertIn("over this server's limit", d.text())
+
+    def test_curve_refuses_an_unlisted_key(self):
+        keys = os.path.join(self.tmp, "keys")
+        rogue = os.path.join(self.tmp, "rogue")
+        for directory, name in ((keys, "dispatcher"), (keys, "server"), (rogue, "server")):
+            r = subprocess.run([tool("reyes-keygen"), directory, name], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+        os.makedirs(os.path.join(keys, "servers"))
+        os.link(os.path.join(keys, "server.key"), os.path.join(keys, "servers", "render1.key"))
+        os.link(os.path.join(keys, "dispatcher.key"), os.path.join(rogue, "dispatcher.key"))
+        self.assertEqual(os.stat(os.path.join(keys, "server.key_secret")).st_mode & 0o077, 0)
+        rib = self.write("wide.rib", WIDE)
+        ref = os.path.join(self.tmp, "ref.exr")
+        self.reyes(rib, ref)
+        out = os.path.join(self.tmp, "o.exr")
+        stats = os.path.join(self.tmp, "s.json")
+        d, endpoint = self.dispatcher(rib, "-o", out, "--curve-keys", keys, "--stats", stats)
+        intruder = self.server(endpoint, "--curve-keys", rogue)
+        d.wait_for("not listed")
+        # A plain (unencrypted) server does not get in either.
+        plain = self.server(endpoint)
+        d.wait_for("not a CURVE handshake|refused a connection", 10)
+        good = self.server(endpoint, "--curve-keys", keys)
+        self.assertEqual(d.wait(), 0, d.text())
+        same_pixels(self, ref, out)
+        names = [v["name"] for v in self.stats(stats)["servers"]]
+        self.assertEqual(names, [n for n in names if n.endswith(f":{good.proc.pid}")])
+        self.assertEqual(len(names), 1)
+        del intruder, plain
+
+
+def main():
+    global BIN, SRC
+    BIN, SRC = sys.argv[1], sys.argv[2]
+    unittest.main(argv=[sys.argv[0], *sys.argv[3:]], verbosity=2)
+
+
+if __name__ == "__main__":
+    main()
