@@ -30,3 +30,22 @@ reyes_layer_tests(render_tests reyes_core scene render film io)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/cli_test.py
          $<TARGET_FILE_DIR:reyes> ${PROJECT_SOURCE_DIR})
+
+# The render farm end to end (real processes on loopback). Debian's python3
+# (where python3-zmq is installed) runs it; three CTest entries so -j2 splits it.
+find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT SYSTEM_PYTHON3)
+  set(SYSTEM_PYTHON3 ${Python3_EXECUTABLE})
+endif()
+foreach(group Images Faults BadInput)
+  add_test(NAME farm_${group} COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/integration/farm_test.py
+           $<TARGET_FILE_DIR:reyes-dispatch> ${PROJECT_SOURCE_DIR} ${group})
+  set_tests_properties(farm_${group} PROPERTIES TIMEOUT 240)
+endforeach()
+
+# Farm unit tests: framing and validation, the journal, the scheduler.
+file(GLOB farm_unit_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/farm/*_test.cpp
+     ${PROJECT_SOURCE_DIR}/dispatcher/*_test.cpp ${PROJECT_SOURCE_DIR}/server/*_test.cpp)
+add_executable(farm_tests ${farm_unit_tests})
+target_link_libraries(farm_tests PRIVATE reyes_dispatch_lib reyes_server_lib GTest::gtest_main)
+gtest_discover_tests(farm_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,96 @@
+#include "dispatcher/tile_journal.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+namespace reyes::farm {
+namespace {
+
+class Journal : public ::testing::Test {
+ protected:
+  std::string path = ::testing::TempDir() + "journal_test_" + std::to_string(getpid()) + ".journal";
+  void SetUp() override { std::remove(path.c_str()); }
+  void TearDown() override { std::remove(path.c_str()); }
+
+  static wire::Tile tile(uint32_t bucket) {
+    wire::Tile t;
+    t.set_bucket(bucket);
+    t.set_weight(std::string(16, char(bucket)));
+    return t;
+  }
+  void appendRaw(const std::string& bytes) {
+    std::ofstream out(path, std::ios::binary | std::ios::app);
+    out << bytes;
+  }
+  size_t size() {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    return size_t(in.tellg());
+  }
+};
+
+TEST_F(Journal, ReadsBackWhatWasAppended) {
+  {
+    TileJournal j(path);
+    j.append("abc", 2, tile(0));
+    j.append("abc", 2, tile(5));
+  }
+  TileJournal again(path);  // appends, keeps the old records
+  again.append("def", 0, tile(9));
+  const auto records = readJournal(path);
+  ASSERT_EQ(records.size(), 3u);
+  EXPECT_EQ(records[0].scene_hash(), "abc");
+  EXPECT_EQ(records[1].frame(), 2u);
+  EXPECT_EQ(records[1].tile().bucket(), 5u);
+  EXPECT_EQ(records[2].scene_hash(), "def");
+}
+
+TEST_F(Journal, IgnoresATornLastRecord) {
+  {
+    TileJournal j(path);
+    j.append("abc", 0, tile(1));
+    j.append("abc", 0, tile(2));
+  }
+  const size_t whole = size();
+  // Every cut inside the second record leaves exactly the first.
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t first = whole / 2;
+  for (size_t cut = first + 1; cut < whole; cut += 3) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes.substr(0, cut);
+    EXPECT_EQ(readJournal(path).size(), 1u) << "cut at " << cut;
+  }
+}
+
+TEST_F(Journal, StopsAtADamagedRecord) {
+  {
+    TileJournal j(path);
+    j.append("abc", 0, tile(1));
+    j.append("abc", 0, tile(2));
+    j.append("abc", 0, tile(3));
+  }
+  std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
+  f.seekp(std::streamoff(size() / 2));
+  f.put('\x5a');  // flips a byte in the middle record: its checksum fails
+  f.close();
+  EXPECT_EQ(readJournal(path).size(), 1u);
+}
+
+TEST_F(Journal, MissingOrGarbageFilesHoldNothing) {
+  EXPECT_TRUE(readJournal(path).empty());
+  appendRaw("not a journal at all");
+  EXPECT_TRUE(readJournal(path).empty());
+}
+
+TEST_F(Journal, RemoveDeletesTheFile) {
+  TileJournal j(path);
+  j.append("abc", 0, tile(1));
+  j.remove();
+  EXPECT_TRUE(readJournal(path).empty());
+  EXPECT_NE(access(path.c_str(), F_OK), 0);
+}
+
+}  // namespace
+}  // namespace reyes::farm
