@@ -18,9 +18,13 @@ build: configure
 test: build
 	ctest --preset release -j $(JOBS)
 
+# The demo renders through a local farm: once with 1 server, once with 2
+# (whose images and stats are kept), and prints the speedup.
 demo: build
 	mkdir -p out
-	build/bin/reyes scenes/demo.rib --progress --stats out/demo-stats.json
+	build/bin/reyes-dispatch scenes/demo.rib --local 1 --quiet --stats out/demo-stats-1server.json
+	build/bin/reyes-dispatch scenes/demo.rib --local 2 --progress --stats out/demo-stats.json
+	@python3 -c 'import json; one, two = (json.load(open(f))["wall_seconds"] for f in ("out/demo-stats-1server.json", "out/demo-stats.json")); print(f"demo: 1 server {one:.2f} s, 2 servers {two:.2f} s, speedup {one / two:.2f}x")'
 
 bench: build
 	python3 tests/bench/render_benchmark.py

@@ -5,10 +5,7 @@
 namespace reyes::farm {
 
 BucketScheduler::BucketScheduler(int bucketCount, const std::vector<bool>& done)
-    : count_(std::max(0, bucketCount)),
-      remaining_(count_),
-      done_(size_t(count_), false),
-      holders_(size_t(count_)) {
+    : count_(std::max(0, bucketCount)), remaining_(count_), done_(size_t(count_), false), holders_(size_t(count_)) {
   for (int b = 0; b < count_ && size_t(b) < done.size(); ++b)
     if (done[size_t(b)]) {
       done_[size_t(b)] = true;

@@ -32,6 +32,8 @@ class BucketScheduler {
   bool complete() const { return remaining_ == 0; }
   int remaining() const { return remaining_; }
   bool isDone(int bucket) const { return done_[size_t(bucket)]; }
+  // Whether `server` was asked for `bucket` (and has not been lost since).
+  bool isHeldBy(int bucket, ServerId server) const { return holders_[size_t(bucket)].count(server) != 0; }
 
  private:
   struct Run {
@@ -47,10 +49,10 @@ class BucketScheduler {
   int count_;
   int remaining_;
   std::vector<bool> done_;
-  std::map<ServerId, Run> runs_;               // kNobody owns what nobody took yet
-  std::set<int> returned_;                     // from lost servers, handed out first
-  std::vector<std::set<ServerId>> holders_;    // servers asked for each bucket
-  static constexpr size_t kMaxHolders = 2;     // a bucket is duplicated at most once at a time
+  std::map<ServerId, Run> runs_;             // kNobody owns what nobody took yet
+  std::set<int> returned_;                   // from lost servers, handed out first
+  std::vector<std::set<ServerId>> holders_;  // servers asked for each bucket
+  static constexpr size_t kMaxHolders = 2;   // a bucket is duplicated at most once at a time
 };
 
 }  // namespace reyes::farm

@@ -79,3 +79,18 @@ TEST(BucketScheduler, SkipsBucketsAlreadyDone) {
 
 }  // namespace
 }  // namespace reyes::farm
+
+namespace reyes::farm {
+namespace {
+
+TEST(BucketScheduler, KnowsWhoWasAskedForWhat) {
+  BucketScheduler s(4);
+  const int b = s.next(1);
+  EXPECT_TRUE(s.isHeldBy(b, 1));
+  EXPECT_FALSE(s.isHeldBy(b, 2));
+  s.lose(1);
+  EXPECT_FALSE(s.isHeldBy(b, 1));
+}
+
+}  // namespace
+}  // namespace reyes::farm

@@ -98,7 +98,7 @@ class Dispatcher {
   std::unique_ptr<LocalServers> localServers_;
   std::string localEndpoint_;
 
-  std::map<std::string, Link> links_;  // by routing id
+  std::map<std::string, Link> links_;           // by routing id
   std::map<std::string, ServerTally> tallies_;  // by server name
   BucketScheduler::ServerId nextId_ = 1;
   Clock::time_point lastHeartbeat_ = Clock::now();
@@ -118,8 +118,9 @@ Dispatcher::Dispatcher(const DispatchOptions& options)
       router_(context_, zmq::socket_type::router) {
   journalPath_ = options.journalPath;
   if (journalPath_.empty())
-    journalPath_ = (options.output.empty() ? (options.input == "-" ? "reyes-dispatch" : options.input) : options.output) +
-                   ".journal";
+    journalPath_ =
+        (options.output.empty() ? (options.input == "-" ? "reyes-dispatch" : options.input) : options.output) +
+        ".journal";
 }
 
 void Dispatcher::bindSockets() {
@@ -317,6 +318,8 @@ void Dispatcher::handleTile(const std::string& identity, Link& link, const wire:
     ++tally.duplicateTiles;
     return;
   }
+  if (!frame_->scheduler->isHeldBy(b, link.id))
+    return refuse(link.name, "tile " + std::to_string(b) + " it was not asked for");
   frame_->journal->append(package_.scene.hash(), frame_->plan->index, wireTile);
   frame_->film->add(std::move(*tile));
   frame_->scheduler->finish(b);
@@ -356,8 +359,8 @@ void Dispatcher::handOutBuckets() {
 
 void Dispatcher::waitForServers(size_t wanted, const std::string& why) {
   if (links_.size() >= wanted) return;
-  log(why + ": waiting up to " + std::to_string(int(options_.serverTimeout)) + " s for " +
-      std::to_string(wanted) + " server(s) (" + std::to_string(links_.size()) + " connected)");
+  log(why + ": waiting up to " + std::to_string(int(options_.serverTimeout)) + " s for " + std::to_string(wanted) +
+      " server(s) (" + std::to_string(links_.size()) + " connected)");
   const auto start = Clock::now();
   while (links_.size() < wanted) {
     if (secondsSince(start) > options_.serverTimeout)
@@ -389,7 +392,8 @@ void Dispatcher::renderFrame(const FramePlan& plan) {
     }
   }
   journaled_.erase(plan.index);
-  if (resumed) log("resumed " + std::to_string(resumed) + " of " + std::to_string(buckets) + " buckets from " + journalPath_);
+  if (resumed)
+    log("resumed " + std::to_string(resumed) + " of " + std::to_string(buckets) + " buckets from " + journalPath_);
   f.scheduler = std::make_unique<BucketScheduler>(buckets, done);
   f.journal = std::make_unique<TileJournal>(journalPath_);
   // Re-journal what was resumed only if the file was lost; it is still there.

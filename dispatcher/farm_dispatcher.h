@@ -8,14 +8,14 @@
 namespace reyes::farm {
 
 struct DispatchOptions {
-  std::string input;               // RIB file, "-" for standard input
-  std::string output;              // -o: replaces the Display files
-  std::string listen;              // endpoint to bind for remote servers (may be empty with --local)
-  int localServers = 0;            // --local N
-  int serverThreads = 1;           // threads of each local server
-  int minServers = 1;              // wait for this many before the first frame
-  double heartbeatTimeout = 5;     // a server silent this long is taken for dead
-  double serverTimeout = 60;       // no servers this long: give up
+  std::string input;            // RIB file, "-" for standard input
+  std::string output;           // -o: replaces the Display files
+  std::string listen;           // endpoint to bind for remote servers (may be empty with --local)
+  int localServers = 0;         // --local N
+  int serverThreads = 1;        // threads of each local server
+  int minServers = 1;           // wait for this many before the first frame
+  double heartbeatTimeout = 5;  // a server silent this long is taken for dead
+  double serverTimeout = 60;    // no servers this long: give up
   bool progress = false, quiet = false, resume = false;
   std::string statsPath, journalPath, curveKeysDir;
 };

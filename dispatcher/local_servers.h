@@ -2,8 +2,9 @@
 // --local N: render servers started on this machine, found next to the
 // dispatcher binary. They die with the dispatcher, even when it is killed
 // (PR_SET_PDEATHSIG), and are stopped when it exits.
-#include <string>
 #include <sys/types.h>
+
+#include <string>
 #include <vector>
 
 namespace reyes::farm {

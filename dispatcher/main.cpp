@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   app.add_option("--server-threads", serverThreads, "threads of each --local server (default 1)")
       ->check(CLI::Range(1, 1024));
   app.add_option("--listen", o.listen, "endpoint remote servers connect to, e.g. tcp://*:7700");
-  app.add_option("--min-servers", minServers, "wait for this many servers before rendering (default 1, or N with --local)")
+  app.add_option("--min-servers", minServers,
+                 "wait for this many servers before rendering (default 1, or N with --local)")
       ->check(CLI::Range(1, 100000));
   app.add_option("--heartbeat-timeout", o.heartbeatTimeout,
                  "seconds of silence after which a server's buckets go to the others (default 5)")

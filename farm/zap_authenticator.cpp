@@ -1,9 +1,8 @@
 #include "farm/zap_authenticator.h"
 
-#include <zmq.hpp>
-
 #include <memory>
 #include <vector>
+#include <zmq.hpp>
 
 namespace reyes::farm {
 

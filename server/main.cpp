@@ -16,8 +16,7 @@ int main(int argc, char** argv) {
   app.add_option("--dispatcher-timeout", options.dispatcherTimeout,
                  "seconds without word from the dispatcher before saying hello again");
   app.add_option("--max-scene-bytes", options.maxSceneBytes, "refuse scenes larger than this");
-  app.add_option("--protocol-version", options.protocolVersion, "speak this protocol version (for tests)")
-      ->group("");
+  app.add_option("--protocol-version", options.protocolVersion, "speak this protocol version (for tests)")->group("");
   app.add_flag("-q,--quiet", options.quiet, "print errors only");
   CLI11_PARSE(app, argc, argv);
   return reyes::farm::runRenderServer(options);

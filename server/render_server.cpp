@@ -99,7 +99,7 @@ class RenderServer {
   int exitCode_ = -1;
   Clock::time_point lastHeard_, lastSent_;
   uint64_t requestsReceived_ = 0;
-  int held_ = 0;                        // requests received, their result not yet sent
+  int held_ = 0;  // requests received, their result not yet sent
   std::atomic<uint64_t> generation_{0};
   std::map<std::string, std::vector<wire::BucketRequest>> waitingForScene_;
 
@@ -303,8 +303,10 @@ int RenderServer::run() {
       while (exitCode_ < 0 && socket_.recv(message, zmq::recv_flags::dontwait)) {
         // A multi-part message is junk to us: read it whole and drop it.
         bool more = message.more();
-        if (more) log("dropped a multi-part message from the dispatcher");
-        else receive(message);
+        if (more)
+          log("dropped a multi-part message from the dispatcher");
+        else
+          receive(message);
         while (more && socket_.recv(message, zmq::recv_flags::dontwait)) more = message.more();
       }
     }

@@ -11,9 +11,9 @@
 namespace reyes::farm {
 
 struct ServerOptions {
-  std::string endpoint;         // tcp://host:port of the dispatcher
-  int threads = 0;              // 0: all cores
-  std::string curveKeysDir;     // empty: no CURVE
+  std::string endpoint;      // tcp://host:port of the dispatcher
+  int threads = 0;           // 0: all cores
+  std::string curveKeysDir;  // empty: no CURVE
   double heartbeatSeconds = 0.5;
   double dispatcherTimeout = 10;  // no word from the dispatcher this long: say hello again
   uint64_t maxSceneBytes = uint64_t(kMaxServerMessageBytes);

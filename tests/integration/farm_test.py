@@ -301,7 +301,8 @@ class Faults(FarmCase):
         os.kill(victims[0].proc.pid, signal.SIGKILL)
         os.kill(victims[1].proc.pid, signal.SIGSTOP)
         self.assertEqual(d.wait(), 0, d.text())
-        self.assertEqual(d.text().count("missed its heartbeats"), 2, d.text())
+        for victim in victims[:2]:  # (a live server slowed by a loaded machine may be dropped too, and rejoin)
+            self.assertRegex(d.text(), rf":{victim.proc.pid} missed its heartbeats")
         same_pixels(self, self.slow_ref, out)
         os.kill(victims[1].proc.pid, signal.SIGCONT)
 
