@@ -200,7 +200,7 @@ void Dispatcher::receive(const std::string& identity, const zmq::message_t& payl
   if (linkIt != links_.end()) tallies_[linkIt->second.name].record.bytesReceived += payload.size();
   Decoded d = decode(payload.data(), payload.size(), size_t(kMaxDispatcherMessageBytes));
   if (d.versionMismatch) {
-    const std::string who = d.envelope.has_hello() ? "server " + d.envelope.hello().name() : linkName(identity);
+    const std::string who = d.envelope.has_hello() ? "server '" + d.envelope.hello().name() + "'" : linkName(identity);
     log("refused " + who + ": it speaks protocol version " + std::to_string(d.envelope.version()) +
         ", this dispatcher version " + std::to_string(kProtocolVersion));
     wire::Envelope e;

@@ -17,6 +17,10 @@ Decoded decode(const void* data, size_t size, size_t maxBytes, uint32_t expected
     d.error = "malformed message (" + std::to_string(size) + " bytes)";
     return d;
   }
+  if (d.envelope.version() == 0) {
+    d.error = "message without a protocol version (" + std::to_string(size) + " bytes)";
+    return d;
+  }
   if (d.envelope.version() != expectedVersion) {
     d.versionMismatch = true;
     d.error = "protocol version " + std::to_string(d.envelope.version()) + " refused (this program speaks version " +

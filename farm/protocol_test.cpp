@@ -37,6 +37,8 @@ TEST(Protocol, RefusesOversizedTruncatedAndEmptyMessages) {
   EXPECT_FALSE(decode(bytes.data(), bytes.size(), bytes.size() - 1).ok);
   EXPECT_NE(decode(bytes.data(), bytes.size(), 4).error.find("over the limit"), std::string::npos);
   EXPECT_FALSE(decode(bytes.data(), bytes.size() - 3, 1 << 20).ok);
+  EXPECT_FALSE(decode("", 0, 1 << 20).ok);
+  EXPECT_FALSE(decode("", 0, 1 << 20).versionMismatch) << "an empty message is junk, not another version";
   wire::Envelope empty;
   const std::string none = encode(empty);
   Decoded d = decode(none.data(), none.size(), 1 << 20);
