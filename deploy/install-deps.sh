@@ -8,9 +8,9 @@ packages=(
   libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev
   libglm-dev libtbb-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev
-  libzmq3-dev cppzmq-dev libprotobuf-dev protobuf-compiler
+  libzmq3-dev cppzmq-dev libsodium-dev libprotobuf-dev protobuf-compiler
   clang libclang-rt-14-dev
-  python3 python3-numpy python3-yaml
+  python3 python3-numpy python3-yaml python3-zmq
 )
 
 missing=()
