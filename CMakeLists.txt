@@ -11,7 +11,10 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(NETREYES_BUILD_TESTS "Build the test suite" ON)
-option(NETREYES_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+# The suite builds the libFuzzer targets with clang in a project of their own
+# (tests/fuzz) and runs each for NETREYES_FUZZ_SECONDS.
+option(NETREYES_FUZZ "Build and run the libFuzzer targets in the test suite (needs clang)" ON)
+set(NETREYES_FUZZ_SECONDS 30 CACHE STRING "How long the suite runs each fuzz target")
 
 find_package(PkgConfig REQUIRED)
 # OpenImageIO 2.4's CMake config names a missing OpenCV include dir; pkg-config works.

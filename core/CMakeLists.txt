@@ -39,7 +39,8 @@ reyes_layer(reyes_ri ri)
 target_link_libraries(reyes_ri PUBLIC reyes_rib reyes_geometry reyes_shading)
 # Bucketing, split/dice, hiding, filtering, the film and image output.
 reyes_layer(reyes_render scene render film io)
-target_link_libraries(reyes_render PUBLIC reyes_shading PRIVATE PkgConfig::OIIO TBB::tbb Threads::Threads)
+# render_rib.cpp drives the RenderMan interface (RiContext), hence reyes_ri.
+target_link_libraries(reyes_render PUBLIC reyes_shading reyes_ri PRIVATE PkgConfig::OIIO TBB::tbb Threads::Threads)
 
 add_library(reyes_core INTERFACE)
 target_link_libraries(reyes_core INTERFACE reyes_ri reyes_render)

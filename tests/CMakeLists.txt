@@ -30,3 +30,42 @@ reyes_layer_tests(render_tests reyes_core scene render film io)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/cli_test.py
          $<TARGET_FILE_DIR:reyes> ${PROJECT_SOURCE_DIR})
+
+# Numerical stress cases (tests/stress): extreme, degenerate and eye-spanning
+# scenes with assertions on the image and the run.
+file(GLOB stress_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stress/*_test.cpp)
+add_executable(stress_tests ${stress_sources})
+target_link_libraries(stress_tests PRIVATE reyes_core GTest::gtest_main)
+target_compile_definitions(stress_tests PRIVATE
+  NETREYES_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  NETREYES_SHARED_SCENES="${PROJECT_SOURCE_DIR}/../shared/scenes")
+gtest_discover_tests(stress_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# libFuzzer targets for the RIB parser and the RenderMan interface (tests/fuzz,
+# a clang project of its own), built by one test and run for a bounded time by
+# others over the corpus in tests/fuzz/corpus. New inputs go to the build tree;
+# fold interesting ones into the corpus with -merge=1 (see docs/fuzzing.md).
+if(NETREYES_FUZZ)
+  find_program(NETREYES_FUZZ_CXX NAMES clang++-14 clang++)
+  if(NOT NETREYES_FUZZ_CXX)
+    message(WARNING "NETREYES_FUZZ: clang++ not found; the fuzz tests are left out (deploy/install-deps.sh installs it)")
+  else()
+    set(fuzz_dir ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+    add_test(NAME fuzz_build
+             COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/fuzz -DBINARY=${fuzz_dir}
+                     -DCOMPILER=${NETREYES_FUZZ_CXX} -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/build_fuzzers.cmake)
+    set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzzers TIMEOUT 900)
+    foreach(target rib_fuzzer ri_fuzzer)
+      # -max_total_time bounds the run; -timeout fails an input that hangs;
+      # -rss_limit_mb and -malloc_limit_mb fail one that allocates without bound.
+      add_test(NAME fuzz_${target}
+               COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
+                       ${fuzz_dir}/${target} -max_total_time=${NETREYES_FUZZ_SECONDS} -timeout=10
+                       -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len=8192 -print_final_stats=1
+                       -artifact_prefix=${fuzz_dir}/${target}- ${fuzz_dir}/${target}-corpus
+                       ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+      set_tests_properties(fuzz_${target} PROPERTIES FIXTURES_REQUIRED fuzzers TIMEOUT 300)
+      file(MAKE_DIRECTORY ${fuzz_dir}/${target}-corpus)
+    endforeach()
+  endif()
+endif()

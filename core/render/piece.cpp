@@ -21,6 +21,36 @@ int nextPowerOfTwo(double x) {
   return n;
 }
 
+// The parameter a fraction f of the way from a to b, and whether it lies
+// strictly between them: once float resolution is used up, a split would make
+// a child equal to its parent and the split tree would never end.
+float splitValue(float a, float b, float f) { return a + f * (b - a); }
+bool splittable(float a, float b, float f) {
+  const float m = splitValue(a, b, f);
+  return m > a && m < b;
+}
+
+// Where to eye-split along u (or v): where the lattice lines cross the near
+// plane (their mean), kept 1/16 of the piece from its ends so every split
+// makes progress; the midpoint when no lattice line crosses. Splitting at the
+// crossing leaves one side (nearly) clear of the plane, where splitting at the
+// midpoint may never separate the visible part from the part behind the eye.
+float eyeSplitFraction(const glm::vec3* P, bool alongU, float nearClip) {
+  double sum = 0;
+  int crossings = 0;
+  for (int line = 0; line < kLattice; ++line)
+    for (int k = 0; k + 1 < kLattice; ++k) {
+      const float za = alongU ? P[line * kLattice + k].z : P[k * kLattice + line].z;
+      const float zb = alongU ? P[line * kLattice + k + 1].z : P[(k + 1) * kLattice + line].z;
+      if ((za < nearClip) == (zb < nearClip)) continue;
+      sum += (k + double(nearClip - za) / double(zb - za)) / (kLattice - 1);
+      ++crossings;
+      break;
+    }
+  if (crossings == 0) return 0.5f;
+  return float(std::clamp(sum / crossings, 1.0 / 16, 15.0 / 16));
+}
+
 int splitDepth(const UvRect& uv) {
   // Each split halves one parametric direction; the depth follows from the sizes.
   const float du = uv.u1 - uv.u0, dv = uv.v1 - uv.v0;
@@ -104,33 +134,44 @@ void Piece::decide(const FrameContext& frame, RenderStats& stats) {
     }
     lenU = std::max(lenU, row);
     lenV = std::max(lenV, column);
-    dzU = std::max(dzU, std::abs(P[j * kLattice + kLattice - 1].z - P[j * kLattice].z));
-    dzV = std::max(dzV, std::abs(P[(kLattice - 1) * kLattice + j].z - P[j].z));
+    // The range of depth along the line, not its change end to end: a closed
+    // sweep (a whole sphere's u) returns to its start.
+    float loU = INFINITY, hiU = -INFINITY, loV = INFINITY, hiV = -INFINITY;
+    for (int i = 0; i < kLattice; ++i) {
+      loU = std::min(loU, P[j * kLattice + i].z), hiU = std::max(hiU, P[j * kLattice + i].z);
+      loV = std::min(loV, P[i * kLattice + j].z), hiV = std::max(hiV, P[i * kLattice + j].z);
+    }
+    dzU = std::max(dzU, hiU - loU);
+    dzV = std::max(dzV, hiV - loV);
   }
 
   const bool spansEyePlane = camera.perspective() ? bound_.min.z < nearClip : false;
   const int depth = splitDepth(uv_);
+  const bool canSplitU = splittable(uv_.u0, uv_.u1, 0.5f), canSplitV = splittable(uv_.v0, uv_.v1, 0.5f);
+  const bool eyeSplitU = canSplitU && (dzU >= dzV || !canSplitV);
+  const float eyeFraction = eyeSplitFraction(P, eyeSplitU, nearClip);
+  const bool canEyeSplit = eyeSplitU ? splittable(uv_.u0, uv_.u1, eyeFraction) : splittable(uv_.v0, uv_.v1, eyeFraction);
   if (!finite) {
     action_ = Action::Cull;
     stats.culled++;
     frame.diagnostics.warnOnce("non-finite " + surface_->loc().toString(), surface_->loc(), surface_->request(),
                                "primitive has non-finite positions; it was skipped");
-  } else if (spansEyePlane && eyeSplits_ < frame.eyeSplitLimit && depth < kMaxSplitDepth) {
+  } else if (spansEyePlane && eyeSplits_ < frame.eyeSplitLimit && depth < kMaxSplitDepth && canEyeSplit) {
     // Split where the piece crosses the eye plane, along the direction in which depth varies most.
     action_ = Action::Split;
     stats.split++;
     stats.eyeSplits++;
-    splitInto(dzU >= dzV, /*eyeSplit=*/true, frame);
+    splitInto(eyeSplitU, eyeFraction, /*eyeSplit=*/true, frame);
   } else {
     const float edge = std::sqrt(std::max(surface_->attributes().shadingRate, 1e-4f));
     int nuSeg = nextPowerOfTwo(lenU / edge);
     int nvSeg = nextPowerOfTwo(lenV / edge);
     const bool fits = double(nuSeg) * double(nvSeg) <= double(frame.gridSize);
-    if (!fits && depth < kMaxSplitDepth) {
+    if (!fits && depth < kMaxSplitDepth && (canSplitU || canSplitV)) {
       action_ = Action::Split;
       stats.split++;
-      splitInto(nuSeg >= nvSeg, /*eyeSplit=*/false, frame);
-    } else if (spansEyePlane && eyeSplits_ >= frame.eyeSplitLimit && !fits) {
+      splitInto(canSplitU && (nuSeg >= nvSeg || !canSplitV), 0.5f, /*eyeSplit=*/false, frame);
+    } else if (spansEyePlane && !fits) {  // at the eye-split limit, or split as far as floats allow
       action_ = Action::Cull;
       stats.eyeSplitDropped++;
       frame.diagnostics.warnOnce("eye-split limit", surface_->loc(), surface_->request(),
@@ -150,7 +191,7 @@ void Piece::decide(const FrameContext& frame, RenderStats& stats) {
   stats.splitDiceSeconds += std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-void Piece::splitInto(bool alongU, bool eyeSplit, const FrameContext& frame) {
+void Piece::splitInto(bool alongU, float fraction, bool eyeSplit, const FrameContext& frame) {
   UvRect a = uv_, b = uv_;
   // The split line is a new seam; its ends lie on this piece's seams.
   auto seam = std::make_shared<Seam>();
@@ -158,7 +199,7 @@ void Piece::splitInto(bool alongU, bool eyeSplit, const FrameContext& frame) {
   std::shared_ptr<const Seam> seamsA[4] = {seams_[0], seams_[1], seams_[2], seams_[3]};
   std::shared_ptr<const Seam> seamsB[4] = {seams_[0], seams_[1], seams_[2], seams_[3]};
   if (alongU) {
-    const float mid = 0.5f * (uv_.u0 + uv_.u1);
+    const float mid = splitValue(uv_.u0, uv_.u1, fraction);
     a.u1 = mid;
     b.u0 = mid;
     *seam = Seam{false, mid, uv_.v0, uv_.v1, {}, {}};
@@ -167,7 +208,7 @@ void Piece::splitInto(bool alongU, bool eyeSplit, const FrameContext& frame) {
     seamsA[3] = seam;
     seamsB[2] = seam;
   } else {
-    const float mid = 0.5f * (uv_.v0 + uv_.v1);
+    const float mid = splitValue(uv_.v0, uv_.v1, fraction);
     a.v1 = mid;
     b.v0 = mid;
     *seam = Seam{true, mid, uv_.u0, uv_.u1, {}, {}};

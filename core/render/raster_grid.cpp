@@ -138,7 +138,8 @@ std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const U
 
   out->Ci.resize(n);
   out->Oi.resize(n);
-  bool nonFinite = false;
+  // A shader may have replaced non-finite values itself (and said so).
+  bool nonFinite = ctx.nonFiniteCount() > 0;
   for (size_t k = 0; k < n; ++k) {
     glm::vec3 c = grid.Ci[k], o = grid.Oi[k];
     if (!finite(c) || !finite(o)) {
@@ -155,7 +156,7 @@ std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const U
     stats.nonFiniteShading++;
     frame.diagnostics.warnOnce(
         "non-finite shading " + surface.loc().toString(), surface.loc(), surface.request(),
-        "shader \"" + attrs.surface->name() + "\" produced NaN or Inf; those values were replaced by black");
+        "shader \"" + attrs.surface->name() + "\" produced NaN or Inf; those values were replaced by 0");
   }
   stats.shadeSeconds += secondsSince(shadeStart);
   return out;

@@ -1,6 +1,9 @@
 // Geometric primitives: quadrics, patches and polygons, built by the factories
 // of core/geometry/primitives.h under the current attributes and
 // transformation (cameraFromObject = the current transformation).
+#include <algorithm>
+#include <cmath>
+
 #include "core/geometry/primitives.h"
 #include "core/ri/context.h"
 #include "core/ri/request_args.h"
@@ -30,14 +33,32 @@ std::vector<int> counts(RequestArgs& args, const std::string& what, int minimum)
   return v;
 }
 
+// A transformation whose linear part has (numerically) no volume flattens
+// what it transforms: normals and areas lose a dimension.
+bool singular(const glm::dmat4& m) {
+  const glm::dmat3 linear(m);
+  const double scale = std::max({glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])});
+  return !(std::abs(glm::determinant(linear)) > 1e-12 * scale * scale * scale);
+}
+
 }  // namespace
 
 void RiContext::addPrimitive(RequestArgs& args, const ParamList& params,
                              const std::function<void(const PrimitiveSetup&, SurfaceList&)>& factory) {
   PrimitiveSetup setup = setupFor(args, attributes_, ctm_);
+  int degenerateFaces = 0;
+  setup.degenerateFaces = &degenerateFaces;
   SurfaceList built;
   factory(setup, built);
   warnUnusedParams(params, args.name(), args.name(), sink_);
+  // Meaningless input is accepted but said so.
+  if (singular(ctm_))
+    sink_.warning(args.loc(), args.name(), "the current transformation is singular (it flattens space)");
+  if (built.empty())
+    sink_.warning(args.loc(), args.name(), "the primitive has no area; nothing to render");
+  else if (degenerateFaces > 0)
+    sink_.warning(args.loc(), args.name(),
+                  std::to_string(degenerateFaces) + " face(s) with no area were dropped");
   addSurfaces(std::move(built));
 }
 

@@ -28,7 +28,10 @@ std::shared_ptr<const LightShader> makeSpotLight(const ShaderParams& params, con
 // already there), and the final write of one vertex with non-finite
 // components replaced by 0 so that no NaN leaves a shader.
 void prepareOutputs(ShadingGrid& grid);
-inline glm::vec3 finiteOrZero(const glm::vec3& c) {
+// The replacement is counted in the context, so the renderer can report it.
+inline glm::vec3 finiteOrZero(ShadingContext& ctx, const glm::vec3& c) {
+  if (std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z)) return c;
+  ctx.noteNonFinite();
   return glm::vec3(std::isfinite(c.x) ? c.x : 0.0f, std::isfinite(c.y) ? c.y : 0.0f,
                    std::isfinite(c.z) ? c.z : 0.0f);
 }

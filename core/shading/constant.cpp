@@ -17,8 +17,8 @@ class ConstantSurface final : public SurfaceShader {
     const VarRef<glm::vec3> Cs(g.Cs, glm::vec3(1.0f)), Os(g.Os, glm::vec3(1.0f));
     for (size_t i = 0, n = g.size(); i < n; ++i) {
       if (!run[i]) continue;
-      g.Oi.values[i] = finiteOrZero(Os[i]);
-      g.Ci.values[i] = finiteOrZero(Os[i] * Cs[i]);
+      g.Oi.values[i] = finiteOrZero(ctx, Os[i]);
+      g.Ci.values[i] = finiteOrZero(ctx, Os[i] * Cs[i]);
     }
   }
 

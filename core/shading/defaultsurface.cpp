@@ -27,8 +27,8 @@ class DefaultSurface final : public SurfaceShader {
       if (!run[i]) continue;
       const glm::vec3 I = haveI ? g.I.values[i] : P[i] - g.E;
       const float d = glm::dot(safeNormalize(I), safeNormalize(N[i]));
-      g.Oi.values[i] = finiteOrZero(Os[i]);
-      g.Ci.values[i] = finiteOrZero(Os[i] * Cs[i] * (Ka_ + Kd_ * d * d));
+      g.Oi.values[i] = finiteOrZero(ctx, Os[i]);
+      g.Ci.values[i] = finiteOrZero(ctx, Os[i] * Cs[i] * (Ka_ + Kd_ * d * d));
     }
   }
 

@@ -40,12 +40,18 @@ class ShadingContext {
   const LightValues& light(size_t k);
   void invalidateLights();
 
+  // A shader replaced a NaN or Inf output by a finite value (counted per grid
+  // by the renderer, which reports it).
+  void noteNonFinite() { ++nonFinite_; }
+  size_t nonFiniteCount() const { return nonFinite_; }
+
  private:
   ShadingGrid& grid_;
   const std::vector<std::shared_ptr<const LightShader>>& lights_;
   std::vector<uint8_t> runFlags_;
   std::vector<LightValues> lightCache_;
   std::vector<bool> lightDone_;
+  size_t nonFinite_ = 0;
 };
 
 class SurfaceShader {

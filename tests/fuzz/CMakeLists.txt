@@ -1,0 +1,52 @@
+# The libFuzzer targets, a project of their own because they need clang and
+# sanitizers while the main build uses the default compiler. Configured and
+# built by the test suite (tests/CMakeLists.txt, test fuzz_build) with
+#   cmake -S tests/fuzz -B <dir> -DCMAKE_CXX_COMPILER=clang++-14
+# It compiles only the layers the parser and the RenderMan interface need.
+cmake_minimum_required(VERSION 3.25)
+project(NetReyesFuzz LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+get_filename_component(NETREYES_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+find_package(glm REQUIRED)
+
+# Sanitizers on everything; the fuzzer's main only on the executables.
+set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+add_compile_options(${sanitizers} -fsanitize=fuzzer-no-link -O1 -g1)
+add_link_options(${sanitizers})
+
+function(layer_sources out)
+  set(sources)
+  foreach(dir ${ARGN})
+    file(GLOB found CONFIGURE_DEPENDS ${NETREYES_ROOT}/core/${dir}/*.cpp)
+    list(APPEND sources ${found})
+  endforeach()
+  list(FILTER sources EXCLUDE REGEX "_test\\.cpp$")
+  set(${out} ${sources} PARENT_SCOPE)
+endfunction()
+
+# The parser: util, rib and the parameter lists (ri/params.cpp).
+layer_sources(parser_sources util rib)
+add_library(fuzz_parser STATIC ${parser_sources} ${NETREYES_ROOT}/core/ri/params.cpp)
+# The RenderMan interface on top: ri, geometry, shading.
+layer_sources(ri_sources ri geometry shading)
+list(FILTER ri_sources EXCLUDE REGEX "/ri/params\\.cpp$")
+add_library(fuzz_ri STATIC ${ri_sources})
+foreach(lib fuzz_parser fuzz_ri)
+  target_include_directories(${lib} PUBLIC ${NETREYES_ROOT})
+  target_compile_definitions(${lib} PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+  target_link_libraries(${lib} PUBLIC glm::glm)
+endforeach()
+target_link_libraries(fuzz_ri PUBLIC fuzz_parser)
+
+add_executable(rib_fuzzer rib_fuzzer.cpp)
+target_link_libraries(rib_fuzzer PRIVATE fuzz_parser)
+add_executable(ri_fuzzer ri_fuzzer.cpp)
+target_link_libraries(ri_fuzzer PRIVATE fuzz_ri)
+foreach(exe rib_fuzzer ri_fuzzer)
+  target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
+endforeach()
