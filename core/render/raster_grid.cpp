@@ -1,5 +1,6 @@
 #include "core/render/raster_grid.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -14,6 +15,14 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// Shaded values beyond this count as non-finite: a pixel sums at most about a
+// million weighted samples, and 1e30 times that still fits in a float, so no
+// finite colour can overflow to Inf in the filter.
+constexpr float kMaxShadedValue = 1e30f;
+bool usable(const glm::vec3& v) {
+  return finite(v) && std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}) <= kMaxShadedValue;
+}
 
 // Signed area (twice) of micropolygon (i, j) in raster space.
 float windingOf(const std::vector<glm::vec3>& r, int nu, int i, int j) {
@@ -142,10 +151,10 @@ std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const U
   bool nonFinite = ctx.nonFiniteCount() > 0;
   for (size_t k = 0; k < n; ++k) {
     glm::vec3 c = grid.Ci[k], o = grid.Oi[k];
-    if (!finite(c) || !finite(o)) {
+    if (!usable(c) || !usable(o)) {
       nonFinite = true;
       c = glm::vec3(0);
-      o = finite(o) ? o : glm::vec3(1);
+      o = usable(o) ? o : glm::vec3(1);
     }
     o = glm::clamp(o, glm::vec3(0), glm::vec3(1));
     out->Ci[k] = c;
