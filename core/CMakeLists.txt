@@ -41,7 +41,8 @@ target_link_libraries(reyes_ri PUBLIC reyes_rib reyes_geometry reyes_shading)
 # render servers link this without OpenImageIO, whose couple of hundred
 # shared libraries cost each process about 0.2 s of start-up.
 reyes_layer(reyes_render scene render film)
-target_link_libraries(reyes_render PUBLIC reyes_ri reyes_shading PRIVATE TBB::tbb Threads::Threads)
+# render_rib.cpp drives the RenderMan interface (RiContext), hence reyes_ri.
+target_link_libraries(reyes_render PUBLIC reyes_shading reyes_ri PRIVATE TBB::tbb Threads::Threads)
 # Image output through OpenImageIO: the images a Display asks for.
 reyes_layer(reyes_output io)
 target_link_libraries(reyes_output PUBLIC reyes_render PRIVATE PkgConfig::OIIO)

@@ -83,6 +83,41 @@ void Seam::positions(const SeamMetric& metric, const float* ts, int n, glm::vec3
   place(metric, 0, t0, t1, p0, p1, ts, 0, n - 1, 0, out);
 }
 
+void Seam::collect(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,
+                   float lo, float hi, int depth, std::vector<float>& out) const {
+  if (!(b > lo) || !(a < hi)) return;
+  expand(metric, node, a, b, pa, pb, depth);
+  const Node n = nodes_[size_t(node)];
+  if (n.child == kLeaf) return;
+  const float m = 0.5f * (a + b);
+  collect(metric, n.child, a, m, pa, n.mid, lo, hi, depth + 1, out);
+  if (m > lo && m < hi) out.push_back(m);
+  collect(metric, n.child + 1, m, b, n.mid, pb, lo, hi, depth + 1, out);
+}
+
+void Seam::snap(const SeamMetric& metric, float* ts, int n) const {
+  if (n < 3) return;
+  thread_local std::vector<float> points;
+  points.clear();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (nodes_.empty()) nodes_.resize(1);
+    collect(metric, 0, t0, t1, p0, p1, ts[0], ts[n - 1], 0, points);
+  }
+  // Each bisection point takes the nearest inner vertex not already taken.
+  // With steps no longer than the bisection segments the order is kept:
+  // a point lies within half a step of its vertex.
+  const float lo = ts[0], step = (ts[n - 1] - ts[0]) / float(n - 1);
+  int taken = 0;
+  for (float t : points) {
+    int k = std::clamp(int(std::lround((t - lo) / step)), 1, n - 2);
+    k = std::max(k, taken + 1);
+    if (k > n - 2) break;  // finer than the grid (only at the split-depth limit)
+    ts[k] = t;
+    taken = k;
+  }
+}
+
 float Seam::finestLeaf(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa,
                        const glm::vec3& pb, float lo, float hi, float coarsest, int depth) const {
   if (!(b > lo) || !(a < hi)) return INFINITY;  // outside [lo, hi]

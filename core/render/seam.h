@@ -48,9 +48,18 @@ class Seam {
   // Positions of the seam at parameters ts[0..n) (increasing, within [t0, t1]).
   void positions(const SeamMetric& metric, const float* ts, int n, glm::vec3* out) const;
 
-  // The fewest equal segments over [a, b] (a piece's extent along the seam: a
-  // dyadic part of [t0, t1]) that put a vertex on every bisection point
-  // inside it: a power of two, or most + 1 when more than `most` are needed.
+  // Moves the inner parameters of ts[0..n) (n equal steps over a piece's
+  // extent; the ends stay) so that every bisection point strictly inside the
+  // extent is one of them. Both sides of the seam then have a vertex at each
+  // bisection point whatever their extents (eye splits cut pieces anywhere),
+  // and their boundaries are the same polyline. Needs steps no longer than the
+  // finest bisection segment there: dice at segmentsNeeded() or finer.
+  void snap(const SeamMetric& metric, float* ts, int n) const;
+
+  // The fewest segments (a power of two) over [a, b], a piece's extent along
+  // the seam, no longer than any bisection segment there, so snap() can give
+  // every bisection point a vertex of its own; most + 1 when more than `most`
+  // would be needed.
   int segmentsNeeded(const SeamMetric& metric, float a, float b, int most) const;
 
  private:
@@ -66,6 +75,8 @@ class Seam {
               int depth) const;
   void place(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,
              const float* ts, int first, int last, int depth, glm::vec3* out) const;
+  void collect(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb, float lo,
+               float hi, int depth, std::vector<float>& out) const;
   float finestLeaf(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,
                    float lo, float hi, float coarsest, int depth) const;
 
