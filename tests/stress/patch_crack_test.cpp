@@ -101,9 +101,9 @@ TEST(StressPatchCracks, ABicubicSphereHasNoPinholes) {
   expectNoPinholes(1.05, "Rotate 50 1 1 0", "2");
 }
 
-// From 1.35 radii one pixel used to get 8 of its 9 samples: grids on either
-// side of a seam from an eye split (cut anywhere, not at a midpoint) missed
-// each other's bisection points. Seams now snap boundary vertices to them.
+// From 1.35 radii one pixel used to get 8 of its 9 samples: a grid coarser
+// than its seam's bisection missed a bisection point. Grids are now diced with
+// a vertex at every bisection point of their seams (Seam::segmentsNeeded).
 TEST(StressPatchCracks, ABicubicSphereSeenCloseUpHasNoPinholes) {
   expectNoPinholes(1.35, "Rotate 20 1 0 0 Rotate 10 0 1 0", "1");
   expectNoPinholes(1.35, "Rotate 85 1 0 0", "4");
