@@ -57,6 +57,24 @@ void placeOnSeams(const Surface& surface, const UvRect& uv, const std::shared_pt
   place(*seams[3], nv, uv.v0, uv.v1, [&](int j) { return grid.index(nu - 1, j); });
 }
 
+// The lights that may reach the grid (a ball around its vertices): a light
+// that reaches nothing costs nothing.
+const std::vector<std::shared_ptr<const LightShader>>& lightsReaching(
+    const std::vector<std::shared_ptr<const LightShader>>& lights, const ShadingGrid& grid) {
+  thread_local std::vector<std::shared_ptr<const LightShader>> reaching;
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  for (size_t k = 0, n = grid.size(); k < n; ++k) {
+    lo = glm::min(lo, grid.P[k]);
+    hi = glm::max(hi, grid.P[k]);
+  }
+  const glm::vec3 centre = 0.5f * (lo + hi);
+  const float radius = 0.5f * glm::length(hi - lo) * 1.0001f;
+  reaching.clear();
+  for (const auto& light : lights)
+    if (light->mayReach(centre, radius)) reaching.push_back(light);
+  return reaching;
+}
+
 }  // namespace
 
 std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const UvRect& uv, int nu, int nv,
@@ -142,7 +160,7 @@ std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const U
     grid.I.setVarying(n);
     for (size_t k = 0; k < n; ++k) grid.I[k] = glm::vec3(0, 0, grid.P[k].z);
   }
-  ShadingContext ctx(grid, attrs.lights);
+  ShadingContext ctx(grid, lightsReaching(attrs.lights, grid));
   attrs.surface->shade(ctx);
   stats.shadedVertices += n;
 

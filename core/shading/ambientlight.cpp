@@ -11,6 +11,7 @@ class AmbientLight final : public LightShader {
   explicit AmbientLight(glm::vec3 color) : color_(color) {}
   const std::string& name() const override { return name_; }
   bool isAmbient() const override { return true; }
+  bool mayReach(const glm::vec3&, float) const override { return color_ != glm::vec3(0.0f); }
 
   void illuminate(const ShadingGrid& grid, const std::vector<uint8_t>& run, std::vector<glm::vec3>& L,
                   std::vector<glm::vec3>& Cl) const override {

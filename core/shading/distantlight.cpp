@@ -15,6 +15,7 @@ class DistantLight final : public LightShader {
   DistantLight(glm::vec3 towardsLight, glm::vec3 color) : towardsLight_(towardsLight), color_(color) {}
   const std::string& name() const override { return name_; }
   bool isAmbient() const override { return false; }
+  bool mayReach(const glm::vec3&, float) const override { return color_ != glm::vec3(0.0f); }
 
   void illuminate(const ShadingGrid& grid, const std::vector<uint8_t>& run, std::vector<glm::vec3>& L,
                   std::vector<glm::vec3>& Cl) const override {

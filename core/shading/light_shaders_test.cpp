@@ -149,6 +149,28 @@ TEST(SpotLight, ParametersAndTransform) {
   EXPECT_EQ(r.Cl[2], glm::vec3(0));  // atan(2/5) = 0.38 rad, outside
 }
 
+TEST(SpotLight, MayReachOnlyBallsTouchingItsCone) {
+  auto l = light("spotlight", {floatParam("intensity", 4)});  // cone 30 degrees about +z from the origin
+  // A ball of radius 0.5 at distance 10 subtends asin(0.05) = 2.9 degrees.
+  auto ballAt = [](double degrees) { return glm::vec3(10 * std::sin(glm::radians(degrees)), 0, 10 * std::cos(glm::radians(degrees))); };
+  EXPECT_TRUE(l->mayReach(ballAt(0), 0.5f));
+  EXPECT_TRUE(l->mayReach(ballAt(32), 0.5f));   // its near side is inside the cone
+  EXPECT_FALSE(l->mayReach(ballAt(34), 0.5f));  // wholly outside
+  EXPECT_FALSE(l->mayReach(ballAt(180), 0.5f));
+  EXPECT_TRUE(l->mayReach(glm::vec3(0.1f, 0, 0), 0.5f));  // the light is inside the ball
+  // Every point of a ball it may not reach is dark.
+  const Lit r = illuminate(*l, pointsGrid({ballAt(34) + glm::vec3(-0.5f, 0, 0), ballAt(34) + glm::vec3(0, 0.5f, 0)}));
+  EXPECT_EQ(r.Cl[0], glm::vec3(0));
+  EXPECT_EQ(r.Cl[1], glm::vec3(0));
+}
+
+TEST(Lights, WithoutIntensityReachNothing) {
+  for (const char* name : {"ambientlight", "distantlight", "pointlight", "spotlight"}) {
+    EXPECT_TRUE(light(name, {})->mayReach(glm::vec3(0, 0, 5), 1.0f)) << name;
+    EXPECT_FALSE(light(name, {floatParam("intensity", 0)})->mayReach(glm::vec3(0, 0, 5), 1.0f)) << name;
+  }
+}
+
 TEST(Lights, OnlyRunVerticesAreWritten) {
   const ShadingGrid g = pointsGrid({{0, 0, 1}, {0, 0, 2}, {0, 0, 3}});
   const std::vector<uint8_t> run{1, 0, 1};

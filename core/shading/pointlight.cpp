@@ -15,6 +15,7 @@ class PointLight final : public LightShader {
   PointLight(glm::vec3 from, glm::vec3 color) : from_(from), color_(color) {}
   const std::string& name() const override { return name_; }
   bool isAmbient() const override { return false; }
+  bool mayReach(const glm::vec3&, float) const override { return color_ != glm::vec3(0.0f); }
 
   void illuminate(const ShadingGrid& grid, const std::vector<uint8_t>& run, std::vector<glm::vec3>& L,
                   std::vector<glm::vec3>& Cl) const override {

@@ -76,6 +76,10 @@ class LightShader {
   // the light, not normalised) and Cl (the light's colour arriving at P).
   virtual void illuminate(const ShadingGrid& grid, const std::vector<uint8_t>& runFlags,
                           std::vector<glm::vec3>& L, std::vector<glm::vec3>& Cl) const = 0;
+  // False when the light cannot reach any point of the camera-space ball
+  // (centre, radius): its Cl would be zero there, so a grid inside that ball
+  // is shaded without it. Conservative: true when in doubt.
+  virtual bool mayReach(const glm::vec3& centre, float radius) const { return true; }
 };
 
 // The built-in standard shaders. Return nullptr for an unknown name; throw

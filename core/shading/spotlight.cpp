@@ -40,6 +40,18 @@ class SpotLight final : public LightShader {
   const std::string& name() const override { return name_; }
   bool isAmbient() const override { return false; }
 
+  bool mayReach(const glm::vec3& centre, float radius) const override {
+    if (color_ == glm::vec3(0.0f)) return false;
+    const glm::vec3 v = centre - from_;
+    const float d = glm::length(v);
+    if (!(d > radius) || !std::isfinite(d)) return true;  // the light is inside the ball
+    // The ball is seen from the light within asin(radius / d) of its centre:
+    // outside the cone widened by that angle, no point of it is lit.
+    const double reach = std::acos(double(cosOuter_)) + std::asin(double(radius) / double(d));
+    if (reach >= 3.14159265358979) return true;
+    return double(glm::dot(v, axis_)) / double(d) > std::cos(reach) - 1e-6;
+  }
+
   void illuminate(const ShadingGrid& grid, const std::vector<uint8_t>& run, std::vector<glm::vec3>& L,
                   std::vector<glm::vec3>& Cl) const override {
     const VarRef<glm::vec3> P(grid.P, glm::vec3(0.0f));
