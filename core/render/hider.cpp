@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "core/render/micropolygon.h"
@@ -105,6 +106,7 @@ void BucketHider::hit(size_t s, float z, const glm::vec3& color, const glm::vec3
     nearestZ_[s] = z;
     nearest_[s] = grid.matte ? glm::vec4(0) : glm::vec4(color, 1.0f);
     pixelDirty_[pixelOf(s)] = 1;
+    bucketDirty_ = true;
     return;
   }
   fragments_.push_back({z, color, opacity, grid.matte, grid.surface, firstFragment_[s]});
@@ -263,6 +265,7 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
                   nearestZ_[s] = z;
                   nearest_[s] = flatOpaque;
                   pixelDirty_[cellPixel_[s]] = 1;
+                  bucketDirty_ = true;
                   continue;
                 }
                 if (grid.smooth) {
@@ -282,6 +285,21 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
   stats.sampleSeconds += std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+float BucketHider::pixelMaxZ(size_t pixel) {
+  if (pixelDirty_[pixel]) {
+    const int width = rect_.width();
+    const size_t px = pixel % size_t(width), py = pixel / size_t(width);
+    const size_t first = py * size_t(ny_) * size_t(cellColumns_) + px * size_t(nx_);
+    float farthest = 0;
+    for (int row = 0; row < ny_; ++row)
+      for (int col = 0; col < nx_; ++col)
+        farthest = std::max(farthest, nearestZ_[first + size_t(row) * size_t(cellColumns_) + size_t(col)]);
+    pixelMaxZ_[pixel] = farthest;
+    pixelDirty_[pixel] = 0;
+  }
+  return pixelMaxZ_[pixel];
+}
+
 bool BucketHider::occluded(float minX, float minY, float maxX, float maxY, float z) {
   // Truncation instead of floor: it differs only below zero, where it can
   // only add a pixel, which keeps the test conservative.
@@ -290,21 +308,29 @@ bool BucketHider::occluded(float minX, float minY, float maxX, float maxY, float
   const int py0 = std::max(rect_.y0, int(std::max(minY, -1.0f))), py1 = std::min(rect_.y1 - 1, int(maxY));
   if (px0 > px1 || py0 > py1) return false;
   const int width = rect_.width();
-  for (int py = py0; py <= py1; ++py)
-    for (int px = px0; px <= px1; ++px) {
-      const size_t pixel = size_t(py - rect_.y0) * size_t(width) + size_t(px - rect_.x0);
-      if (pixelDirty_[pixel]) {
-        float farthest = 0;
-        const size_t first =
-            size_t(py - rect_.y0) * size_t(ny_) * size_t(cellColumns_) + size_t(px - rect_.x0) * size_t(nx_);
-        for (int row = 0; row < ny_; ++row)
-          for (int col = 0; col < nx_; ++col)
-            farthest = std::max(farthest, nearestZ_[first + size_t(row) * size_t(cellColumns_) + size_t(col)]);
-        pixelMaxZ_[pixel] = farthest;
-        pixelDirty_[pixel] = 0;
+  // Two levels of the depth hierarchy: the whole bucket, then its pixels.
+  if (px0 == rect_.x0 && py0 == rect_.y0 && px1 == rect_.x1 - 1 && py1 == rect_.y1 - 1) {
+    if (bucketDirty_) {
+      // Positive depths (and +inf) order as their bit patterns do: an
+      // integer maximum, which the compiler vectorises.
+      uint32_t farthest = 0;
+      for (float z : nearestZ_) {
+        uint32_t bits;
+        std::memcpy(&bits, &z, sizeof bits);
+        farthest = std::max(farthest, bits);
       }
-      if (!(pixelMaxZ_[pixel] < z)) return false;
+      std::memcpy(&bucketMaxZ_, &farthest, sizeof farthest);
+      if (farthest >> 31) {  // a negative depth (orthographic, near plane at or behind the eye)
+        bucketMaxZ_ = -kInfinity;
+        for (float z : nearestZ_) bucketMaxZ_ = std::max(bucketMaxZ_, z);
+      }
+      bucketDirty_ = false;
     }
+    return bucketMaxZ_ < z;
+  }
+  for (int py = py0; py <= py1; ++py)
+    for (int px = px0; px <= px1; ++px)
+      if (!(pixelMaxZ(size_t(py - rect_.y0) * size_t(width) + size_t(px - rect_.x0)) < z)) return false;
   return true;
 }
 

@@ -2,8 +2,10 @@
 // The stochastic hider for one bucket: the bucket's samples (PixelSamples per
 // pixel, placed by the SamplePattern), the visible points each one sees, and
 // their compositing and filtering into a Tile.
-#include <glm/glm.hpp>
+#include <limits>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 #include "core/render/frame_context.h"
 #include "core/render/raster_grid.h"
@@ -39,6 +41,7 @@ class BucketHider {
   void filterDirect(Tile& tile) const;
   void hit(size_t sample, float z, const glm::vec3& color, const glm::vec3& opacity, const RasterGrid& grid);
 
+  float pixelMaxZ(size_t pixel);  // farthest nearest-opaque depth of its samples
   size_t pixelOf(size_t sample) const { return cellPixel_[sample]; }
 
   const FrameContext& frame_;
@@ -58,6 +61,8 @@ class BucketHider {
   std::vector<Fragment> fragments_;
   std::vector<float> pixelMaxZ_;     // per pixel: farthest of its samples' nearest opaque z
   std::vector<uint8_t> pixelDirty_;  // pixelMaxZ_ needs recomputing
+  float bucketMaxZ_ = std::numeric_limits<float>::infinity();  // farthest of pixelMaxZ_
+  bool bucketDirty_ = false;                                   // bucketMaxZ_ needs recomputing
 };
 
 }  // namespace reyes
