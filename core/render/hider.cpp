@@ -398,8 +398,13 @@ Tile BucketHider::finish(RenderStats& stats) {
   return tile;
 }
 
-// Not vectorised: a sample reaches two or three pixels per row, too few for
-// vector code to pay for its alias checks (measured: 1.5x the instructions).
+// Four lanes of (r, g, b, a) in one SIMD register (GCC and Clang vector
+// extensions, so no instruction set is named).
+typedef float Float4 __attribute__((vector_size(16)));
+
+// Loops not vectorised by the compiler: a sample reaches two or three pixels
+// per row, too few for vector loops to pay for their alias checks (measured:
+// 1.5x the instructions). Each tap is one SIMD multiply-add instead.
 __attribute__((optimize("no-tree-vectorize"))) void BucketHider::filterWithTaps(Tile& tile) const {
   // Spread each sample over the pixels its filter reaches, with the weights
   // precomputed for its place in the pattern. Samples are visited in cell
@@ -407,15 +412,15 @@ __attribute__((optimize("no-tree-vectorize"))) void BucketHider::filterWithTaps(
   const FilterTaps& taps = frame_.taps;
   const PixelRect& out = tile.rect;
   const int width = out.width();
-  // Four floats per pixel, in the Tile's layout.
-  glm::vec4* __restrict const sums = reinterpret_cast<glm::vec4*>(tile.weightedColor.data());
+  float* __restrict const sums = tile.weightedColor.data();  // 4 per pixel
   float* __restrict const weights = tile.weight.data();
   for (int cy = 0; cy < cellRows_; ++cy) {
     const int py = rect_.y0 + cy / ny_;
     const size_t rowBase = size_t(cy) * size_t(cellColumns_);
     for (int cx = 0; cx < cellColumns_; ++cx) {
       const size_t s = rowBase + size_t(cx);
-      const glm::vec4 value = nearest_[s];
+      Float4 value;
+      std::memcpy(&value, &nearest_[s], sizeof value);
       const FilterTaps::Taps t = taps.of(cellSample_[s]);
       const int x0 = rect_.x0 + cx / nx_ + t.x0, y0 = py + t.y0;
       // Only the crop clips a tile: elsewhere it holds every tap of its samples.
@@ -426,7 +431,10 @@ __attribute__((optimize("no-tree-vectorize"))) void BucketHider::filterWithTaps(
         const size_t pixel = size_t(y0 + r - out.y0) * size_t(width) + size_t(x0 - out.x0);
         for (int c = c0; c < c1; ++c) {
           const float w = t.wx[c] * wy;
-          sums[pixel + size_t(c)] += w * value;
+          Float4 sum;
+          std::memcpy(&sum, sums + 4 * (pixel + size_t(c)), sizeof sum);
+          sum += w * value;
+          std::memcpy(sums + 4 * (pixel + size_t(c)), &sum, sizeof sum);
           weights[pixel + size_t(c)] += w;
         }
       }
