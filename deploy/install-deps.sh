@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev
   libzmq3-dev cppzmq-dev libprotobuf-dev protobuf-compiler
   clang libclang-rt-14-dev
-  python3 python3-numpy
+  python3 python3-numpy python3-openimageio python3-matplotlib
 )
 
 missing=()
