@@ -18,7 +18,7 @@ FrameContext::FrameContext(const Options& o, int frame, DiagnosticSink& sink)
     : options(o),
       camera(o),
       filter(o.filter, o.filterXWidth, o.filterYWidth),
-      pattern(o.xSamples, o.ySamples, frame, /*needTime=*/false, /*needLens=*/false),
+      pattern(o.xSamples, o.ySamples, frame, /*needTime=*/false, /*needLens=*/false, o.samplePattern, o.sampleSeed),
       taps(filter, pattern),
       layout(camera.cropRect(), o.bucketWidth, o.bucketHeight, filterMargin(filter.xRadius()),
              filterMargin(filter.yRadius())),

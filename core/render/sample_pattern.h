@@ -1,12 +1,17 @@
 #pragma once
-// Where a pixel's samples lie. Correlated multi-jittered sampling (Kensler,
-// Pixar Technical Memo 13-01): stratified in x, in y and on the nx-by-ny grid at
-// once, and scrambled per pixel by a hash of the pixel's coordinates and the
-// frame, so a sample's position never depends on a running counter, a thread or
-// the bucket being rendered.
+// Where a pixel's samples lie. The default is correlated multi-jittered
+// sampling (Kensler, Pixar Technical Memo 13-01): stratified in x, in y and on
+// the nx-by-ny grid at once. Jittered, uniform random and Owen-scrambled Sobol
+// patterns can be chosen instead (Option "sampling" "pattern"), for comparison.
+// Every pattern is scrambled per pixel by a hash of the pixel's coordinates,
+// the frame and the sampling seed, so a sample's position never depends on a
+// running counter, a thread or the bucket being rendered. All of them are
+// precomputed into one table: the per-sample cost is the same for each.
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <vector>
+
+#include "core/scene/sample_kind.h"
 
 namespace reyes {
 
@@ -21,7 +26,9 @@ struct PixelSample {
 
 class SamplePattern {
  public:
-  SamplePattern(int xSamples, int ySamples, int frame, bool needTime, bool needLens);
+  SamplePattern(int xSamples, int ySamples, int frame, bool needTime, bool needLens,
+                SampleKind kind = SampleKind::CorrelatedMultiJitter, uint32_t seed = 0);
+  SampleKind kind() const { return kind_; }
   int samplesPerPixel() const { return nx_ * ny_; }
   // Sample k (0 <= k < samplesPerPixel) of pixel (px, py).
   PixelSample sample(int px, int py, int k) const {
@@ -46,7 +53,13 @@ class SamplePattern {
     return hashMix(uint32_t(px) * 0x8da6b343U ^ hashMix(uint32_t(py) * 0xd8163841U ^ frameSeed_)) % kPatterns;
   }
 
+  glm::vec2 correlatedMultiJitter(uint32_t pixelSeed, uint32_t s) const;
+  glm::vec2 jittered(uint32_t pixelSeed, uint32_t s) const;
+  glm::vec2 random(uint32_t pixelSeed, uint32_t s) const;
+  glm::vec2 sobolOwen(uint32_t pixelSeed, uint32_t s) const;
+
   int nx_, ny_;
+  SampleKind kind_;
   uint32_t frameSeed_;
   bool needTime_, needLens_;
   std::vector<PixelSample> table_;

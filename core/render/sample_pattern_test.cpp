@@ -61,3 +61,126 @@ TEST(SamplePattern, NoTimeOrLensUnlessAsked) {
 
 }  // namespace
 }  // namespace reyes
+
+namespace reyes {
+namespace {
+
+const SampleKind kAllKinds[] = {SampleKind::CorrelatedMultiJitter, SampleKind::Jittered, SampleKind::Random,
+                                SampleKind::SobolOwen};
+
+// The number of distinct cells of an a-by-b grid that pixel (px, py)'s samples fall in.
+int cellsHit(const SamplePattern& p, int px, int py, int a, int b) {
+  std::set<int> cells;
+  for (int k = 0; k < p.samplesPerPixel(); ++k) {
+    const glm::vec2 o = p.sample(px, py, k).offset;
+    cells.insert(int(o.y * float(b)) * a + int(o.x * float(a)));
+  }
+  return int(cells.size());
+}
+
+TEST(SamplePattern, EveryKindStaysInsideThePixel) {
+  for (SampleKind kind : kAllKinds) {
+    SamplePattern p(5, 3, 1, true, true, kind);
+    for (const PixelSample& s : p.all()) {
+      ASSERT_GE(s.offset.x, 0.0f);
+      ASSERT_LT(s.offset.x, 1.0f);
+      ASSERT_GE(s.offset.y, 0.0f);
+      ASSERT_LT(s.offset.y, 1.0f);
+      ASSERT_GE(s.time, 0.0f);
+      ASSERT_LT(s.time, 1.0f);
+      ASSERT_LE(glm::length(s.lens), 1.0f + 1e-6f);
+    }
+  }
+}
+
+TEST(SamplePattern, JitteredPutsOneSamplePerGridCellButDoesNotStratifyTheAxes) {
+  int unstratifiedX = 0;
+  for (auto [nx, ny] : {std::pair{4, 4}, std::pair{3, 5}, std::pair{8, 8}}) {
+    SamplePattern p(nx, ny, 0, false, false, SampleKind::Jittered);
+    for (int px = 0; px < 50; ++px) {
+      EXPECT_EQ(cellsHit(p, px, 3, nx, ny), nx * ny);
+      unstratifiedX += cellsHit(p, px, 3, nx * ny, 1) < nx * ny;
+    }
+  }
+  EXPECT_GT(unstratifiedX, 100) << "plain jitter leaves fine x strata empty (that is what CMJ adds)";
+}
+
+TEST(SamplePattern, RandomIsUniformButNotStratified) {
+  SamplePattern p(4, 4, 0, false, false, SampleKind::Random);
+  // Over many pixels each of the 16 cells gets about 1/16 of the samples:
+  // a chi-square test with 15 degrees of freedom (p = 0.001 at 37.7).
+  std::vector<int> counts(16, 0);
+  const int pixels = 1000;
+  int unstratified = 0;
+  for (int px = 0; px < pixels; ++px) {
+    for (int k = 0; k < 16; ++k) {
+      const glm::vec2 o = p.sample(px, 9, k).offset;
+      ++counts[size_t(int(o.y * 4) * 4 + int(o.x * 4))];
+    }
+    unstratified += cellsHit(p, px, 9, 4, 4) < 16;
+  }
+  double chi2 = 0, expected = pixels * 16 / 16.0;
+  for (int c : counts) chi2 += (c - expected) * (c - expected) / expected;
+  EXPECT_LT(chi2, 37.7);
+  // 16 independent points fill all 16 cells with probability 16!/16^16 ~ 1e-6.
+  EXPECT_GT(unstratified, pixels - 5);
+}
+
+TEST(SamplePattern, SobolOwenIsANetOnEveryElementaryGrid) {
+  // 2^m Owen-scrambled Sobol points: one in each cell of every 2^a x 2^(m-a) grid.
+  for (auto [nx, ny] : {std::pair{1, 2}, std::pair{2, 2}, std::pair{2, 4}, std::pair{4, 4}, std::pair{8, 8},
+                        std::pair{16, 16}}) {
+    SamplePattern p(nx, ny, 2, false, false, SampleKind::SobolOwen);
+    const int n = nx * ny;
+    for (int px = 0; px < 20; ++px)
+      for (int a = 1; a <= n; a *= 2) EXPECT_EQ(cellsHit(p, px, 5, a, n / a), n) << nx << "x" << ny << " grid " << a;
+  }
+}
+
+TEST(SamplePattern, CorrelatedMultiJitterIsStratifiedOnTheGridAndTheFineAxes) {
+  SamplePattern p(4, 4, 0, false, false, SampleKind::CorrelatedMultiJitter);
+  for (int px = 0; px < 50; ++px) {
+    EXPECT_EQ(cellsHit(p, px, 1, 4, 4), 16);
+    EXPECT_EQ(cellsHit(p, px, 1, 16, 1), 16);
+    EXPECT_EQ(cellsHit(p, px, 1, 1, 16), 16);
+  }
+}
+
+TEST(SamplePattern, EveryKindIsAPureFunctionOfPixelFrameAndSeed) {
+  for (SampleKind kind : kAllKinds) {
+    SamplePattern a(4, 4, 3, false, false, kind), b(4, 4, 3, false, false, kind);
+    SamplePattern otherFrame(4, 4, 4, false, false, kind), otherSeed(4, 4, 3, false, false, kind, 7);
+    int frameDiffers = 0, seedDiffers = 0, neighbourSame = 0;
+    for (int k = 0; k < 16; ++k) {
+      EXPECT_EQ(a.sample(10, 20, k).offset, b.sample(10, 20, k).offset);
+      frameDiffers += a.sample(10, 20, k).offset != otherFrame.sample(10, 20, k).offset;
+      seedDiffers += a.sample(10, 20, k).offset != otherSeed.sample(10, 20, k).offset;
+      neighbourSame += a.sample(10, 20, k).offset == a.sample(11, 20, k).offset;
+    }
+    EXPECT_GT(frameDiffers, 8) << nameOf(kind);
+    EXPECT_GT(seedDiffers, 8) << nameOf(kind);
+    EXPECT_EQ(neighbourSame, 0) << nameOf(kind);
+  }
+}
+
+TEST(SamplePattern, TheKindsPlaceDifferentSamples) {
+  for (SampleKind x : kAllKinds)
+    for (SampleKind y : kAllKinds) {
+      if (x == y) continue;
+      SamplePattern a(4, 4, 0, false, false, x), b(4, 4, 0, false, false, y);
+      int same = 0;
+      for (int k = 0; k < 16; ++k) same += a.sample(2, 2, k).offset == b.sample(2, 2, k).offset;
+      EXPECT_LT(same, 4) << nameOf(x) << " vs " << nameOf(y);
+    }
+}
+
+TEST(SampleKind, NamesRoundTrip) {
+  for (auto& [name, kind] : sampleKindNames()) {
+    EXPECT_EQ(sampleKindNamed(name), kind);
+    EXPECT_EQ(nameOf(kind), name);
+  }
+  EXPECT_EQ(sampleKindNamed("halton"), std::nullopt);
+}
+
+}  // namespace
+}  // namespace reyes

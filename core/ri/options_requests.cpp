@@ -198,6 +198,9 @@ DeclarationTable optionDeclarations(const std::string& name) {
   } else if (name == "searchpath") {
     for (const char* kind : {"shader", "texture", "archive", "procedural", "display", "resource"})
       add(kind, "uniform string");
+  } else if (name == "sampling") {
+    add("pattern", "uniform string");
+    add("seed", "uniform integer");
   } else if (name == "statistics") {
     add("endofframe", "uniform integer");
     add("filename", "uniform string");
@@ -210,6 +213,7 @@ DeclarationTable optionDeclarations(const std::string& name) {
 
 // Option "name" ...parameterlist...
 //   Option "limits" "bucketsize" [w h] "gridsize" n "eyesplits" n
+//   Option "sampling" "pattern" "cmj"|"jittered"|"random"|"sobol" "seed" n
 void RiContext::option(RequestArgs& args) {
   std::string name = args.string("an option name");
   DeclarationTable known = optionDeclarations(name);
@@ -236,6 +240,23 @@ void RiContext::option(RequestArgs& args) {
                      "\"limits\" \"texturememory\" is not supported; ignored");
     params.find("othreshold");
     params.find("zthreshold");
+  } else if (name == "sampling") {
+    const double seed = params.getFloat("seed", double(options_.sampleSeed));
+    if (!(seed >= 0 && seed <= 4294967295.0))
+      args.fail(params.find("seed")->loc, "the sampling seed must be between 0 and 4294967295");
+    if (const Param* p = params.find("pattern")) {
+      const std::string pattern = params.getString("pattern", "");
+      if (std::optional<SampleKind> kind = sampleKindNamed(pattern)) {
+        options_.samplePattern = *kind;
+      } else {
+        std::string known;
+        for (auto& [n, k] : sampleKindNames()) known += std::string(known.empty() ? "" : ", ") + "\"" + std::string(n) + "\"";
+        sink_.warning(p->loc, args.name(),
+                      "unknown sample pattern \"" + pattern + "\" (known: " + known + "); keeping \"" +
+                          std::string(nameOf(options_.samplePattern)) + "\"");
+      }
+    }
+    options_.sampleSeed = uint32_t(seed);
   } else if (name == "searchpath" || name == "statistics") {
     // Built-in shaders need no search path; statistics are not kept yet.
     for (const Param& p : params.params()) p.used = true;

@@ -190,6 +190,36 @@ TEST(OptionsRequests, OptionErrorsAndWarnings) {
   EXPECT_EQ(run.ri().options().bucketWidth, 16);
 }
 
+TEST(OptionsRequests, OptionSamplingChoosesThePatternAndSeed) {
+  RiRun defaults("");
+  EXPECT_EQ(defaults.ri().options().samplePattern, SampleKind::CorrelatedMultiJitter);
+  EXPECT_EQ(defaults.ri().options().sampleSeed, 0u);
+  for (auto& [name, kind] : sampleKindNames()) {
+    RiRun run("Option \"sampling\" \"string pattern\" [\"" + std::string(name) + "\"] \"seed\" 12\n");
+    EXPECT_TRUE(run.errors().empty()) << run.firstError();
+    EXPECT_TRUE(run.warnings().empty()) << run.firstWarning();
+    EXPECT_EQ(run.ri().options().samplePattern, kind);
+    EXPECT_EQ(run.ri().options().sampleSeed, 12u);
+  }
+}
+
+TEST(OptionsRequests, AnUnknownSamplePatternWarnsAndKeepsThePreviousOne) {
+  RiRun run("Option \"sampling\" \"pattern\" \"sobol\"\nOption \"sampling\" \"pattern\" \"halton\"\n");
+  EXPECT_TRUE(run.errors().empty()) << run.firstError();
+  EXPECT_EQ(run.firstWarning(),
+            "t.rib:2:20: warning: Option: unknown sample pattern \"halton\" (known: \"cmj\", \"jittered\", "
+            "\"random\", \"sobol\"); keeping \"sobol\"");
+  EXPECT_EQ(run.ri().options().samplePattern, SampleKind::SobolOwen);
+}
+
+TEST(OptionsRequests, ABadSamplingSeedIsRefused) {
+  RiRun run("Option \"sampling\" \"seed\" -3 \"pattern\" \"random\"\nOption \"sampling\" \"seed\" 1.5\n");
+  ASSERT_EQ(run.errors().size(), 2u);
+  EXPECT_EQ(run.errors()[0], "t.rib:1:20: error: Option: the sampling seed must be between 0 and 4294967295");
+  EXPECT_EQ(run.ri().options().samplePattern, SampleKind::CorrelatedMultiJitter) << "nothing changed";
+  EXPECT_EQ(run.ri().options().sampleSeed, 0u);
+}
+
 TEST(OptionsRequests, OptionsCannotChangeInsideTheWorld) {
   RiRun run("WorldBegin\nFormat 10 10 1\nWorldEnd\n");
   EXPECT_EQ(run.firstError(), "t.rib:2:1: error: Format: options cannot change inside WorldBegin/WorldEnd; ignored");

@@ -1,10 +1,12 @@
 #pragma once
 // Frame options (RiFormat, RiProjection, RiPixelSamples, RiDisplay, ...).
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/ri/params.h"
+#include "core/scene/sample_kind.h"
 
 namespace reyes {
 
@@ -33,6 +35,10 @@ struct Options {
   float shutterOpen = 0, shutterClose = 0;
 
   int xSamples = 2, ySamples = 2;
+  // Option "sampling" "pattern" and "seed": which pattern places the samples,
+  // and a seed mixed into the per-pixel scrambling (0 keeps the frame's own).
+  SampleKind samplePattern = SampleKind::CorrelatedMultiJitter;
+  uint32_t sampleSeed = 0;
   std::string filter = "gaussian";
   float filterXWidth = 2, filterYWidth = 2;
   float exposureGain = 1, exposureGamma = 1;
