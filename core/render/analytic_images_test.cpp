@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "core/render/render_rib.h"
 
@@ -55,6 +56,38 @@ TEST(AnalyticImage, ConstantDiskCoverageIsExact) {
     }
   const double rmse = std::sqrt(sumSquared / (w * h));
   EXPECT_LT(rmse, 0.01);
+}
+
+// Every sample pattern converges to the exact coverage, including those that
+// are not stratified on the PixelSamples grid (the hider then searches whole
+// pixels); the stratified ones beat independent random points.
+TEST(AnalyticImage, EverySamplePatternConvergesToTheDiskCoverage) {
+  const int w = 64, h = 64;
+  const double cx = 0.37, cy = -0.21, radius = 20.3;
+  std::vector<double> truth(size_t(w * h));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) truth[size_t(y * w + x)] = diskCoverage(x, y, cx + w / 2, h / 2 - cy, radius);
+  std::map<std::string, double> rmse;
+  for (const char* samples : {"3 3", "4 4"})
+    for (const char* pattern : {"cmj", "jittered", "random", "sobol"}) {
+      const std::string rib = pixelCamera(w, h, samples, "\"box\" 1 1") + "Option \"sampling\" \"pattern\" \"" +
+                              pattern + "\"\nWorldBegin\nSurface \"constant\"\nTranslate " + std::to_string(cx) +
+                              " " + std::to_string(cy) + " 5\nDisk 0 " + std::to_string(radius) + " 360\nWorldEnd\n";
+      DiagnosticSink sink;
+      const FilmImage image = onlyFrame(renderRibText(rib, sink));
+      ASSERT_EQ(sink.errorCount(), 0);
+      double sumSquared = 0;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const double alpha = image.rgba[size_t(y * w + x) * 4 + 3];
+          sumSquared += (alpha - truth[size_t(y * w + x)]) * (alpha - truth[size_t(y * w + x)]);
+        }
+      rmse[std::string(pattern) + " " + samples] = std::sqrt(sumSquared / (w * h));
+    }
+  for (auto& [name, e] : rmse) EXPECT_LT(e, 0.04) << name;
+  for (const char* stratified : {"cmj", "jittered", "sobol"})
+    EXPECT_LT(2 * rmse[std::string(stratified) + " 4 4"], rmse["random 4 4"]) << stratified;
+  EXPECT_LT(rmse["cmj 4 4"], rmse["jittered 4 4"]) << "stratifying the fine axes too helps";
 }
 
 TEST(AnalyticImage, MatteSphereUnderAHeadOnDistantLightIsLambertian) {

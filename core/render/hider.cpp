@@ -70,7 +70,8 @@ BucketHider::BucketHider(const FrameContext& frame, int bucket)
       nx_(std::max(1, frame.options.xSamples)),
       ny_(std::max(1, frame.options.ySamples)),
       cellColumns_(rect_.width() * nx_),
-      cellRows_(rect_.height() * ny_) {
+      cellRows_(rect_.height() * ny_),
+      stratified_(frame.pattern.stratifiedOnGrid()) {
   const size_t pixels = size_t(rect_.width()) * size_t(rect_.height());
   const size_t samples = size_t(cellColumns_) * size_t(cellRows_);
   position_.resize(samples);
@@ -88,12 +89,20 @@ BucketHider::BucketHider(const FrameContext& frame, int bucket)
       const uint32_t first = frame.pattern.firstSample(x, y);
       const PixelSample* pixel = &frame.pattern.all()[first];
       for (int k = 0; k < spp; ++k) {
-        // The pattern puts one sample in each of the pixel's nx x ny strata.
-        const int cx = (x - rect_.x0) * nx_ + std::min(nx_ - 1, int(pixel[k].offset.x * float(nx_)));
-        const int cy = (y - rect_.y0) * ny_ + std::min(ny_ - 1, int(pixel[k].offset.y * float(ny_)));
-        const size_t cell = size_t(cy) * size_t(cellColumns_) + size_t(cx);
-        position_[cell] = glm::vec2(placeInCell(float(x), pixel[k].offset.x, ox, nx_, cx),
-                                    placeInCell(float(y), pixel[k].offset.y, oy, ny_, cy));
+        size_t cell;
+        if (stratified_) {
+          // The pattern puts one sample in each of the pixel's nx x ny strata.
+          const int cx = (x - rect_.x0) * nx_ + std::min(nx_ - 1, int(pixel[k].offset.x * float(nx_)));
+          const int cy = (y - rect_.y0) * ny_ + std::min(ny_ - 1, int(pixel[k].offset.y * float(ny_)));
+          cell = size_t(cy) * size_t(cellColumns_) + size_t(cx);
+          position_[cell] = glm::vec2(placeInCell(float(x), pixel[k].offset.x, ox, nx_, cx),
+                                      placeInCell(float(y), pixel[k].offset.y, oy, ny_, cy));
+        } else {
+          // Sample k takes the pixel's cell k; bounds visit the whole pixel.
+          const int cx = (x - rect_.x0) * nx_ + k % nx_, cy = (y - rect_.y0) * ny_ + k / nx_;
+          cell = size_t(cy) * size_t(cellColumns_) + size_t(cx);
+          position_[cell] = glm::vec2(float(x) + pixel[k].offset.x, float(y) + pixel[k].offset.y);
+        }
         cellPixel_[cell] = uint32_t((y - rect_.y0) * rect_.width() + (x - rect_.x0));
         cellSample_[cell] = first + uint32_t(k);
       }
@@ -225,10 +234,15 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
           };
 
           // The cells (strata) the bound touches.
-          const int cx0 = cellOf(std::max(minX, bx0), bx0, nx_);
-          const int cx1 = std::min(cellColumns_ - 1, cellOf(std::min(maxX, bx1), bx0, nx_));
-          const int cy0 = cellOf(std::max(minY, by0), by0, ny_);
-          const int cy1 = std::min(cellRows_ - 1, cellOf(std::min(maxY, by1), by0, ny_));
+          int cx0 = cellOf(std::max(minX, bx0), bx0, nx_);
+          int cx1 = std::min(cellColumns_ - 1, cellOf(std::min(maxX, bx1), bx0, nx_));
+          int cy0 = cellOf(std::max(minY, by0), by0, ny_);
+          int cy1 = std::min(cellRows_ - 1, cellOf(std::min(maxY, by1), by0, ny_));
+          if (!stratified_) {  // whole pixels: a sample may lie anywhere in its pixel
+            cx0 -= cx0 % nx_, cy0 -= cy0 % ny_;
+            cx1 = std::min(cellColumns_ - 1, cx1 - cx1 % nx_ + nx_ - 1);
+            cy1 = std::min(cellRows_ - 1, cy1 - cy1 % ny_ + ny_ - 1);
+          }
           for (int cy = cy0; cy <= cy1; ++cy) {
             {
               const size_t rowBase = size_t(cy) * size_t(cellColumns_);

@@ -44,8 +44,12 @@ class BucketHider {
   int nx_, ny_;  // samples per pixel in x and y
   // Samples are stored by stratum: the bucket is a grid of cellColumns_ x
   // cellRows_ cells (PixelSamples cells per pixel), each holding exactly one
-  // sample, so a micropolygon visits only the cells its bound touches.
+  // sample, so a micropolygon visits only the cells its bound touches. A
+  // pattern that is not stratified on that grid (random, Sobol on a grid that
+  // is not a power of two) still gives each sample a cell of its pixel, but a
+  // sample may lie anywhere in the pixel: bounds then visit whole pixels.
   int cellColumns_, cellRows_;
+  bool stratified_;
   std::vector<glm::vec2> position_;   // raster position of each sample
   std::vector<uint32_t> cellPixel_;   // the bucket pixel each sample lies in
   std::vector<uint32_t> cellSample_;  // which sample of the pattern table it is

@@ -1,5 +1,6 @@
 #include "core/render/sample_pattern.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace reyes {
@@ -84,8 +85,20 @@ SamplePattern::SamplePattern(int xSamples, int ySamples, int frame, bool needTim
       needLens_(needLens) {
   const int spp = nx_ * ny_;
   table_.resize(size_t(kPatterns) * size_t(spp));
-  for (uint32_t p = 0; p < kPatterns; ++p)
-    for (int k = 0; k < spp; ++k) table_[size_t(p) * size_t(spp) + size_t(k)] = generate(hashMix(p ^ frameSeed_), k);
+  std::vector<uint8_t> taken(static_cast<size_t>(spp));
+  for (uint32_t p = 0; p < kPatterns; ++p) {
+    std::fill(taken.begin(), taken.end(), 0);
+    for (int k = 0; k < spp; ++k) {
+      const PixelSample s = generate(hashMix(p ^ frameSeed_), k);
+      table_[size_t(p) * size_t(spp) + size_t(k)] = s;
+      // The same cell rule as the hider's.
+      const int cx = std::min(nx_ - 1, int(s.offset.x * float(nx_)));
+      const int cy = std::min(ny_ - 1, int(s.offset.y * float(ny_)));
+      uint8_t& t = taken[size_t(cy) * size_t(nx_) + size_t(cx)];
+      if (t) stratifiedOnGrid_ = false;
+      t = 1;
+    }
+  }
 }
 
 glm::vec2 SamplePattern::correlatedMultiJitter(uint32_t pixelSeed, uint32_t s) const {

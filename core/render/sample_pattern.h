@@ -29,6 +29,9 @@ class SamplePattern {
   SamplePattern(int xSamples, int ySamples, int frame, bool needTime, bool needLens,
                 SampleKind kind = SampleKind::CorrelatedMultiJitter, uint32_t seed = 0);
   SampleKind kind() const { return kind_; }
+  // Every pixel's samples lie one in each cell of its nx x ny grid (checked on
+  // the table, not assumed): the hider then looks samples up by cell.
+  bool stratifiedOnGrid() const { return stratifiedOnGrid_; }
   int samplesPerPixel() const { return nx_ * ny_; }
   // Sample k (0 <= k < samplesPerPixel) of pixel (px, py).
   PixelSample sample(int px, int py, int k) const {
@@ -62,6 +65,7 @@ class SamplePattern {
   SampleKind kind_;
   uint32_t frameSeed_;
   bool needTime_, needLens_;
+  bool stratifiedOnGrid_ = true;
   std::vector<PixelSample> table_;
 };
 

@@ -184,3 +184,20 @@ TEST(SampleKind, NamesRoundTrip) {
 
 }  // namespace
 }  // namespace reyes
+
+namespace reyes {
+namespace {
+
+TEST(SamplePattern, KnowsWhetherItIsStratifiedOnTheGrid) {
+  EXPECT_TRUE(SamplePattern(4, 4, 0, false, false, SampleKind::CorrelatedMultiJitter).stratifiedOnGrid());
+  EXPECT_TRUE(SamplePattern(3, 5, 0, false, false, SampleKind::CorrelatedMultiJitter).stratifiedOnGrid());
+  EXPECT_TRUE(SamplePattern(3, 5, 0, false, false, SampleKind::Jittered).stratifiedOnGrid());
+  EXPECT_TRUE(SamplePattern(8, 8, 0, false, false, SampleKind::SobolOwen).stratifiedOnGrid());
+  EXPECT_TRUE(SamplePattern(2, 8, 0, false, false, SampleKind::SobolOwen).stratifiedOnGrid());
+  EXPECT_FALSE(SamplePattern(3, 3, 0, false, false, SampleKind::SobolOwen).stratifiedOnGrid());
+  EXPECT_FALSE(SamplePattern(4, 4, 0, false, false, SampleKind::Random).stratifiedOnGrid());
+  EXPECT_TRUE(SamplePattern(1, 1, 0, false, false, SampleKind::Random).stratifiedOnGrid()) << "one cell, one sample";
+}
+
+}  // namespace
+}  // namespace reyes

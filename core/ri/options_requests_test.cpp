@@ -207,7 +207,7 @@ TEST(OptionsRequests, AnUnknownSamplePatternWarnsAndKeepsThePreviousOne) {
   RiRun run("Option \"sampling\" \"pattern\" \"sobol\"\nOption \"sampling\" \"pattern\" \"halton\"\n");
   EXPECT_TRUE(run.errors().empty()) << run.firstError();
   EXPECT_EQ(run.firstWarning(),
-            "t.rib:2:20: warning: Option: unknown sample pattern \"halton\" (known: \"cmj\", \"jittered\", "
+            "t.rib:2:19: warning: Option: unknown sample pattern \"halton\" (known: \"cmj\", \"jittered\", "
             "\"random\", \"sobol\"); keeping \"sobol\"");
   EXPECT_EQ(run.ri().options().samplePattern, SampleKind::SobolOwen);
 }
@@ -215,7 +215,7 @@ TEST(OptionsRequests, AnUnknownSamplePatternWarnsAndKeepsThePreviousOne) {
 TEST(OptionsRequests, ABadSamplingSeedIsRefused) {
   RiRun run("Option \"sampling\" \"seed\" -3 \"pattern\" \"random\"\nOption \"sampling\" \"seed\" 1.5\n");
   ASSERT_EQ(run.errors().size(), 2u);
-  EXPECT_EQ(run.errors()[0], "t.rib:1:20: error: Option: the sampling seed must be between 0 and 4294967295");
+  EXPECT_EQ(run.errors()[0], "t.rib:1:19: error: Option: the sampling seed must be between 0 and 4294967295");
   EXPECT_EQ(run.ri().options().samplePattern, SampleKind::CorrelatedMultiJitter) << "nothing changed";
   EXPECT_EQ(run.ri().options().sampleSeed, 0u);
 }

@@ -102,6 +102,8 @@ class AnalyticScene:
 
     def camera(self, s):
         w, h = self.width, self.height
+        if s.filter is None:  # the truth is the pixel-area integral
+            s = Settings(s.samples, s.rate, s.pattern, s.seed, ("box", 1))
         return (f"Format {w} {h} 1\nQuantize \"rgba\" 0 0 0 0\nExposure 1 1\nProjection \"orthographic\"\n"
                 f"ScreenWindow {-w / 2} {w / 2} {-h / 2} {h / 2}\n" + s.options())
 
