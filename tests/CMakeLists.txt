@@ -30,3 +30,9 @@ reyes_layer_tests(render_tests reyes_core scene render film io)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/cli_test.py
          $<TARGET_FILE_DIR:reyes> ${PROJECT_SOURCE_DIR})
+
+# The error-versus-time benchmark's reference math (exact disk, polygon,
+# sphere and layer images; filters; metrics) against independent computations.
+add_test(NAME bench_reference_math
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bench/error_vs_time.py --self-test)
+set_tests_properties(bench_reference_math PROPERTIES TIMEOUT 60)

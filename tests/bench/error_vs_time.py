@@ -98,6 +98,7 @@ class Settings:
 class AnalyticScene:
     """A scene whose image is known exactly. One world unit is one pixel."""
     converged = False
+    grey = False  # all four channels equal (white on black)
     width = height = 128
 
     def camera(self, s):
@@ -134,16 +135,20 @@ class AnalyticScene:
         order); the bound is how far the extrapolation moved the finer one."""
         name, width = filt
         margin = int(math.ceil(width / 2))
-        coarse = ref.filtered(self.cell_means(s // 2, margin), s // 2, name, width, width, margin)
-        fine = ref.filtered(self.cell_means(s, margin), s, name, width, width, margin)
+        # Coverage scenes have four equal channels: filter one.
+        channels = slice(3, 4) if self.grey else slice(0, 4)
+        coarse = ref.filtered(self.cell_means(s // 2, margin)[:, :, channels], s // 2, name, width, width, margin)
+        fine = ref.filtered(self.cell_means(s, margin)[:, :, channels], s, name, width, width, margin)
         best = (4 * fine - coarse) / 3
-        return best, float(np.max(np.abs(best - fine)))
+        bound = float(np.max(np.abs(best - fine)))
+        return (np.repeat(best, 4, axis=2) if self.grey else best), bound
 
 
 class DiskScene(AnalyticScene):
     name = "disk"
     description = "white disk, r = 40.3 px, constant shader (exact coverage)"
     cx, cy, r = 0.37, -0.21, 40.3
+    grey = True
 
     def world(self):
         return f'Surface "constant"\nTranslate {self.cx} {self.cy} 5\nDisk 0 {self.r} 360\n'
@@ -159,6 +164,7 @@ class PolygonScene(AnalyticScene):
     name = "polygon"
     description = "white convex hexagon, edges at many angles, constant shader (exact coverage)"
     vertices = [(-45.3, -20.1), (-10.2, -48.7), (40.6, -30.2), (44.1, 25.3), (-5.7, 29.9), (-40.2, 12.6)]
+    grey = True
 
     def world(self):
         p = "  ".join(f"{x} {y} 5" for x, y in self.vertices)
