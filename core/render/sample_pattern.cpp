@@ -140,10 +140,18 @@ PixelSample SamplePattern::generate(uint32_t pixelSeed, int k) const {
   const uint32_t m = uint32_t(nx_), n = uint32_t(ny_), s = uint32_t(k);
   PixelSample out;
   switch (kind_) {
-    case SampleKind::CorrelatedMultiJitter: out.offset = correlatedMultiJitter(pixelSeed, s); break;
-    case SampleKind::Jittered: out.offset = jittered(pixelSeed, s); break;
-    case SampleKind::Random: out.offset = random(pixelSeed, s); break;
-    case SampleKind::SobolOwen: out.offset = sobolOwen(pixelSeed, s); break;
+    case SampleKind::CorrelatedMultiJitter:
+      out.offset = correlatedMultiJitter(pixelSeed, s);
+      break;
+    case SampleKind::Jittered:
+      out.offset = jittered(pixelSeed, s);
+      break;
+    case SampleKind::Random:
+      out.offset = random(pixelSeed, s);
+      break;
+    case SampleKind::SobolOwen:
+      out.offset = sobolOwen(pixelSeed, s);
+      break;
   }
   out.offset = glm::clamp(out.offset, glm::vec2(0.0f), glm::vec2(0.99999994f));
   // Time and lens stay stratified for every pattern: the patterns compete on

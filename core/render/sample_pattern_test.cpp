@@ -128,8 +128,8 @@ TEST(SamplePattern, RandomIsUniformButNotStratified) {
 
 TEST(SamplePattern, SobolOwenIsANetOnEveryElementaryGrid) {
   // 2^m Owen-scrambled Sobol points: one in each cell of every 2^a x 2^(m-a) grid.
-  for (auto [nx, ny] : {std::pair{1, 2}, std::pair{2, 2}, std::pair{2, 4}, std::pair{4, 4}, std::pair{8, 8},
-                        std::pair{16, 16}}) {
+  for (auto [nx, ny] :
+       {std::pair{1, 2}, std::pair{2, 2}, std::pair{2, 4}, std::pair{4, 4}, std::pair{8, 8}, std::pair{16, 16}}) {
     SamplePattern p(nx, ny, 2, false, false, SampleKind::SobolOwen);
     const int n = nx * ny;
     for (int px = 0; px < 20; ++px)
