@@ -1,9 +1,9 @@
-# Thin wrapper: make demo | make test | make bench (= bench-render + bench-farm).
-# Each installs what is missing (deploy/install-deps.sh, Debian packages) and
-# builds with CMake.
+# Thin wrapper: make demo | make test | make bench (= bench-render + bench-farm)
+# | make bench-error | make bench-skip. Each installs what is missing
+# (deploy/install-deps.sh, Debian packages) and builds with CMake.
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build test demo bench bench-render bench-farm clean
+.PHONY: all deps configure build test demo bench bench-render bench-farm bench-error bench-skip clean
 
 all: build
 
@@ -35,6 +35,16 @@ bench-render: build
 # Single process vs the farm at 1, 2, 4, 8 local servers (out/bench/farm_efficiency.md).
 bench-farm: build
 	python3 tests/bench/farm_efficiency.py
+
+# Error against time over PixelSamples x ShadingRate, sample patterns and
+# filters (about 10 minutes): out/bench/error_vs_time.{csv,md,png},
+# docs/images/error_vs_time.png. BENCH_ARGS=--quick for a short run.
+bench-error: build
+	python3 tests/bench/error_vs_time.py --build build $(BENCH_ARGS)
+
+# What a scene doesn't need costs nothing: out/bench/skip_unneeded.md.
+bench-skip: build
+	python3 tests/bench/skip_unneeded.py
 
 clean:
 	rm -rf build out

@@ -96,3 +96,9 @@ if(NETREYES_FUZZ)
     endforeach()
   endif()
 endif()
+
+# The error-versus-time benchmark's reference math (exact disk, polygon,
+# sphere and layer images; filters; metrics) against independent computations.
+add_test(NAME bench_reference_math
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bench/error_vs_time.py --self-test)
+set_tests_properties(bench_reference_math PROPERTIES TIMEOUT 60)
