@@ -1,5 +1,5 @@
 add_library(reyes_dispatch_lib STATIC
-  bucket_scheduler.cpp farm_dispatcher.cpp farm_stats.cpp local_servers.cpp scene_package.cpp tile_journal.cpp)
+  bucket_order.cpp bucket_scheduler.cpp farm_dispatcher.cpp farm_stats.cpp local_servers.cpp scene_package.cpp tile_journal.cpp)
 target_link_libraries(reyes_dispatch_lib PUBLIC reyes_farm reyes_output reyes_progress)
 
 add_executable(reyes-dispatch main.cpp)

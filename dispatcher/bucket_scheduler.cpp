@@ -4,8 +4,16 @@
 
 namespace reyes::farm {
 
-BucketScheduler::BucketScheduler(int bucketCount, const std::vector<bool>& done)
-    : count_(std::max(0, bucketCount)), remaining_(count_), done_(size_t(count_), false), holders_(size_t(count_)) {
+BucketScheduler::BucketScheduler(int bucketCount, const std::vector<bool>& done, std::vector<int> order)
+    : count_(std::max(0, bucketCount)),
+      order_(std::move(order)),
+      remaining_(count_),
+      done_(size_t(count_), false),
+      holders_(size_t(count_)) {
+  if (order_.size() != size_t(count_)) {
+    order_.resize(size_t(count_));
+    for (int b = 0; b < count_; ++b) order_[size_t(b)] = b;
+  }
   for (int b = 0; b < count_ && size_t(b) < done.size(); ++b)
     if (done[size_t(b)]) {
       done_[size_t(b)] = true;
@@ -15,9 +23,9 @@ BucketScheduler::BucketScheduler(int bucketCount, const std::vector<bool>& done)
 }
 
 int BucketScheduler::takeFrom(Run& run) {
-  while (run.begin < run.end && done_[size_t(run.begin)]) ++run.begin;
+  while (run.begin < run.end && done_[size_t(order_[size_t(run.begin)])]) ++run.begin;
   if (run.begin >= run.end) return -1;
-  return run.begin++;
+  return order_[size_t(run.begin++)];
 }
 
 void BucketScheduler::give(int bucket, ServerId server) { holders_[size_t(bucket)].insert(server); }
@@ -98,8 +106,8 @@ void BucketScheduler::lose(ServerId server) {
     runs_.erase(it);
     // Its untouched run goes back to nobody (merged when adjacent would be
     // nicer; a separate run is as good for stealing).
-    for (int b = run.begin; b < run.end; ++b)
-      if (!done_[size_t(b)]) returned_.insert(b);
+    for (int k = run.begin; k < run.end; ++k)
+      if (!done_[size_t(order_[size_t(k)])]) returned_.insert(order_[size_t(k)]);
   }
   for (int b = 0; b < count_; ++b) {
     auto& h = holders_[size_t(b)];

@@ -1,8 +1,8 @@
 #pragma once
 // Which bucket a server renders next. Plain logic, no sockets.
 //
-// The frame's buckets (scan order) are cut into runs of neighbouring indices,
-// one per server, so a server's buckets sit together and its grid cache
+// The frame's buckets, in a given order (a Hilbert curve over the image, so a
+// run is a compact patch), are cut into runs of neighbours, one per server, so a server's buckets sit together and its grid cache
 // stays useful. An idle server takes the second half of the largest run
 // (its owner keeps the first half); buckets of a lost server go back to the
 // others. At the end of the frame, buckets still out are handed to idle
@@ -20,7 +20,8 @@ class BucketScheduler {
   using ServerId = uint64_t;
 
   // `done`: buckets already finished (from the journal); may be empty.
-  BucketScheduler(int bucketCount, const std::vector<bool>& done = {});
+  // `order`: every bucket once, in the order runs follow; empty: index order.
+  BucketScheduler(int bucketCount, const std::vector<bool>& done = {}, std::vector<int> order = {});
 
   // The next bucket for `server`, or -1 when it has nothing to do.
   int next(ServerId server);
@@ -37,7 +38,7 @@ class BucketScheduler {
 
  private:
   struct Run {
-    int begin, end;  // unassigned buckets [begin, end)
+    int begin, end;  // unassigned buckets order_[begin, end)
   };
   static constexpr ServerId kNobody = ~ServerId(0);
   // Takes the first bucket not yet done from `run`, or -1.
@@ -47,6 +48,7 @@ class BucketScheduler {
   void give(int bucket, ServerId server);
 
   int count_;
+  std::vector<int> order_;  // position in the hand-out order -> bucket
   int remaining_;
   std::vector<bool> done_;
   std::map<ServerId, Run> runs_;             // kNobody owns what nobody took yet

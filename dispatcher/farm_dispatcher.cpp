@@ -10,6 +10,7 @@
 
 #include "core/io/display_output.h"
 #include "core/render/frame_context.h"
+#include "dispatcher/bucket_order.h"
 #include "dispatcher/bucket_scheduler.h"
 #include "dispatcher/farm_stats.h"
 #include "dispatcher/local_servers.h"
@@ -394,7 +395,8 @@ void Dispatcher::renderFrame(const FramePlan& plan) {
   journaled_.erase(plan.index);
   if (resumed)
     log("resumed " + std::to_string(resumed) + " of " + std::to_string(buckets) + " buckets from " + journalPath_);
-  f.scheduler = std::make_unique<BucketScheduler>(buckets, done);
+  f.scheduler = std::make_unique<BucketScheduler>(
+      buckets, done, hilbertBucketOrder(f.context->layout.columns(), f.context->layout.rows()));
   f.journal = std::make_unique<TileJournal>(journalPath_);
   // Re-journal what was resumed only if the file was lost; it is still there.
   frame_ = std::move(f);
