@@ -1,6 +1,6 @@
-# Thin wrapper: make demo | make test | make bench (= bench-render + bench-farm)
-# | make bench-error | make bench-skip. Each installs what is missing
-# (deploy/install-deps.sh, Debian packages) and builds with CMake.
+# Thin wrapper: make demo | make test | make bench (every benchmark report:
+# bench-render, bench-farm, bench-error, bench-skip). Each installs what is
+# missing (deploy/install-deps.sh, Debian packages) and builds with CMake.
 JOBS ?= $(shell nproc)
 
 .PHONY: all deps configure build test demo bench bench-render bench-farm bench-error bench-skip clean
@@ -27,7 +27,7 @@ demo: build
 	build/bin/reyes-dispatch scenes/demo.rib --local 2 --progress --stats out/demo-stats.json
 	@python3 -c 'import json; one, two = (json.load(open(f))["wall_seconds"] for f in ("out/demo-stats-1server.json", "out/demo-stats.json")); print(f"demo: 1 server {one:.2f} s, 2 servers {two:.2f} s, speedup {one / two:.2f}x")'
 
-bench: bench-render bench-farm
+bench: bench-render bench-farm bench-error bench-skip
 
 bench-render: build
 	python3 tests/bench/render_benchmark.py

@@ -17,6 +17,8 @@ import argparse
 import json
 import os
 import random
+import re
+import shutil
 import statistics
 import subprocess
 import tempfile
@@ -102,12 +104,26 @@ def render(reyes, text, work, tag):
     return {"wall": s["wall_seconds"], "render": render_seconds, "parse": s["parse_seconds"], "totals": s["totals"]}
 
 
+def instructions(reyes, text, work, tag):
+    """Instructions executed by the whole run (callgrind): immune to load."""
+    rib = os.path.join(work, tag + ".rib")
+    with open(rib, "w") as f:
+        f.write(text)
+    run = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=" + os.path.join(work, tag + ".cg"),
+                          reyes, rib, "-o", os.path.join(work, tag + ".exr"), "--threads", "1", "--quiet"],
+                         capture_output=True, text=True, check=True)
+    m = re.search(r"refs:\s+([\d,]+)", run.stderr)
+    return int(m.group(1).replace(",", "")) if m else None
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--build", default=os.path.join(ROOT, "build"))
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "bench"))
+    parser.add_argument("--no-instructions", action="store_true", help="skip the callgrind instruction counts")
     args = parser.parse_args()
+    count_instructions = not args.no_instructions and shutil.which("valgrind") is not None
     reyes = os.path.join(args.build, "bin", "reyes")
     os.makedirs(args.out, exist_ok=True)
     load = os.getloadavg()[0]
@@ -123,14 +139,19 @@ def main():
             pa = statistics.median(r["parse"] for r in a)
             pb = statistics.median(r["parse"] for r in b)
             ta, tb = a[0]["totals"], b[0]["totals"]
+            ia = instructions(reyes, without, work, "ia") if count_instructions else None
+            ib = instructions(reyes, with_, work, "ib") if count_instructions else None
             results.append({
                 "case": name, "skipped": what, "kind": kind, "render_seconds_without": ra,
                 "render_seconds_with": rb, "ratio": rb / ra, "parse_seconds_without": pa,
                 "parse_seconds_with": pb, "micropolygons_without": ta["micropolygons"],
                 "micropolygons_with": tb["micropolygons"], "culled_with": tb["culled"],
-                "occlusion_culled_with": tb["occlusion_culled"], "grids_with": tb["grids"]})
+                "occlusion_culled_with": tb["occlusion_culled"], "grids_with": tb["grids"],
+                "instructions_without": ia, "instructions_with": ib,
+                "instruction_ratio": ib / ia if ia and ib else None})
             r = results[-1]
-            print(f"{name:22s} {ra:7.3f} s -> {rb:7.3f} s  ratio {r['ratio']:.3f}  "
+            ir = f"{r['instruction_ratio']:.3f}" if r["instruction_ratio"] else "n/a"
+            print(f"{name:22s} {ra:7.3f} s -> {rb:7.3f} s  ratio {r['ratio']:.3f}  instructions {ir}  "
                   f"micropolygons {r['micropolygons_without']} -> {r['micropolygons_with']}", flush=True)
 
     with open(os.path.join(args.out, "skip_unneeded.json"), "w") as f:
@@ -142,14 +163,19 @@ def main():
         f"PixelSamples 4 4, ShadingRate 1; median render time (parse and image write excluded) of "
         f"{args.runs} alternating runs. Load average at start: {load:.2f}.",
         "",
-        "| case | what is skipped | without (s) | with (s) | with / without | micropolygons without → with |",
-        "|---|---|---|---|---|---|",
+        "| case | what is skipped | without (s) | with (s) | with / without | instructions with / without | "
+        "micropolygons without → with |",
+        "|---|---|---|---|---|---|---|",
     ]
     for r in results:
         lines.append(f"| {r['case']} | {r['skipped']} | {r['render_seconds_without']:.3f} | "
                      f"{r['render_seconds_with']:.3f} | {r['ratio']:.3f} | "
+                     f"{(format(r['instruction_ratio'], '.3f') if r['instruction_ratio'] else 'n/a')} | "
                      f"{r['micropolygons_without']} → {r['micropolygons_with']} |")
     lines += [
+        "",
+        "Instructions: the whole run (start-up, parse, render, write) under callgrind, once per "
+        "scene; unlike wall time they do not move with the machine's load.",
         "",
         "Rows whose second scene adds only what the image does not need (occlusion, off-screen, "
         "lights) should cost nothing: a ratio of 1 within noise (the goal for 50 hidden layers: "
