@@ -59,6 +59,7 @@ struct ServerTally {
 struct ActiveFrame {
   const FramePlan* plan;
   std::unique_ptr<FrameContext> context;
+  std::unique_ptr<DisplayStreams> displays;  // declared before the film that streams into it
   std::unique_ptr<Film> film;
   std::unique_ptr<BucketScheduler> scheduler;
   std::unique_ptr<TileJournal> journal;
@@ -377,8 +378,11 @@ void Dispatcher::renderFrame(const FramePlan& plan) {
   f.context = std::make_unique<FrameContext>(plan.options, plan.frameNumber, sink_);
   const Camera& camera = f.context->camera;
   const int buckets = f.context->layout.count();
-  f.film = std::make_unique<Film>(camera.xResolution(), camera.yResolution(), camera.cropRect(), buckets,
-                                  f.context->wantDepth);
+  // The images are written while tiles arrive: rows go out as they complete.
+  f.displays = std::make_unique<DisplayStreams>(plan.options, plan.frameNumber, options_.output, camera.xResolution(),
+                                                camera.yResolution(), camera.cropRect(), sink_);
+  f.film = std::make_unique<Film>(camera.xResolution(), camera.yResolution(), f.context->layout, f.context->wantDepth,
+                                  plan.options.exposureGain, plan.options.exposureGamma, *f.displays);
   // Tiles journaled by a killed run of this dispatcher.
   std::vector<bool> done(size_t(buckets), false);
   int resumed = 0;
@@ -428,8 +432,7 @@ void Dispatcher::renderFrame(const FramePlan& plan) {
     bar_.reset();
   }
   FrameRecord record{plan.frameNumber, 0, buckets, {}};
-  const FilmImage image = frame_->film->resolve(plan.options.exposureGain, plan.options.exposureGamma);
-  record.images = writeDisplays(image, plan.options, plan.frameNumber, options_.output, sink_);
+  record.images = frame_->displays->commit();
   frame_->journal->remove();
   frame_.reset();
   record.wallSeconds = secondsSince(start);

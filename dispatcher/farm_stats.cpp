@@ -4,36 +4,21 @@
 #include <fstream>
 #include <sstream>
 
-namespace reyes::farm {
+#include "core/util/json_string.h"
 
-namespace {
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-}  // namespace
+namespace reyes::farm {
 
 std::string farmStatsJson(const FarmStats& s) {
   std::ostringstream out;
   out.precision(9);
-  out << "{\n  \"input\": " << quoted(s.input) << ",\n  \"wall_seconds\": " << s.wallSeconds
+  out << "{\n  \"input\": " << jsonString(s.input) << ",\n  \"wall_seconds\": " << s.wallSeconds
       << ",\n  \"dispatcher_cpu_seconds\": " << s.dispatcherCpuSeconds
       << ",\n  \"dispatcher_overhead_seconds\": " << s.dispatcherCpuSeconds << ",\n  \"frames\": [";
   for (size_t i = 0; i < s.frames.size(); ++i) {
     const auto& f = s.frames[i];
     out << (i ? ",\n" : "\n") << "    {\"frame\": " << f.frame << ", \"wall_seconds\": " << f.wallSeconds
         << ", \"buckets\": " << f.buckets << ", \"images\": [";
-    for (size_t k = 0; k < f.images.size(); ++k) out << (k ? ", " : "") << quoted(f.images[k]);
+    for (size_t k = 0; k < f.images.size(); ++k) out << (k ? ", " : "") << jsonString(f.images[k]);
     out << "]}";
   }
   out << "\n  ],\n  \"servers\": [";
@@ -41,7 +26,7 @@ std::string farmStatsJson(const FarmStats& s) {
   uint64_t bytes = 0, grids = 0, buckets = 0;
   for (size_t i = 0; i < s.servers.size(); ++i) {
     const auto& v = s.servers[i];
-    out << (i ? ",\n" : "\n") << "    {\"name\": " << quoted(v.name) << ", \"threads\": " << v.threads
+    out << (i ? ",\n" : "\n") << "    {\"name\": " << jsonString(v.name) << ", \"threads\": " << v.threads
         << ", \"buckets\": " << v.buckets << ", \"cpu_seconds\": " << v.cpuSeconds
         << ", \"wall_seconds\": " << v.wallSeconds << ", \"load_sort_seconds\": " << v.loadSortSeconds
         << ",\n     \"bytes_sent\": " << v.bytesSent << ", \"bytes_received\": " << v.bytesReceived

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "core/io/display_output.h"
+#include "core/util/json_string.h"
 #include "core/render/frame_renderer.h"
 #include "core/ri/context.h"
 #include "core/rib/filesystem.h"
@@ -44,34 +45,19 @@ struct FrameReport {
   std::vector<std::string> images;
 };
 
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
 bool writeStats(const std::string& path, const std::string& input, int threads, double wall, double cpu,
                 double parseSeconds, const std::vector<FrameReport>& frames, int errors, int warnings) {
   reyes::RenderStats total;
   for (auto& f : frames) total.merge(f.stats);
   std::ostringstream out;
-  out << "{\n  \"input\": " << jsonString(input) << ",\n  \"threads\": " << threads << ",\n  \"wall_seconds\": " << wall
+  out << "{\n  \"input\": " << reyes::jsonString(input) << ",\n  \"threads\": " << threads << ",\n  \"wall_seconds\": " << wall
       << ",\n  \"cpu_seconds\": " << cpu << ",\n  \"peak_memory_bytes\": " << peakMemoryKiB() * 1024L
       << ",\n  \"parse_seconds\": " << parseSeconds << ",\n  \"errors\": " << errors
       << ",\n  \"warnings\": " << warnings << ",\n  \"totals\": " << total.toJson(2) << ",\n  \"frames\": [";
   for (size_t i = 0; i < frames.size(); ++i) {
     out << (i ? ",\n" : "\n") << "    {\"frame\": " << frames[i].frame << ", \"seconds\": " << frames[i].seconds
         << ", \"write_seconds\": " << frames[i].writeSeconds << ", \"images\": [";
-    for (size_t k = 0; k < frames[i].images.size(); ++k) out << (k ? ", " : "") << jsonString(frames[i].images[k]);
+    for (size_t k = 0; k < frames[i].images.size(); ++k) out << (k ? ", " : "") << reyes::jsonString(frames[i].images[k]);
     out << "],\n     \"stats\": " << frames[i].stats.toJson(5) << "}";
   }
   out << "\n  ]\n}\n";
@@ -120,10 +106,14 @@ int main(int argc, char** argv) {
       settings.threads = threads;
       reyes::ProgressBar bar("frame " + std::to_string(scene.frameNumber));
       if (progress) settings.progress = [&bar](int done, int total) { bar.update(done, total); };
-      reyes::FilmImage image = reyes::renderFrame(scene, frame, settings, report.stats);
+      // The images are written while the frame renders; what is left after
+      // the last bucket is the write's tail.
+      reyes::DisplayStreams displays(scene.options, scene.frameNumber, outputOverride, frame.camera.xResolution(),
+                                     frame.camera.yResolution(), frame.camera.cropRect(), sink);
+      reyes::renderFrame(scene, frame, settings, report.stats, displays);
       if (progress) bar.finish();
       const auto writeStart = Clock::now();
-      report.images = reyes::writeDisplays(image, scene.options, scene.frameNumber, outputOverride, sink);
+      report.images = displays.commit();
       report.writeSeconds = std::chrono::duration<double>(Clock::now() - writeStart).count();
     } catch (const reyes::RibError& e) {
       sink.report(e.diagnostic());

@@ -12,11 +12,21 @@ Film::Film(int xResolution, int yResolution, const PixelRect& crop, int bucketCo
       crop_(crop),
       bucketCount_(bucketCount),
       wantDepth_(wantDepth),
-      arrived_(size_t(std::max(0, bucketCount)), false) {
-  const size_t pixels = size_t(crop.width()) * size_t(crop.height());
-  sum_.assign(pixels * 4, 0.0f);
-  weight_.assign(pixels, 0.0f);
-  if (wantDepth) depth_.assign(pixels, std::numeric_limits<float>::infinity());
+      arrived_(size_t(std::max(0, bucketCount)), false),
+      firstRow_(crop.y0) {}
+
+Film::Film(int xResolution, int yResolution, const BucketLayout& layout, bool wantDepth, float gain, float gamma,
+           FilmRows& out)
+    : Film(xResolution, yResolution, layout.crop(), layout.count(), wantDepth) {
+  out_ = &out;
+  gain_ = gain;
+  gamma_ = gamma;
+  lastBucketOfRow_.assign(size_t(std::max(0, crop_.height())), -1);
+  for (int b = 0; b < layout.count(); ++b) {
+    const PixelRect t = layout.tileRect(b);
+    for (int y = std::max(t.y0, crop_.y0); y < std::min(t.y1, crop_.y1); ++y)
+      lastBucketOfRow_[size_t(y - crop_.y0)] = std::max(lastBucketOfRow_[size_t(y - crop_.y0)], b);
+  }
 }
 
 bool Film::add(Tile tile) {
@@ -33,6 +43,9 @@ bool Film::add(Tile tile) {
         tile.depth.size() != size_t(std::max(0, b.width())) * size_t(std::max(0, b.height())))
       return false;
   }
+  // A streaming Film has sent the rows above firstRow_: a tile reaching them
+  // would be a tile of a finished bucket, refused above; this keeps it so.
+  if (out_ && (r.y0 < firstRow_ || (wantDepth_ && tile.bucketRect.y0 < firstRow_))) return false;
   arrived_[size_t(tile.bucket)] = true;
   if (tile.bucket != nextBucket_) {
     waiting_.emplace(tile.bucket, std::move(tile));
@@ -46,28 +59,76 @@ bool Film::add(Tile tile) {
     waiting_.erase(it);
     ++nextBucket_;
   }
+  if (out_) sendCompleteRows();
   return true;
+}
+
+Film::Row& Film::row(int y) {
+  const size_t width = size_t(crop_.width());
+  while (firstRow_ + int(rows_.size()) <= y) {
+    Row r;
+    r.sum.assign(width * 4, 0.0f);
+    r.weight.assign(width, 0.0f);
+    if (wantDepth_) r.depth.assign(width, std::numeric_limits<float>::infinity());
+    rows_.push_back(std::move(r));
+  }
+  return rows_[size_t(y - firstRow_)];
 }
 
 void Film::accumulate(const Tile& tile) {
   const PixelRect& r = tile.rect;
-  const int width = crop_.width();
-  for (int y = r.y0; y < r.y1; ++y)
+  for (int y = r.y0; y < r.y1; ++y) {
+    Row& dst = row(y);
     for (int x = r.x0; x < r.x1; ++x) {
       const size_t src = size_t(y - r.y0) * size_t(r.width()) + size_t(x - r.x0);
-      const size_t dst = size_t(y - crop_.y0) * size_t(width) + size_t(x - crop_.x0);
-      for (int c = 0; c < 4; ++c) sum_[dst * 4 + size_t(c)] += tile.weightedColor[src * 4 + size_t(c)];
-      weight_[dst] += tile.weight[src];
+      const size_t p = size_t(x - crop_.x0);
+      for (int c = 0; c < 4; ++c) dst.sum[p * 4 + size_t(c)] += tile.weightedColor[src * 4 + size_t(c)];
+      dst.weight[p] += tile.weight[src];
     }
+  }
   if (wantDepth_) {
     const PixelRect& b = tile.bucketRect;
-    for (int y = b.y0; y < b.y1; ++y)
+    for (int y = b.y0; y < b.y1; ++y) {
+      Row& dst = row(y);
       for (int x = b.x0; x < b.x1; ++x) {
         const size_t src = size_t(y - b.y0) * size_t(b.width()) + size_t(x - b.x0);
-        const size_t dst = size_t(y - crop_.y0) * size_t(width) + size_t(x - crop_.x0);
-        depth_[dst] = std::min(depth_[dst], tile.depth[src]);
+        const size_t p = size_t(x - crop_.x0);
+        dst.depth[p] = std::min(dst.depth[p], tile.depth[src]);
       }
+    }
   }
+}
+
+void Film::resolveRow(const Row& r, float gain, float gamma, float* rgba, float* depth) const {
+  const bool identity = gain == 1 && gamma == 1;
+  const float invGamma = gamma > 0 ? 1.0f / gamma : 1.0f;
+  for (size_t p = 0; p < r.weight.size(); ++p) {
+    const float w = r.weight[p];
+    const float inv = w != 0 ? 1.0f / w : 0.0f;
+    for (int c = 0; c < 4; ++c) {
+      float v = r.sum[p * 4 + size_t(c)] * inv;
+      if (c < 3 && !identity) v = v > 0 ? std::pow(gain * v, invGamma) : gain * v;
+      rgba[p * 4 + size_t(c)] = v;
+    }
+  }
+  if (depth) std::copy(r.depth.begin(), r.depth.end(), depth);
+}
+
+void Film::sendCompleteRows() {
+  const size_t width = size_t(crop_.width());
+  const int first = firstRow_;
+  int end = first;
+  while (end < crop_.y1 && lastBucketOfRow_[size_t(end - crop_.y0)] < nextBucket_) ++end;
+  if (end == first) return;
+  // Every crop row is reached by some tile, so the complete rows exist.
+  std::vector<float> rgba(size_t(end - first) * width * 4), depth(wantDepth_ ? size_t(end - first) * width : 0);
+  for (int y = first; y < end; ++y) {
+    const size_t k = size_t(y - first);
+    resolveRow(row(y), gain_, gamma_, &rgba[k * width * 4], wantDepth_ ? &depth[k * width] : nullptr);
+  }
+  rows_.erase(rows_.begin(), rows_.begin() + (end - first));
+  firstRow_ = end;
+  out_->rows(first, end, rgba.data(), wantDepth_ ? depth.data() : nullptr);
 }
 
 bool Film::complete() const {
@@ -80,26 +141,24 @@ int Film::tilesAdded() const {
   return int(std::count(arrived_.begin(), arrived_.end(), true));
 }
 
+size_t Film::rowsHeld() const {
+  std::lock_guard lock(mutex_);
+  return rows_.size();
+}
+
 FilmImage Film::resolve(float gain, float gamma) const {
   std::lock_guard lock(mutex_);
   FilmImage image;
   image.xResolution = xres_;
   image.yResolution = yres_;
   image.crop = crop_;
-  const size_t pixels = weight_.size();
-  image.rgba.resize(pixels * 4);
-  const bool identity = gain == 1 && gamma == 1;
-  const float invGamma = gamma > 0 ? 1.0f / gamma : 1.0f;
-  for (size_t p = 0; p < pixels; ++p) {
-    const float w = weight_[p];
-    const float inv = w != 0 ? 1.0f / w : 0.0f;
-    for (int c = 0; c < 4; ++c) {
-      float v = sum_[p * 4 + size_t(c)] * inv;
-      if (c < 3 && !identity) v = v > 0 ? std::pow(gain * v, invGamma) : gain * v;
-      image.rgba[p * 4 + size_t(c)] = v;
-    }
+  const size_t width = size_t(std::max(0, crop_.width())), height = size_t(std::max(0, crop_.height()));
+  image.rgba.assign(width * height * 4, 0.0f);
+  if (wantDepth_) image.depth.assign(width * height, std::numeric_limits<float>::infinity());
+  for (size_t k = 0; k < rows_.size() && k < height; ++k) {
+    const size_t y = size_t(firstRow_ - crop_.y0) + k;
+    resolveRow(rows_[k], gain, gamma, &image.rgba[y * width * 4], wantDepth_ ? &image.depth[y * width] : nullptr);
   }
-  image.depth = depth_;
   return image;
 }
 

@@ -52,6 +52,48 @@ TEST(Film, ArrivalOrderDoesNotChangeABit) {
   }
 }
 
+// Collects a streaming Film's rows, checking they come in order, each once.
+struct RowCollector : FilmRows {
+  int width, nextRow;
+  std::vector<float> rgba, depth;
+  size_t mostRowsHeld = 0;
+  const Film* film = nullptr;
+  RowCollector(int w, int firstRow) : width(w), nextRow(firstRow) {}
+  void rows(int y0, int y1, const float* c, const float* d) override {
+    ASSERT_EQ(y0, nextRow);
+    ASSERT_GT(y1, y0);
+    nextRow = y1;
+    rgba.insert(rgba.end(), c, c + size_t(y1 - y0) * size_t(width) * 4);
+    if (d) depth.insert(depth.end(), d, d + size_t(y1 - y0) * size_t(width));
+  }
+};
+
+TEST(Film, StreamsEveryRowOnceInOrderAsTheWholeFilmWouldResolveIt) {
+  const PixelRect crop{3, 2, 40, 61};  // a crop window: rows 2..60
+  const BucketLayout layout(crop, 8, 8, 2, 2);
+  const std::vector<Tile> tiles = randomTiles(layout, 7);
+  Film whole(50, 70, crop, layout.count(), true);
+  for (const Tile& t : tiles) ASSERT_TRUE(whole.add(t));
+  const FilmImage expected = whole.resolve(1.5f, 2.2f);
+  for (uint32_t seed = 0; seed < 4; ++seed) {
+    std::vector<Tile> shuffled = tiles;
+    if (seed > 0) std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(seed));
+    RowCollector out(crop.width(), crop.y0);
+    Film film(50, 70, layout, true, 1.5f, 2.2f, out);
+    for (const Tile& t : shuffled) {
+      ASSERT_TRUE(film.add(t));
+      out.mostRowsHeld = std::max(out.mostRowsHeld, film.rowsHeld());
+    }
+    ASSERT_TRUE(film.complete());
+    EXPECT_EQ(out.nextRow, crop.y1);
+    EXPECT_EQ(film.rowsHeld(), 0u);
+    EXPECT_TRUE(out.rgba == expected.rgba);
+    EXPECT_TRUE(out.depth == expected.depth);
+    // In bucket order the film holds one bucket row and its filter margins.
+    if (seed == 0) EXPECT_LE(out.mostRowsHeld, size_t(8 + 2 * 2));
+  }
+}
+
 TEST(Film, RefusesDuplicatesAndImpossibleTiles) {
   const PixelRect crop{0, 0, 16, 16};
   const BucketLayout layout(crop, 8, 8, 1, 1);

@@ -3,60 +3,136 @@
 #include "core/film/frame_name.h"
 #include "core/io/image_buffer.h"
 #include "core/io/image_format.h"
-#include "core/io/image_writer.h"
 #include "core/io/quantize.h"
 
 namespace reyes {
 
 namespace {
 
-ImageBuffer channelsFor(const FilmImage& image, const std::string& mode) {
-  ImageBuffer out(image.crop.width(), image.crop.height(), channelNamesForMode(mode));
-  out.x = image.crop.x0;
-  out.y = image.crop.y0;
-  out.fullWidth = image.xResolution;
-  out.fullHeight = image.yResolution;
+// Rows are queued for the writer at most this many bands ahead: a slow disk
+// holds the renderer back instead of growing the queue.
+constexpr size_t kMaxQueuedChunks = 8;
+
+// The display's channels over rows [y0, y1) of the crop.
+ImageBuffer channelsFor(const std::vector<std::string>& channels, const PixelRect& crop, int xres, int yres, int y0,
+                        int y1, const float* rgba, const float* depth) {
+  ImageBuffer out(crop.width(), y1 - y0, channels);
+  out.x = crop.x0;
+  out.y = y0;
+  out.fullWidth = xres;
+  out.fullHeight = yres;
   const size_t pixels = size_t(out.width) * size_t(out.height);
-  for (size_t c = 0; c < out.channels.size(); ++c) {
-    const std::string& name = out.channels[c];
-    const int rgba = name == "R" ? 0 : name == "G" ? 1 : name == "B" ? 2 : name == "A" ? 3 : -1;
-    for (size_t p = 0; p < pixels; ++p) {
-      float v = 0;
-      if (rgba >= 0)
-        v = image.rgba[p * 4 + size_t(rgba)];
-      else if (!image.depth.empty())
-        v = image.depth[p];
-      out.pixels[p * out.channels.size() + c] = v;
-    }
+  for (size_t c = 0; c < channels.size(); ++c) {
+    const std::string& name = channels[c];
+    const int k = name == "R" ? 0 : name == "G" ? 1 : name == "B" ? 2 : name == "A" ? 3 : -1;
+    for (size_t p = 0; p < pixels; ++p)
+      out.pixels[p * channels.size() + c] = k >= 0 ? rgba[p * 4 + size_t(k)] : depth ? depth[p] : 0.0f;
   }
   return out;
 }
 
 }  // namespace
 
-std::vector<std::string> writeDisplays(const FilmImage& image, const Options& options, int frame,
-                                       const std::string& overridePath, DiagnosticSink& sink) {
+DisplayStreams::DisplayStreams(const Options& options, int frame, const std::string& overridePath, int xResolution,
+                               int yResolution, const PixelRect& crop, DiagnosticSink& sink)
+    : xres_(xResolution), yres_(yResolution), crop_(crop) {
   std::vector<DisplaySpec> displays = options.displays;
   if (displays.empty()) displays.push_back({"ri.tif", "file", "rgba", {}});
   if (!overridePath.empty()) displays = {{overridePath, "file", displays.front().mode, displays.front().params}};
-
-  std::vector<std::string> written;
   for (const DisplaySpec& display : displays) {
-    const std::string path = expandFrameNumber(display.name, frame);
+    Display d;
+    d.path = expandFrameNumber(display.name, frame);
+    d.mode = display.mode;
+    d.channels = channelNamesForMode(display.mode);
     if (display.type == "framebuffer")
       sink.warnOnce("framebuffer", {}, "Display",
-                    "no framebuffer device here: writing \"" + path + "\" as an image file instead");
-    const ImageBuffer buffer = channelsFor(image, display.mode);
+                    "no framebuffer device here: writing \"" + d.path + "\" as an image file instead");
+    ImageBuffer header;
+    header.width = crop.width();
+    header.height = crop.height();
+    header.x = crop.x0;
+    header.y = crop.y0;
+    header.fullWidth = xResolution;
+    header.fullHeight = yResolution;
+    header.channels = d.channels;
+    const ImageFormat format = imageFormatFor(display.type, d.path);
     // OpenEXR holds the linear floats; integer formats follow Quantize.
-    const bool floats = imageFormatFor(display.type, path) == ImageFormat::OpenEXR;
+    const bool floats = format == ImageFormat::OpenEXR;
     const QuantizeSpec none{0, 0, 0, 0};
-    writeImage(path, display.type, buffer,
-               quantizeForChannels(buffer.channels, floats ? none : options.colorQuantize,
-                                   floats ? none : options.depthQuantize),
-               imageWriteOptionsFrom(display.params));
-    written.push_back(path);
+    d.stream = std::make_unique<ImageStream>(
+        d.path, format, header,
+        quantizeForChannels(d.channels, floats ? none : options.colorQuantize, floats ? none : options.depthQuantize),
+        imageWriteOptionsFrom(display.params));
+    displays_.push_back(std::move(d));
+  }
+  writer_ = std::thread([this] { writeLoop(); });
+}
+
+DisplayStreams::~DisplayStreams() { stop(); }
+
+void DisplayStreams::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    finished_ = true;
+  }
+  changed_.notify_all();
+  if (writer_.joinable()) writer_.join();
+}
+
+void DisplayStreams::rows(int y0, int y1, const float* rgba, const float* depth) {
+  const size_t pixels = size_t(crop_.width()) * size_t(std::max(0, y1 - y0));
+  Chunk chunk{y0, y1, std::vector<float>(rgba, rgba + pixels * 4),
+              depth ? std::vector<float>(depth, depth + pixels) : std::vector<float>()};
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.size() < kMaxQueuedChunks || error_; });
+  if (error_) return;  // commit() reports it
+  queue_.push_back(std::move(chunk));
+  lock.unlock();
+  changed_.notify_all();
+}
+
+void DisplayStreams::writeLoop() {
+  for (;;) {
+    Chunk chunk;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [&] { return !queue_.empty() || finished_; });
+      if (queue_.empty()) return;
+      chunk = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    changed_.notify_all();
+    try {
+      for (Display& d : displays_)
+        d.stream->write(channelsFor(d.channels, crop_, xres_, yres_, chunk.y0, chunk.y1, chunk.rgba.data(),
+                                    chunk.depth.empty() ? nullptr : chunk.depth.data()));
+    } catch (...) {
+      std::lock_guard lock(mutex_);
+      error_ = std::current_exception();
+      queue_.clear();
+      changed_.notify_all();
+      return;
+    }
+  }
+}
+
+std::vector<std::string> DisplayStreams::commit() {
+  stop();
+  if (error_) std::rethrow_exception(error_);
+  std::vector<std::string> written;
+  for (Display& d : displays_) {
+    d.stream->commit();
+    written.push_back(d.path);
   }
   return written;
+}
+
+std::vector<std::string> writeDisplays(const FilmImage& image, const Options& options, int frame,
+                                       const std::string& overridePath, DiagnosticSink& sink) {
+  DisplayStreams streams(options, frame, overridePath, image.xResolution, image.yResolution, image.crop, sink);
+  if (image.crop.height() > 0)
+    streams.rows(image.crop.y0, image.crop.y1, image.rgba.data(), image.depth.empty() ? nullptr : image.depth.data());
+  return streams.commit();
 }
 
 }  // namespace reyes

@@ -1,17 +1,65 @@
 #pragma once
 // Writes a frame's Display requests: each display's channels (by its mode),
 // quantized as the Quantize options say, through core/io.
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/film/film.h"
+#include "core/io/image_writer.h"
 #include "core/scene/options.h"
 #include "core/util/diagnostics.h"
 
 namespace reyes {
 
-// Returns the files written. `overridePath` (may be empty) replaces every
-// display with one file of the primary display's mode. Throws on a write error.
+// The frame's images, written while it renders: a streaming Film hands rows
+// over as they complete, and a thread of this object encodes and compresses
+// them into each display's file while the buckets below are rendered.
+// Nothing is visible until commit() renames the files into place; destroyed
+// before that, it leaves nothing behind.
+class DisplayStreams final : public FilmRows {
+ public:
+  // `overridePath` (may be empty) replaces every display with one file of the
+  // primary display's mode. Opens every file; throws on a bad display.
+  DisplayStreams(const Options& options, int frame, const std::string& overridePath, int xResolution,
+                 int yResolution, const PixelRect& crop, DiagnosticSink& sink);
+  ~DisplayStreams() override;
+
+  void rows(int y0, int y1, const float* rgba, const float* depth) override;
+  // After the last row: waits for the writer and returns the files written.
+  // Throws the first write error.
+  std::vector<std::string> commit();
+
+ private:
+  struct Chunk {
+    int y0, y1;
+    std::vector<float> rgba, depth;
+  };
+  struct Display {
+    std::string path, mode;
+    std::vector<std::string> channels;
+    std::unique_ptr<ImageStream> stream;
+  };
+  void writeLoop();
+  void stop();
+
+  int xres_, yres_;
+  PixelRect crop_;
+  std::vector<Display> displays_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Chunk> queue_;
+  bool finished_ = false;  // no more rows will come
+  std::exception_ptr error_;
+  std::thread writer_;
+};
+
+// The whole image at once. Returns the files written; throws on a write error.
 std::vector<std::string> writeDisplays(const FilmImage& image, const Options& options, int frame,
                                        const std::string& overridePath, DiagnosticSink& sink);
 

@@ -171,35 +171,58 @@ void writeImage(const std::string& path, const std::string& displayType, const I
   writeImage(path, imageFormatFor(displayType, path), image, quantizePerChannel, options);
 }
 
-void writeImage(const std::string& path, ImageFormat format, const ImageBuffer& image,
-                const std::vector<QuantizeSpec>& quantize, const ImageWriteOptions& options) {
-  auto fail = [&](const std::string& why) -> void { throw std::runtime_error("cannot write " + path + ": " + why); };
+struct ImageStream::State {
+  std::string path;
+  ImageFormat format;
+  ImageBuffer header;  // geometry and channels; no pixels
+  std::vector<QuantizeSpec> quantize;
+  ImageWriteOptions options;
+  Layout layout;
+  std::unique_ptr<OIIO::ImageOutput> out;
+  std::unique_ptr<AtomicFile> file;
+  int nextRow = 0;
+  bool open = false;
+
+  [[noreturn]] void fail(const std::string& why) const { throw std::runtime_error("cannot write " + path + ": " + why); }
+  std::string oiioError() const {
+    std::string why = out ? out->geterror() : OIIO::geterror();
+    return why.empty() ? std::string("OpenImageIO failed without saying why") : why;
+  }
+};
+
+ImageStream::ImageStream(const std::string& path, ImageFormat format, const ImageBuffer& header,
+                         const std::vector<QuantizeSpec>& quantize, const ImageWriteOptions& options)
+    : state_(std::make_unique<State>()) {
+  State& st = *state_;
+  st.path = path;
+  st.format = format;
+  st.header = header;
+  st.header.pixels.clear();
+  st.quantize = quantize;
+  st.options = options;
+  const ImageBuffer& image = st.header;
   // Everything that can be checked is checked before the file system is touched.
   if (image.width <= 0 || image.height <= 0)
-    fail("the image is empty (" + std::to_string(image.width) + " x " + std::to_string(image.height) + ")");
-  if (image.channels.empty()) fail("the image has no channels");
-  if (image.pixels.size() != size_t(image.width) * size_t(image.height) * image.channels.size())
-    fail("the pixel array holds " + std::to_string(image.pixels.size()) + " floats, expected " +
-         std::to_string(size_t(image.width) * size_t(image.height) * image.channels.size()));
+    st.fail("the image is empty (" + std::to_string(image.width) + " x " + std::to_string(image.height) + ")");
+  if (image.channels.empty()) st.fail("the image has no channels");
   if (quantize.size() != image.channels.size())
-    fail("got " + std::to_string(quantize.size()) + " quantize settings for " + std::to_string(image.channels.size()) +
-         " channels");
+    st.fail("got " + std::to_string(quantize.size()) + " quantize settings for " +
+            std::to_string(image.channels.size()) + " channels");
   if (image.x < 0 || image.y < 0 || image.x + image.width > image.displayWidth() ||
       image.y + image.height > image.displayHeight())
-    fail("the data window does not fit the display window");
+    st.fail("the data window does not fit the display window");
   for (size_t c = 0; c < quantize.size(); ++c) {
     try {
       validateQuantize(quantize[c], image.channels[c]);
     } catch (const std::exception& e) {
-      fail(e.what());
+      st.fail(e.what());
     }
   }
 
-  const Layout layout = plan(format, image, quantize, options, path);
-  auto out = OIIO::ImageOutput::create(formatName(format));
-  if (!out) fail(std::string("OpenImageIO has no ") + formatName(format) + " writer: " + OIIO::geterror());
-  const Encoded encoded = encode(format, image, quantize, layout);
-
+  st.layout = plan(format, image, quantize, options, path);
+  st.out = OIIO::ImageOutput::create(formatName(format));
+  if (!st.out) st.fail(std::string("OpenImageIO has no ") + formatName(format) + " writer: " + OIIO::geterror());
+  const Layout& layout = st.layout;
   const int nch = int(layout.source.size());
   OIIO::ImageSpec spec(image.width, image.height, nch, layout.fileFormats[0]);
   const bool perChannel = std::any_of(layout.fileFormats.begin(), layout.fileFormats.end(),
@@ -231,23 +254,60 @@ void writeImage(const std::string& path, ImageFormat format, const ImageBuffer& 
     spec.attribute("compression", "zip");
   else if (format == ImageFormat::JPEG)
     spec.attribute("compression", "jpeg:98");
-  if (format == ImageFormat::PNG) spec.attribute("oiio:UnassociatedAlpha", 1);  // divided above
+  if (format == ImageFormat::PNG) spec.attribute("oiio:UnassociatedAlpha", 1);  // divided in encode()
 
-  auto oiioError = [&] {
-    std::string why = out->geterror();
-    return why.empty() ? std::string("OpenImageIO failed without saying why") : why;
-  };
-  AtomicFile file(path);
-  if (!out->open(file.tempPath(), spec)) fail(oiioError());
-  if (!out->write_image(oiioType(encoded.type), encoded.data.data())) {
-    const std::string why = oiioError();
-    out->close();
-    fail(why);
+  st.file = std::make_unique<AtomicFile>(path);
+  if (!st.out->open(st.file->tempPath(), spec)) st.fail(st.oiioError());
+  st.open = true;
+  st.nextRow = image.y;
+}
+
+ImageStream::~ImageStream() {
+  // Not committed: close the file; the AtomicFile removes the temporary.
+  if (state_ && state_->open) state_->out->close();
+}
+
+void ImageStream::write(const ImageBuffer& rows) {
+  State& st = *state_;
+  if (!st.open) st.fail("the image is already complete");
+  if (rows.width != st.header.width || rows.x != st.header.x || rows.channels != st.header.channels ||
+      rows.y != st.nextRow || rows.height <= 0 || rows.y + rows.height > st.header.y + st.header.height ||
+      rows.pixels.size() != size_t(rows.width) * size_t(rows.height) * rows.channels.size())
+    st.fail("rows " + std::to_string(rows.y) + " to " + std::to_string(rows.y + rows.height) +
+            " do not continue the image (next row " + std::to_string(st.nextRow) + ")");
+  const Encoded encoded = encode(st.format, rows, st.quantize, st.layout);
+  if (!st.out->write_scanlines(rows.y, rows.y + rows.height, 0, oiioType(encoded.type), encoded.data.data())) {
+    const std::string why = st.oiioError();
+    st.out->close();
+    st.open = false;
+    st.fail(why);
   }
-  if (!out->close()) fail(oiioError());
-  out.reset();
-  if (options.beforeCommit) options.beforeCommit(file.tempPath());
-  file.commit();
+  st.nextRow = rows.y + rows.height;
+}
+
+void ImageStream::commit() {
+  State& st = *state_;
+  if (!st.open) st.fail("the image was abandoned");
+  if (st.nextRow != st.header.y + st.header.height)
+    st.fail("only rows up to " + std::to_string(st.nextRow) + " of " +
+            std::to_string(st.header.y + st.header.height) + " were written");
+  st.open = false;
+  if (!st.out->close()) st.fail(st.oiioError());
+  st.out.reset();
+  if (st.options.beforeCommit) st.options.beforeCommit(st.file->tempPath());
+  st.file->commit();
+}
+
+void writeImage(const std::string& path, ImageFormat format, const ImageBuffer& image,
+                const std::vector<QuantizeSpec>& quantize, const ImageWriteOptions& options) {
+  if (image.pixels.size() != size_t(std::max(0, image.width)) * size_t(std::max(0, image.height)) * image.channels.size())
+    throw std::runtime_error("cannot write " + path + ": the pixel array holds " + std::to_string(image.pixels.size()) +
+                             " floats, expected " +
+                             std::to_string(size_t(std::max(0, image.width)) * size_t(std::max(0, image.height)) *
+                                            image.channels.size()));
+  ImageStream stream(path, format, image, quantize, options);
+  stream.write(image);
+  stream.commit();
 }
 
 }  // namespace reyes

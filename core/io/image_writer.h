@@ -19,6 +19,7 @@
 // JPEG drops the alpha channel (premultiplied colour is the image over black).
 // The dither position (x, y) is the pixel's position in the full image.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,31 @@ struct ImageWriteOptions {
 // Display parameters this layer understands: "exrpixeltype" ("half" or
 // "float") and "compression". Throws RibError at a parameter of the wrong type.
 ImageWriteOptions imageWriteOptionsFrom(const ParamList& displayParams);
+
+// An image written a band of rows at a time, top first, as the renderer
+// finishes them, to a temporary file that commit() renames over the target
+// (destroyed without commit(), nothing is left behind). The constructor checks
+// everything it can before touching the file system; every error throws
+// std::runtime_error with the file name and the reason.
+class ImageStream {
+ public:
+  // `header`: the whole image's size, window and channels (its pixels are not used).
+  ImageStream(const std::string& path, ImageFormat format, const ImageBuffer& header,
+              const std::vector<QuantizeSpec>& quantizePerChannel, const ImageWriteOptions& options = {});
+  ~ImageStream();
+  ImageStream(const ImageStream&) = delete;
+  ImageStream& operator=(const ImageStream&) = delete;
+
+  // The next rows: the header's width, x and channels; rows.y is the first
+  // row's place in the display window.
+  void write(const ImageBuffer& rows);
+  // After the last row.
+  void commit();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 // quantizePerChannel: one entry per image channel (see quantizeForChannels()).
 // The format comes from imageFormatFor(displayType, path). Throws

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -51,6 +52,54 @@ TEST(ImageWriter, OpenExrFloatRoundTripIsExact) {
   EXPECT_EQ(r.spec.format, OIIO::TypeDesc::FLOAT);
   ASSERT_EQ(r.floats.size(), img.pixels.size());
   for (size_t i = 0; i < img.pixels.size(); ++i) ASSERT_EQ(r.floats[i], img.pixels[i]) << i;
+}
+
+// Rows [y0, y1) of an image, as the film streams them.
+ImageBuffer rowsOf(const ImageBuffer& img, int y0, int y1) {
+  ImageBuffer rows(img.width, y1 - y0, img.channels);
+  rows.x = img.x;
+  rows.y = img.y + y0;
+  rows.fullWidth = img.fullWidth;
+  rows.fullHeight = img.fullHeight;
+  std::copy(img.pixels.begin() + std::ptrdiff_t(size_t(y0) * size_t(img.width) * img.channelCount()),
+            img.pixels.begin() + std::ptrdiff_t(size_t(y1) * size_t(img.width) * img.channelCount()),
+            rows.pixels.begin());
+  return rows;
+}
+
+TEST(ImageStream, BandsOfRowsWriteTheSameFileAsTheWholeImage) {
+  // Dithered 8-bit TIFF and float EXR, in bands of uneven height.
+  ScratchDir dir;
+  const ImageBuffer img = pattern(9, 11, {"R", "G", "B", "A"});
+  for (const char* name : {"out.tif", "out.exr"}) {
+    const bool exr = std::string(name) == "out.exr";
+    const auto q = all(exr ? kFloat : k8, 4);
+    writeImage(dir / (std::string("whole-") + name), exr ? "openexr" : "tiff", img, q);
+    ImageStream stream(dir / name, exr ? ImageFormat::OpenEXR : ImageFormat::TIFF, img, q);
+    for (auto [y0, y1] : {std::pair{0, 4}, {4, 5}, {5, 11}}) stream.write(rowsOf(img, y0, y1));
+    // Nothing is visible before commit().
+    EXPECT_FALSE(std::filesystem::exists(dir / name));
+    stream.commit();
+    const ReadImage a = readImage(dir / (std::string("whole-") + name)), b = readImage(dir / name);
+    EXPECT_TRUE(a.native == b.native) << name;
+    EXPECT_TRUE(a.floats == b.floats) << name;
+  }
+}
+
+TEST(ImageStream, RefusesRowsOutOfOrderAndLeavesNothingWhenAbandoned) {
+  ScratchDir dir;
+  const ImageBuffer img = pattern(6, 6, {"R", "G", "B"});
+  {
+    ImageStream stream(dir / "a.exr", ImageFormat::OpenEXR, img, all(kFloat, 3));
+    stream.write(rowsOf(img, 0, 2));
+    EXPECT_THROW(stream.write(rowsOf(img, 3, 4)), std::runtime_error);  // row 2 skipped
+    EXPECT_THROW(stream.commit(), std::runtime_error);                  // rows missing
+  }
+  {
+    ImageStream stream(dir / "b.exr", ImageFormat::OpenEXR, img, all(kFloat, 3));
+    stream.write(rowsOf(img, 0, 3));
+  }  // destroyed without commit()
+  EXPECT_TRUE(dir.entries().empty());  // neither the targets nor temporaries
 }
 
 TEST(ImageWriter, OpenExrHalfAndQuantizedChannels) {

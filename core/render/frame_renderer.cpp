@@ -4,6 +4,8 @@
 #include <tbb/task_arena.h>
 
 #include <atomic>
+#include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -11,11 +13,14 @@
 
 namespace reyes {
 
-FilmImage renderFrame(const Scene& scene, const FrameContext& frame, const RenderSettings& settings,
-                      RenderStats& stats) {
+namespace {
+
+// Renders every bucket of the frame into `film`, on threads.
+void renderBuckets(const Scene& scene, const FrameContext& frame, const RenderSettings& settings, RenderStats& stats,
+                   const std::function<Film&(int buckets)>& makeFilm) {
   PreparedScene prepared(scene, frame, stats);
   const int buckets = frame.layout.count();
-  Film film(frame.camera.xResolution(), frame.camera.yResolution(), frame.camera.cropRect(), buckets, frame.wantDepth);
+  Film& film = makeFilm(buckets);
 
   int threads = settings.threads > 0 ? settings.threads : int(std::thread::hardware_concurrency());
   threads = std::max(1, std::min(threads, std::max(1, buckets)));
@@ -44,7 +49,29 @@ FilmImage renderFrame(const Scene& scene, const FrameContext& frame, const Rende
     tbb::task_arena arena(threads);
     arena.execute([&] { tbb::parallel_for(0, threads, work, tbb::simple_partitioner()); });
   }
-  return film.resolve(frame.options.exposureGain, frame.options.exposureGamma);
+}
+
+}  // namespace
+
+FilmImage renderFrame(const Scene& scene, const FrameContext& frame, const RenderSettings& settings,
+                      RenderStats& stats) {
+  std::unique_ptr<Film> film;
+  renderBuckets(scene, frame, settings, stats, [&](int buckets) -> Film& {
+    film = std::make_unique<Film>(frame.camera.xResolution(), frame.camera.yResolution(), frame.camera.cropRect(),
+                                  buckets, frame.wantDepth);
+    return *film;
+  });
+  return film->resolve(frame.options.exposureGain, frame.options.exposureGamma);
+}
+
+void renderFrame(const Scene& scene, const FrameContext& frame, const RenderSettings& settings, RenderStats& stats,
+                 FilmRows& out) {
+  std::unique_ptr<Film> film;
+  renderBuckets(scene, frame, settings, stats, [&](int) -> Film& {
+    film = std::make_unique<Film>(frame.camera.xResolution(), frame.camera.yResolution(), frame.layout,
+                                  frame.wantDepth, frame.options.exposureGain, frame.options.exposureGamma, out);
+    return *film;
+  });
 }
 
 }  // namespace reyes

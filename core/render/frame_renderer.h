@@ -18,5 +18,9 @@ struct RenderSettings {
 
 FilmImage renderFrame(const Scene& scene, const FrameContext& frame, const RenderSettings& settings,
                       RenderStats& stats);
+// The same, streaming: each row goes to `out` as soon as the buckets reaching
+// it are done, and only that band of rows is held.
+void renderFrame(const Scene& scene, const FrameContext& frame, const RenderSettings& settings, RenderStats& stats,
+                 FilmRows& out);
 
 }  // namespace reyes
