@@ -85,29 +85,34 @@ BucketHider::BucketHider(const FrameContext& frame, int bucket)
   cellSample_.resize(samples);
   const int spp = nx_ * ny_;
   const float ox = float(rect_.x0), oy = float(rect_.y0);
-  for (int y = rect_.y0; y < rect_.y1; ++y)
+  const PixelSample* table = frame.pattern.all().data();
+  const int width = rect_.width();
+  for (int y = rect_.y0; y < rect_.y1; ++y) {
+    const size_t rowCells = size_t(y - rect_.y0) * size_t(ny_) * size_t(cellColumns_);
     for (int x = rect_.x0; x < rect_.x1; ++x) {
       const uint32_t first = frame.pattern.firstSample(x, y);
-      const PixelSample* pixel = &frame.pattern.all()[first];
+      const PixelSample* pixel = table + first;
+      const uint32_t pixelIndex = uint32_t((y - rect_.y0) * width + (x - rect_.x0));
+      const size_t pixelCells = rowCells + size_t(x - rect_.x0) * size_t(nx_);
       for (int k = 0; k < spp; ++k) {
         size_t cell;
         if (stratified_) {
           // The pattern puts one sample in each of the pixel's nx x ny strata.
-          const int cx = (x - rect_.x0) * nx_ + std::min(nx_ - 1, int(pixel[k].offset.x * float(nx_)));
-          const int cy = (y - rect_.y0) * ny_ + std::min(ny_ - 1, int(pixel[k].offset.y * float(ny_)));
-          cell = size_t(cy) * size_t(cellColumns_) + size_t(cx);
-          position_[cell] = glm::vec2(placeInCell(float(x), pixel[k].offset.x, ox, nx_, cx),
-                                      placeInCell(float(y), pixel[k].offset.y, oy, ny_, cy));
+          const SamplePattern::Stratum st = frame.pattern.stratum(first + uint32_t(k));
+          cell = pixelCells + size_t(st.y) * size_t(cellColumns_) + st.x;
+          position_[cell] =
+              glm::vec2(placeInCell(float(x), pixel[k].offset.x, ox, nx_, (x - rect_.x0) * nx_ + st.x),
+                        placeInCell(float(y), pixel[k].offset.y, oy, ny_, (y - rect_.y0) * ny_ + st.y));
         } else {
           // Sample k takes the pixel's cell k; bounds visit the whole pixel.
-          const int cx = (x - rect_.x0) * nx_ + k % nx_, cy = (y - rect_.y0) * ny_ + k / nx_;
-          cell = size_t(cy) * size_t(cellColumns_) + size_t(cx);
+          cell = pixelCells + size_t(k / nx_) * size_t(cellColumns_) + size_t(k % nx_);
           position_[cell] = glm::vec2(float(x) + pixel[k].offset.x, float(y) + pixel[k].offset.y);
         }
-        cellPixel_[cell] = uint32_t((y - rect_.y0) * rect_.width() + (x - rect_.x0));
+        cellPixel_[cell] = pixelIndex;
         cellSample_[cell] = first + uint32_t(k);
       }
     }
+  }
 }
 
 void BucketHider::hit(size_t s, float z, const glm::vec3& color, const glm::vec3& opacity, const RasterGrid& grid) {

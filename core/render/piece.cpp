@@ -243,6 +243,7 @@ void Piece::splitInto(bool alongU, float fraction, bool eyeSplit, const FrameCon
     auto child = make(*surface_, r, childBound, eyeSplits_ + (eyeSplit ? 1 : 0), frame);
     if (!child) continue;
     for (int k = 0; k < 4; ++k) child->seams_[k] = side == 0 ? seamsA[k] : seamsB[k];
+    child->dyadic_ = dyadic_ && fraction == 0.5f;
     // A child touches no bucket its parent does not (bounds nest).
     child->bucketI0 = std::max(child->bucketI0, bucketI0);
     child->bucketJ0 = std::max(child->bucketJ0, bucketJ0);
@@ -258,7 +259,7 @@ void Piece::splitInto(bool alongU, float fraction, bool eyeSplit, const FrameCon
 }
 
 std::shared_ptr<const RasterGrid> Piece::grid(const FrameContext& frame, RenderStats& stats) {
-  std::call_once(gridMade_, [&] { grid_ = makeRasterGrid(*surface_, uv_, nu_, nv_, seams_, frame, stats); });
+  std::call_once(gridMade_, [&] { grid_ = makeRasterGrid(*surface_, uv_, nu_, nv_, seams_, !dyadic_, frame, stats); });
   return grid_;
 }
 

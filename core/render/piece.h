@@ -56,6 +56,10 @@ class Piece {
   UvRect uv_;
   Bound3 bound_;
   int eyeSplits_;
+  // Every split above was at a midpoint: the piece's extent along each of its
+  // seams is one of the seam's bisection intervals, so a grid diced at
+  // Seam::segmentsNeeded() already has a vertex at every bisection point.
+  bool dyadic_ = true;
   // The seams the piece's edges lie on: v = v0, v = v1, u = u0, u = u1.
   std::shared_ptr<const Seam> seams_[4];
   std::once_flag decided_;

@@ -37,7 +37,7 @@ float windingOf(const std::vector<glm::vec3>& r, int nu, int i, int j) {
 
 // Moves the grid's boundary vertices onto the piece's seams, so that grids
 // diced at different rates on either side of a seam meet without cracks.
-void placeOnSeams(const Surface& surface, const UvRect& uv, const std::shared_ptr<const Seam> seams[4],
+void placeOnSeams(const Surface& surface, const UvRect& uv, const std::shared_ptr<const Seam> seams[4], bool snap,
                   const FrameContext& frame, ShadingGrid& grid) {
   const int nu = grid.nu, nv = grid.nv;
   const SeamMetric metric{surface, frame.camera, std::sqrt(std::max(surface.attributes().shadingRate, 1e-4f))};
@@ -47,7 +47,7 @@ void placeOnSeams(const Surface& surface, const UvRect& uv, const std::shared_pt
     ts.resize(size_t(count));
     ps.resize(size_t(count));
     for (int k = 0; k < count; ++k) ts[size_t(k)] = Surface::latticeValue(t0, t1, k, count);
-    seam.snap(metric, ts.data(), count);
+    if (snap) seam.snap(metric, ts.data(), count);
     seam.positions(metric, ts.data(), count, ps.data());
     for (int k = 0; k < count; ++k) grid.P[index(k)] = ps[size_t(k)];
   };
@@ -78,15 +78,15 @@ const std::vector<std::shared_ptr<const LightShader>>& lightsReaching(
 }  // namespace
 
 std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const UvRect& uv, int nu, int nv,
-                                                 const std::shared_ptr<const Seam> seams[4], const FrameContext& frame,
-                                                 RenderStats& stats) {
+                                                 const std::shared_ptr<const Seam> seams[4], bool snapToSeams,
+                                                 const FrameContext& frame, RenderStats& stats) {
   const auto diceStart = Clock::now();
   const Attributes& attrs = surface.attributes();
   // One grid per thread, reused: dice() resets every variable it fills, and
   // reusing the arrays saves allocating and clearing them for every grid.
   thread_local ShadingGrid grid;
   surface.dice(uv, nu, nv, grid);
-  if (seams[0]) placeOnSeams(surface, uv, seams, frame, grid);
+  if (seams[0]) placeOnSeams(surface, uv, seams, snapToSeams, frame, grid);
   const size_t n = grid.size();
 
   auto out = std::make_shared<RasterGrid>();

@@ -31,11 +31,12 @@ struct RasterGrid {
 };
 
 // Dices piece `uv` of `surface` into an nu x nv grid, places its boundary on
-// the piece's seams (v = v0, v = v1, u = u0, u = u1), shades it and projects
-// it. Returns nullptr when nothing of it can be seen (all back-facing under
+// the piece's seams (v = v0, v = v1, u = u0, u = u1; snapping its vertices to
+// their bisection points when the piece was cut off a midpoint), shades it
+// and projects it. Returns nullptr when nothing of it can be seen (all back-facing under
 // Sides 1, or all clipped).
 std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const UvRect& uv, int nu, int nv,
-                                                 const std::shared_ptr<const Seam> seams[4], const FrameContext& frame,
-                                                 RenderStats& stats);
+                                                 const std::shared_ptr<const Seam> seams[4], bool snapToSeams,
+                                                 const FrameContext& frame, RenderStats& stats);
 
 }  // namespace reyes

@@ -85,6 +85,7 @@ SamplePattern::SamplePattern(int xSamples, int ySamples, int frame, bool needTim
       needLens_(needLens) {
   const int spp = nx_ * ny_;
   table_.resize(size_t(kPatterns) * size_t(spp));
+  strata_.resize(table_.size());
   std::vector<uint8_t> taken(static_cast<size_t>(spp));
   for (uint32_t p = 0; p < kPatterns; ++p) {
     std::fill(taken.begin(), taken.end(), 0);
@@ -94,6 +95,7 @@ SamplePattern::SamplePattern(int xSamples, int ySamples, int frame, bool needTim
       // The same cell rule as the hider's.
       const int cx = std::min(nx_ - 1, int(s.offset.x * float(nx_)));
       const int cy = std::min(ny_ - 1, int(s.offset.y * float(ny_)));
+      strata_[size_t(p) * size_t(spp) + size_t(k)] = {uint16_t(cx), uint16_t(cy)};
       uint8_t& t = taken[size_t(cy) * size_t(nx_) + size_t(cx)];
       if (t) stratifiedOnGrid_ = false;
       t = 1;

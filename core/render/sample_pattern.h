@@ -43,6 +43,12 @@ class SamplePattern {
   // all()[firstSample(px, py) + k].
   const std::vector<PixelSample>& all() const { return table_; }
   uint32_t firstSample(int px, int py) const { return patternOf(px, py) * uint32_t(nx_ * ny_); }
+  // The cell (stratum) of the pixel's nx x ny grid that table sample s lies
+  // in: min(n - 1, int(offset * n)) in x and y, the hider's cell rule.
+  struct Stratum {
+    uint16_t x, y;
+  };
+  Stratum stratum(uint32_t s) const { return strata_[s]; }
 
   // A pattern scrambled by `seed`, computed directly (the table holds these).
   PixelSample generate(uint32_t seed, int k) const;
@@ -67,6 +73,7 @@ class SamplePattern {
   bool needTime_, needLens_;
   bool stratifiedOnGrid_ = true;
   std::vector<PixelSample> table_;
+  std::vector<Stratum> strata_;  // one per table sample
 };
 
 }  // namespace reyes

@@ -73,9 +73,13 @@ TEST(StressShading, APoleViewedHeadOnShadesLikeItsNeighbours) {
 // 1 / sqrt(1 + 4 k^2 r^2). And the centre of a disk, where dP/du = 0 as well,
 // shades exactly 1 like the rest of it.
 // Known finding, disabled: near the apex the image is ~1.2% darker than this
-// truth (0.9757 against 0.9877 one pixel from it, at shading rates 4 and 1
-// alike), smoothly, not a dot. Either the apex normals or this truth is off;
-// not yet investigated.
+// truth (0.9757 against 0.9877), smoothly, not a dot. The normals are right;
+// the dicing is not: z is linear in v but r grows as sqrt(z), so the first
+// ring of vertices round the apex lies ~7.5 pixels out (the rate estimate sums
+// the lattice's segments, assuming an even parametric speed), and smooth
+// shading interpolates linearly across that ring: 1 - (1 - 0.948) * 3.6 / 7.5
+// = 0.975. Fix: a dicing estimate that bounds the largest segment, not the
+// mean (it would dice spheres seen edge-on more finely too).
 TEST(StressShading, DISABLED_ApexOfAParaboloidShadesRight) {
   const int w = 64, h = 64;
   const double rmax = 30, zmax = 20, k = zmax / (rmax * rmax);
