@@ -90,7 +90,9 @@ TEST(Film, StreamsEveryRowOnceInOrderAsTheWholeFilmWouldResolveIt) {
     EXPECT_TRUE(out.rgba == expected.rgba);
     EXPECT_TRUE(out.depth == expected.depth);
     // In bucket order the film holds one bucket row and its filter margins.
-    if (seed == 0) EXPECT_LE(out.mostRowsHeld, size_t(8 + 2 * 2));
+    if (seed == 0) {
+      EXPECT_LE(out.mostRowsHeld, size_t(8 + 2 * 2));
+    }
   }
 }
 
