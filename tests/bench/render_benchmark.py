@@ -19,6 +19,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import time
 
 PEERS = {"openRender": 3.7, "Aqsis": 6.3}
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -30,9 +31,14 @@ def render(reyes, scene_text, threads, workdir, tag):
         f.write(scene_text)
     stats = os.path.join(workdir, tag + ".json")
     out = os.path.join(workdir, tag + ".exr")
+    start = time.monotonic()
     subprocess.run([reyes, rib, "-o", out, "--threads", str(threads), "--stats", stats, "--quiet"], check=True)
+    command_seconds = time.monotonic() - start
     with open(stats) as f:
-        return json.load(f)
+        report = json.load(f)
+    # The whole command, process start-up (loading the shared libraries) included.
+    report["command_seconds"] = command_seconds
+    return report
 
 
 def main():
@@ -50,14 +56,15 @@ def main():
         runs = [render(reyes, scene, 1, work, f"run{k}") for k in range(args.runs)]
         walls = [r["wall_seconds"] for r in runs]
         median = statistics.median(walls)
-        # Without writing the EXR (zip compression runs after the render).
+        command = statistics.median(r["command_seconds"] for r in runs)
+        # Without what is left of writing the EXR after the last bucket.
         render_only = statistics.median(r["wall_seconds"] - sum(f["write_seconds"] for f in r["frames"]) for r in runs)
         base = runs[0]
         sizes = []
         for scale, (w, h) in (("1x", (1280, 720)), ("4x", (2560, 1440)), ("16x", (5120, 2880))):
             s = render(reyes, scene.replace("Format 1280 720 1", f"Format {w} {h} 1"), 1, work, "mem" + scale)
-            # The film holds 6 floats a pixel while rendering, the resolved image 5 and the
-            # written channels 4: about 60 bytes a pixel that any renderer must hold.
+            # The film streams rows to the file: memory should follow the work in
+            # flight (buckets, split trees), not the pixel count.
             sizes.append({"resolution": f"{w}x{h}", "pixels": w * h, "peak_memory_mib": s["peak_memory_bytes"] / 2**20,
                           "wall_seconds": s["wall_seconds"]})
 
@@ -67,6 +74,7 @@ def main():
         "threads": 1,
         "runs": walls,
         "median_wall_seconds": median,
+        "median_command_seconds": command,
         "median_render_seconds_without_output": render_only,
         "cpu_seconds": base["cpu_seconds"],
         "peak_memory_mib": base["peak_memory_bytes"] / 2**20,
@@ -77,6 +85,7 @@ def main():
         "speedup_vs_peers": {k: v / median for k, v in PEERS.items()},
         "goal": "at most half of openRender's time: <= %.2f s" % (PEERS["openRender"] / 2),
         "goal_met": median <= PEERS["openRender"] / 2,
+        "goal_met_by_whole_command": command <= PEERS["openRender"] / 2,
         "memory_by_resolution": sizes,
     }
     with open(os.path.join(args.out, "render_benchmark.json"), "w") as f:
@@ -86,12 +95,14 @@ def main():
         "",
         "| renderer | wall time (s) | relative |",
         "|---|---|---|",
-        f"| NetReyes (median of {len(walls)}) | {median:.2f} | 1.00 |",
-        f"| NetReyes, without writing the EXR | {render_only:.2f} | |",
+        f"| NetReyes (median of {len(walls)}, in-process wall_seconds) | {median:.2f} | 1.00 |",
+        f"| NetReyes, the whole command (process start-up included) | {command:.2f} | |",
+        f"| NetReyes, without the EXR's tail after the last bucket | {render_only:.2f} | |",
     ]
     for name, secs in PEERS.items():
         lines.append(f"| {name} (quoted) | {secs:.2f} | {secs / median:.2f}x slower |")
-    lines += ["", f"Goal: at most {PEERS['openRender'] / 2:.2f} s: {'met' if report['goal_met'] else 'NOT met'}.",
+    lines += ["", f"Goal: at most {PEERS['openRender'] / 2:.2f} s: {'met' if report['goal_met'] else 'NOT met'} "
+              f"in-process, {'met' if report['goal_met_by_whole_command'] else 'NOT met'} by the whole command.",
               f"Micropolygons: {t['micropolygons']}, grids: {t['grids']}, peak memory {report['peak_memory_mib']:.0f} MiB.",
               "", "Phase times (s): " + ", ".join(f"{k} {v:.2f}" for k, v in t["phase_seconds"].items()),
               "", "| resolution | pixels | peak memory (MiB) | wall (s) |", "|---|---|---|---|"]
