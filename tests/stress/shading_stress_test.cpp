@@ -99,6 +99,39 @@ TEST(StressShading, DISABLED_ApexOfAParaboloidShadesRight) {
     }
 }
 
+// What the issue asks of a pole: no dot. The shade falls off smoothly from
+// the apex, so the four pixels round it are the brightest of the image, and
+// a ring farther out is darker than those nearer in, at every shading rate.
+// (A pole shaded from a wrong normal shows as a dark dot: the test fails when
+// the apex vertices' normals are tilted sideways. Zeroed normals are repaired
+// before shading and pass.)
+TEST(StressShading, ApexOfAParaboloidShowsNoDot) {
+  const int w = 64, h = 64;
+  for (const char* rate : {"4", "1", "0.25"}) {
+    const Rendered para = render(headOn(w, h) + "ShadingRate " + std::string(rate) +
+                                 "\nTranslate 0 0 50\nParaboloid 30 0 20 360\nWorldEnd\n");
+    ASSERT_EQ(para.errors, 0);
+    EXPECT_EQ(nonFiniteValues(para.image), 0);
+    // Mean shade of the pixels whose centres lie between radii r0 and r1 of the apex.
+    auto ring = [&](double r0, double r1) {
+      double sum = 0;
+      int n = 0;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const double d = std::hypot(x + 0.5 - w / 2, y + 0.5 - h / 2);
+          if (d >= r0 && d < r1) sum += para.channel(x, y, 0), ++n;
+        }
+      return sum / n;
+    };
+    const double apex = ring(0, 1), near = ring(1, 3), far = ring(3, 6);
+    // Float rounding of the interpolated shade: 1e-5.
+    EXPECT_GE(apex, near - 1e-5) << "ShadingRate " << rate;
+    EXPECT_GE(near, far - 1e-5) << "ShadingRate " << rate;
+    EXPECT_LE(apex, 1.0 + 1e-5) << "ShadingRate " << rate;
+    EXPECT_GT(far, 0.9) << "ShadingRate " << rate;  // lit: 1 / sqrt(1 + 4 k^2 r^2) > 0.99 there
+  }
+}
+
 TEST(StressShading, CentreOfADiskShadesLikeTheRest) {
   const int w = 64, h = 64;
   const Rendered disk = render(headOn(w, h) + "ShadingRate 4\nTranslate 0 0 50\nDisk 0 25 360\nWorldEnd\n");
