@@ -55,10 +55,7 @@ class Cone final : public Quadric {
 void makeCone(const PrimitiveSetup& setup, double height, double radius, double thetamax, const ParamList& params,
               SurfaceList& out) {
   checkFiniteArguments(setup, {height, radius, thetamax});
-  const CameraTransform xf = checkedTransform(setup);
-  auto s = std::make_unique<Cone>(setup, xf, height, radius, thetamax);
-  if (s->empty()) s.reset();
-  addQuadric(setup, params, std::move(s), out);
+  buildQuadric<Cone>(setup, params, out, height, radius, thetamax);
 }
 
 }  // namespace reyes

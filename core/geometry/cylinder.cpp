@@ -60,10 +60,7 @@ class Cylinder final : public Quadric {
 void makeCylinder(const PrimitiveSetup& setup, double radius, double zmin, double zmax, double thetamax,
                   const ParamList& params, SurfaceList& out) {
   checkFiniteArguments(setup, {radius, zmin, zmax, thetamax});
-  const CameraTransform xf = checkedTransform(setup);
-  auto s = std::make_unique<Cylinder>(setup, xf, radius, zmin, zmax, thetamax);
-  if (s->empty()) s.reset();
-  addQuadric(setup, params, std::move(s), out);
+  buildQuadric<Cylinder>(setup, params, out, radius, zmin, zmax, thetamax);
 }
 
 }  // namespace reyes

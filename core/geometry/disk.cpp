@@ -55,10 +55,7 @@ class Disk final : public Quadric {
 void makeDisk(const PrimitiveSetup& setup, double height, double radius, double thetamax, const ParamList& params,
               SurfaceList& out) {
   checkFiniteArguments(setup, {height, radius, thetamax});
-  const CameraTransform xf = checkedTransform(setup);
-  auto s = std::make_unique<Disk>(setup, xf, height, radius, thetamax);
-  if (s->empty()) s.reset();
-  addQuadric(setup, params, std::move(s), out);
+  buildQuadric<Disk>(setup, params, out, height, radius, thetamax);
 }
 
 }  // namespace reyes

@@ -82,10 +82,7 @@ class Hyperboloid final : public Quadric {
 void makeHyperboloid(const PrimitiveSetup& setup, const glm::dvec3& point1, const glm::dvec3& point2, double thetamax,
                      const ParamList& params, SurfaceList& out) {
   checkFiniteArguments(setup, {point1.x, point1.y, point1.z, point2.x, point2.y, point2.z, thetamax});
-  const CameraTransform xf = checkedTransform(setup);
-  auto s = std::make_unique<Hyperboloid>(setup, xf, point1, point2, thetamax);
-  if (s->empty()) s.reset();
-  addQuadric(setup, params, std::move(s), out);
+  buildQuadric<Hyperboloid>(setup, params, out, point1, point2, thetamax);
 }
 
 }  // namespace reyes

@@ -93,10 +93,7 @@ class Paraboloid final : public Quadric {
 void makeParaboloid(const PrimitiveSetup& setup, double rmax, double zmin, double zmax, double thetamax,
                     const ParamList& params, SurfaceList& out) {
   checkFiniteArguments(setup, {rmax, zmin, zmax, thetamax});
-  const CameraTransform xf = checkedTransform(setup);
-  auto s = std::make_unique<Paraboloid>(setup, xf, rmax, zmin, zmax, thetamax);
-  if (s->empty()) s.reset();
-  addQuadric(setup, params, std::move(s), out);
+  buildQuadric<Paraboloid>(setup, params, out, rmax, zmin, zmax, thetamax);
 }
 
 }  // namespace reyes

@@ -112,6 +112,15 @@ void checkFiniteArguments(const PrimitiveSetup& setup, std::initializer_list<dou
 // Reads the primvars (uniform 1, varying/vertex/facevarying 4 at the corners)
 // into q and appends it; with a null q (no area) only checks the primvars.
 void addQuadric(const PrimitiveSetup& setup, const ParamList& params, std::unique_ptr<Quadric> q, SurfaceList& out);
+// The rest of every quadric's factory: the surface Q built with the checked
+// transform and `args` (none when it has no area), then addQuadric().
+template <typename Q, typename... Args>
+void buildQuadric(const PrimitiveSetup& setup, const ParamList& params, SurfaceList& out, const Args&... args) {
+  const CameraTransform xf = checkedTransform(setup);
+  auto q = std::make_unique<Q>(setup, xf, args...);
+  if (q->empty()) q.reset();
+  addQuadric(setup, params, std::move(q), out);
+}
 // +1 or -1 (+1 for zero).
 inline double signOf(double x) { return x < 0 ? -1.0 : 1.0; }
 

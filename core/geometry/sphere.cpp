@@ -86,10 +86,7 @@ class Sphere final : public Quadric {
 void makeSphere(const PrimitiveSetup& setup, double radius, double zmin, double zmax, double thetamax,
                 const ParamList& params, SurfaceList& out) {
   checkFiniteArguments(setup, {radius, zmin, zmax, thetamax});
-  const CameraTransform xf = checkedTransform(setup);
-  auto s = std::make_unique<Sphere>(setup, xf, radius, zmin, zmax, thetamax);
-  if (s->empty()) s.reset();
-  addQuadric(setup, params, std::move(s), out);
+  buildQuadric<Sphere>(setup, params, out, radius, zmin, zmax, thetamax);
 }
 
 }  // namespace reyes

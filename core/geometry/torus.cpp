@@ -75,10 +75,7 @@ class Torus final : public Quadric {
 void makeTorus(const PrimitiveSetup& setup, double majorRadius, double minorRadius, double phimin, double phimax,
                double thetamax, const ParamList& params, SurfaceList& out) {
   checkFiniteArguments(setup, {majorRadius, minorRadius, phimin, phimax, thetamax});
-  const CameraTransform xf = checkedTransform(setup);
-  auto s = std::make_unique<Torus>(setup, xf, majorRadius, minorRadius, phimin, phimax, thetamax);
-  if (s->empty()) s.reset();
-  addQuadric(setup, params, std::move(s), out);
+  buildQuadric<Torus>(setup, params, out, majorRadius, minorRadius, phimin, phimax, thetamax);
 }
 
 }  // namespace reyes
