@@ -216,27 +216,20 @@ void Piece::splitInto(bool alongU, float fraction, bool eyeSplit, const FrameCon
   const SeamMetric metric{*surface_, frame.camera, std::sqrt(std::max(surface_->attributes().shadingRate, 1e-4f))};
   std::shared_ptr<const Seam> seamsA[4] = {seams_[0], seams_[1], seams_[2], seams_[3]};
   std::shared_ptr<const Seam> seamsB[4] = {seams_[0], seams_[1], seams_[2], seams_[3]};
-  if (alongU) {
-    const float mid = splitValue(uv_.u0, uv_.u1, fraction);
-    a.u1 = mid;
-    b.u0 = mid;
-    glm::vec3 p0, p1;
-    seams_[0]->positions(metric, &mid, 1, &p0);
-    seams_[1]->positions(metric, &mid, 1, &p1);
-    auto seam = std::make_shared<const Seam>(false, mid, uv_.v0, uv_.v1, p0, p1);
-    seamsA[3] = seam;
-    seamsB[2] = seam;
-  } else {
-    const float mid = splitValue(uv_.v0, uv_.v1, fraction);
-    a.v1 = mid;
-    b.v0 = mid;
-    glm::vec3 p0, p1;
-    seams_[2]->positions(metric, &mid, 1, &p0);
-    seams_[3]->positions(metric, &mid, 1, &p1);
-    auto seam = std::make_shared<const Seam>(true, mid, uv_.u0, uv_.u1, p0, p1);
-    seamsA[1] = seam;
-    seamsB[0] = seam;
-  }
+  // Split along u at u = mid: the new seam runs in v, its ends lie on the
+  // v = v0 and v = v1 seams (0, 1), and it is a's u1 side (3) and b's u0 side
+  // (2). Along v, the same with u and v swapped.
+  const float mid = alongU ? splitValue(uv_.u0, uv_.u1, fraction) : splitValue(uv_.v0, uv_.v1, fraction);
+  (alongU ? a.u1 : a.v1) = mid;
+  (alongU ? b.u0 : b.v0) = mid;
+  const int ends = alongU ? 0 : 2;
+  glm::vec3 p0, p1;
+  seams_[ends]->positions(metric, &mid, 1, &p0);
+  seams_[ends + 1]->positions(metric, &mid, 1, &p1);
+  const auto seam = alongU ? std::make_shared<const Seam>(false, mid, uv_.v0, uv_.v1, p0, p1)
+                           : std::make_shared<const Seam>(true, mid, uv_.u0, uv_.u1, p0, p1);
+  seamsA[alongU ? 3 : 1] = seam;
+  seamsB[alongU ? 2 : 0] = seam;
   for (int side = 0; side < 2; ++side) {
     const UvRect& r = side == 0 ? a : b;
     const Bound3 childBound = surface_->bound(r).intersect(bound_);
