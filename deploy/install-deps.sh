@@ -8,7 +8,7 @@ packages=(
   libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev
   libglm-dev libtbb-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev
-  libzmq3-dev cppzmq-dev libsodium-dev libprotobuf-dev protobuf-compiler
+  libzmq3-dev cppzmq-dev libsodium-dev libprotobuf-dev protobuf-compiler zlib1g-dev
   clang libclang-rt-14-dev
   python3 python3-numpy python3-yaml python3-zmq python3-openimageio python3-matplotlib
 )

@@ -4,28 +4,67 @@
 
 namespace reyes::farm {
 
-BucketScheduler::BucketScheduler(int bucketCount, const std::vector<bool>& done, std::vector<int> order)
-    : count_(std::max(0, bucketCount)),
-      order_(std::move(order)),
+BucketScheduler::BucketScheduler(int columns, int rows, const std::vector<bool>& done)
+    : columns_(std::max(0, columns)),
+      rows_(std::max(0, rows)),
+      count_(columns_ * rows_),
       remaining_(count_),
       done_(size_t(count_), false),
       holders_(size_t(count_)) {
-  if (order_.size() != size_t(count_)) {
-    order_.resize(size_t(count_));
-    for (int b = 0; b < count_; ++b) order_[size_t(b)] = b;
-  }
   for (int b = 0; b < count_ && size_t(b) < done.size(); ++b)
     if (done[size_t(b)]) {
       done_[size_t(b)] = true;
       --remaining_;
     }
-  runs_[kNobody] = {0, count_};
+  Run all;
+  all.c1 = columns_;
+  all.r1 = rows_;
+  runs_[kNobody] = all;
 }
 
 int BucketScheduler::takeFrom(Run& run) {
-  while (run.begin < run.end && done_[size_t(order_[size_t(run.begin)])]) ++run.begin;
-  if (run.begin >= run.end) return -1;
-  return order_[size_t(run.begin++)];
+  while (!run.head.empty()) {
+    const int b = run.head.front();
+    run.head.pop_front();
+    if (!done_[size_t(b)]) return b;
+  }
+  const int w = run.width();
+  for (; w > 0 && run.cursor < w * (run.r1 - run.r0); ++run.cursor) {
+    const int b = (run.r0 + run.cursor / w) * columns_ + run.c0 + run.cursor % w;
+    if (!done_[size_t(b)]) {
+      ++run.cursor;
+      return b;
+    }
+  }
+  return -1;
+}
+
+void BucketScheduler::split(Run& from, Run& to) {
+  const int w = from.width();
+  const int rowsBelow = w > 0 ? from.r1 - from.r0 - (from.cursor + w - 1) / w : 0;
+  if (w >= 2 && rowsBelow >= 1) {
+    // Columns: the owner finishes the row it is on, then keeps the left half.
+    const int row = from.r1 - rowsBelow;
+    for (int k = from.cursor; k < (row - from.r0) * w; ++k)
+      from.head.push_back((from.r0 + k / w) * columns_ + from.c0 + k % w);
+    const int middle = from.c0 + w / 2;
+    to.c0 = middle;
+    to.c1 = from.c1;
+    to.r0 = row;
+    to.r1 = from.r1;
+    from.c1 = middle;
+    from.r0 = row;
+    from.cursor = 0;
+    return;
+  }
+  // One column or one row left: the second half of what is left, in order.
+  std::vector<int> rest(from.head.begin(), from.head.end());
+  for (int k = from.cursor; w > 0 && k < w * (from.r1 - from.r0); ++k)
+    rest.push_back((from.r0 + k / w) * columns_ + from.c0 + k % w);
+  const size_t keep = rest.size() / 2;  // the owner has buckets in flight already
+  from = Run{};
+  from.head.assign(rest.begin(), rest.begin() + std::ptrdiff_t(keep));
+  to.head.assign(rest.begin() + std::ptrdiff_t(keep), rest.end());
 }
 
 void BucketScheduler::give(int bucket, ServerId server) { holders_[size_t(bucket)].insert(server); }
@@ -53,28 +92,26 @@ int BucketScheduler::next(ServerId server) {
 }
 
 int BucketScheduler::steal(ServerId server) {
-  // The largest run left: nobody's if any remains, else the busiest server's.
-  auto victim = runs_.end();
-  int largest = 0;
-  for (auto it = runs_.begin(); it != runs_.end(); ++it) {
-    const int size = it->second.end - it->second.begin;
-    if (it->first == server || size <= 0) continue;
-    const bool unowned = it->first == kNobody;
-    if (size > largest || (unowned && size == largest)) {
-      victim = it;
-      largest = size;
-    }
+  // Nobody's run if any is left, else the largest run of another server.
+  auto victim = runs_.find(kNobody);
+  if (victim == runs_.end() || victim->second.left() <= 0) {
+    victim = runs_.end();
+    int largest = 0;
+    for (auto it = runs_.begin(); it != runs_.end(); ++it)
+      if (it->first != server && it->second.left() > largest) {
+        victim = it;
+        largest = it->second.left();
+      }
   }
   if (victim == runs_.end()) return -1;
-  Run& from = victim->second;
-  // An owner keeps the first half (where it is working); a new server takes
-  // all of nobody's run when it is the first, else a share of it.
-  int split = from.begin + (from.end - from.begin) / 2;
-  if (victim->first == kNobody && runs_.size() == 1) split = from.begin;
-  Run taken{split, from.end};
-  from.end = split;
-  runs_[server] = taken;
-  return takeFrom(runs_[server]);
+  Run taken;
+  if (victim->first == kNobody)
+    std::swap(taken, victim->second);  // the whole image, or a lost server's rectangle
+  else
+    split(victim->second, taken);
+  Run& mine = runs_[server];
+  mine = std::move(taken);
+  return takeFrom(mine);
 }
 
 int BucketScheduler::duplicate(ServerId server) {
@@ -102,12 +139,15 @@ bool BucketScheduler::finish(int bucket) {
 
 void BucketScheduler::lose(ServerId server) {
   if (auto it = runs_.find(server); it != runs_.end()) {
-    Run run = it->second;
+    Run run = std::move(it->second);
     runs_.erase(it);
-    // Its untouched run goes back to nobody (merged when adjacent would be
-    // nicer; a separate run is as good for stealing).
-    for (int k = run.begin; k < run.end; ++k)
-      if (!done_[size_t(order_[size_t(k)])]) returned_.insert(order_[size_t(k)]);
+    // Its untouched run goes to nobody, for the next idle server to take.
+    if (run.left() > 0) {
+      Run& nobody = runs_[kNobody];
+      if (nobody.left() == 0) nobody = std::move(run);
+      else
+        for (int b = takeFrom(run); b >= 0; b = takeFrom(run)) returned_.insert(b);
+    }
   }
   for (int b = 0; b < count_; ++b) {
     auto& h = holders_[size_t(b)];

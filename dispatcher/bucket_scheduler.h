@@ -1,14 +1,22 @@
 #pragma once
 // Which bucket a server renders next. Plain logic, no sockets.
 //
-// The frame's buckets, in a given order (a Hilbert curve over the image, so a
-// run is a compact patch), are cut into runs of neighbours, one per server, so a server's buckets sit together and its grid cache
-// stays useful. An idle server takes the second half of the largest run
-// (its owner keeps the first half); buckets of a lost server go back to the
-// others. At the end of the frame, buckets still out are handed to idle
-// servers too, and the first tile to arrive wins.
+// Each server owns a rectangle of buckets and renders it row by row, top
+// first. An idle server takes half of the largest rectangle left: the right
+// half of its columns, below the row its owner is on (or, for a rectangle
+// one column wide or one row from its end, the second half of what is left).
+// So a few servers cut the image into vertical strips that all move down
+// together:
+//   - a server's buckets sit together, and grids that span them are diced
+//     once (only grids on a strip's side are diced by two servers);
+//   - image rows complete while the frame renders, so the dispatcher writes
+//     and compresses them as they come, not all at the end.
+// Buckets of a lost server go back to the others. At the end of the frame,
+// buckets still out are handed to idle servers too, and the first tile to
+// arrive wins.
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <set>
 #include <vector>
@@ -19,9 +27,9 @@ class BucketScheduler {
  public:
   using ServerId = uint64_t;
 
-  // `done`: buckets already finished (from the journal); may be empty.
-  // `order`: every bucket once, in the order runs follow; empty: index order.
-  BucketScheduler(int bucketCount, const std::vector<bool>& done = {}, std::vector<int> order = {});
+  // Buckets are numbered row-major over `columns` x `rows`. `done`: buckets
+  // already finished (from the journal); may be empty.
+  BucketScheduler(int columns, int rows, const std::vector<bool>& done = {});
 
   // The next bucket for `server`, or -1 when it has nothing to do.
   int next(ServerId server);
@@ -37,18 +45,25 @@ class BucketScheduler {
   bool isHeldBy(int bucket, ServerId server) const { return holders_[size_t(bucket)].count(server) != 0; }
 
  private:
+  // Buckets not handed out yet: `head` first, then the rectangle columns
+  // [c0, c1) x rows [r0, r1) row-major from position `cursor`.
   struct Run {
-    int begin, end;  // unassigned buckets order_[begin, end)
+    std::deque<int> head;
+    int c0 = 0, c1 = 0, r0 = 0, r1 = 0;
+    int cursor = 0;
+    int width() const { return c1 - c0; }
+    int left() const { return int(head.size()) + width() * (r1 - r0) - cursor; }
   };
   static constexpr ServerId kNobody = ~ServerId(0);
   // Takes the first bucket not yet done from `run`, or -1.
   int takeFrom(Run& run);
+  // Moves the second half of `from` into `to`.
+  void split(Run& from, Run& to);
   int steal(ServerId server);
   int duplicate(ServerId server);
   void give(int bucket, ServerId server);
 
-  int count_;
-  std::vector<int> order_;  // position in the hand-out order -> bucket
+  int columns_, rows_, count_;
   int remaining_;
   std::vector<bool> done_;
   std::map<ServerId, Run> runs_;             // kNobody owns what nobody took yet

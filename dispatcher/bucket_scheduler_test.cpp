@@ -3,47 +3,109 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 namespace reyes::farm {
 namespace {
 
-TEST(BucketScheduler, OneServerTakesBucketsInOrder) {
-  BucketScheduler s(5);
-  for (int b = 0; b < 5; ++b) EXPECT_EQ(s.next(1), b);
-  for (int b = 0; b < 5; ++b) EXPECT_TRUE(s.finish(b));
+TEST(BucketScheduler, OneServerTakesBucketsRowByRow) {
+  BucketScheduler s(3, 2);
+  for (int b = 0; b < 6; ++b) EXPECT_EQ(s.next(1), b);
+  for (int b = 0; b < 6; ++b) EXPECT_TRUE(s.finish(b));
   EXPECT_TRUE(s.complete());
   EXPECT_EQ(s.next(1), -1);
 }
 
-TEST(BucketScheduler, ServersGetContiguousRunsAndEveryBucketOnce) {
-  BucketScheduler s(100);
-  std::map<uint64_t, std::vector<int>> got;
+TEST(BucketScheduler, ASecondServerTakesTheRightHalfBelowTheFirstsRow) {
+  BucketScheduler s(8, 4);
+  EXPECT_EQ(s.next(1), 0);
+  EXPECT_EQ(s.next(1), 1);
+  // Server 1 is on row 0: it keeps that row and columns 0-3 below it.
+  EXPECT_EQ(s.next(2), 1 * 8 + 4);
+  EXPECT_EQ(s.next(2), 1 * 8 + 5);
+  for (int c = 2; c < 8; ++c) EXPECT_EQ(s.next(1), c);
+  EXPECT_EQ(s.next(1), 1 * 8 + 0);
+}
+
+struct Assignment {
+  std::map<uint64_t, std::vector<int>> byServer;
   std::set<int> handed;
-  // Three servers, each asking for two buckets at a time, finishing them.
-  for (int round = 0; round < 100 && !s.complete(); ++round)
-    for (uint64_t server = 1; server <= 3; ++server)
-      for (int k = 0; k < 2; ++k) {
+};
+
+// Servers 1..n asking for `batch` buckets in turn and finishing them.
+Assignment renderAll(BucketScheduler& s, uint64_t n, int batch) {
+  Assignment a;
+  for (int round = 0; round < 100000 && !s.complete(); ++round)
+    for (uint64_t server = 1; server <= n; ++server)
+      for (int k = 0; k < batch; ++k) {
         const int b = s.next(server);
         if (b < 0) continue;
-        EXPECT_TRUE(handed.insert(b).second) << "bucket " << b << " handed out twice";
-        got[server].push_back(b);
+        EXPECT_TRUE(a.handed.insert(b).second) << "bucket " << b << " handed out twice";
+        a.byServer[server].push_back(b);
         s.finish(b);
       }
+  return a;
+}
+
+TEST(BucketScheduler, ServersGetStripsAndEveryBucketOnce) {
+  const int columns = 80, rows = 45;
+  BucketScheduler s(columns, rows);
+  const Assignment a = renderAll(s, 8, 4);
   EXPECT_TRUE(s.complete());
-  EXPECT_EQ(handed.size(), 100u);
-  for (auto& [server, buckets] : got) {
-    // Few jumps: a server's buckets are runs of neighbours.
-    int jumps = 0;
-    for (size_t i = 1; i < buckets.size(); ++i) jumps += buckets[i] != buckets[i - 1] + 1;
-    EXPECT_LE(jumps, 4) << "server " << server;
+  EXPECT_EQ(a.handed.size(), size_t(columns * rows));
+  // Neighbouring buckets of different servers: the strips' sides only.
+  std::vector<uint64_t> owner(size_t(columns * rows));
+  for (auto& [server, buckets] : a.byServer)
+    for (int b : buckets) owner[size_t(b)] = server;
+  int shared = 0;
+  for (int y = 0; y < rows; ++y)
+    for (int x = 0; x < columns; ++x) {
+      const uint64_t o = owner[size_t(y * columns + x)];
+      if (x + 1 < columns && owner[size_t(y * columns + x + 1)] != o) ++shared;
+      if (y + 1 < rows && owner[size_t((y + 1) * columns + x)] != o) ++shared;
+    }
+  // Eight strips have 7 sides of 45 buckets; the first row (taken by the
+  // first server alone) and the strips' ends, cut up as idle servers steal
+  // them, add a few rows' worth. Buckets dealt round-robin would share ~7000.
+  EXPECT_LE(shared, 7 * rows + 3 * columns);
+  // Every server works down the image: its buckets' rows never go back up
+  // by more than the strip it took over from another.
+  for (auto& [server, buckets] : a.byServer) {
+    EXPECT_GT(buckets.size(), size_t(columns * rows / 8 / 2)) << "server " << server << " got too little";
+    int backwards = 0;
+    for (size_t i = 1; i < buckets.size(); ++i) backwards += buckets[i] / columns < buckets[i - 1] / columns;
+    EXPECT_LE(backwards, 6) << "server " << server;
   }
 }
 
+TEST(BucketScheduler, RowsCompleteWhileTheFrameRenders) {
+  // Four servers at the same speed: when half the buckets are done, the top
+  // third of the rows is complete, so the image can be written as it goes.
+  const int columns = 40, rows = 30;
+  BucketScheduler s(columns, rows);
+  std::vector<bool> finished(size_t(columns * rows), false);
+  int done = 0;
+  while (done < columns * rows / 2)
+    for (uint64_t server = 1; server <= 4; ++server) {
+      const int b = s.next(server);
+      ASSERT_GE(b, 0);
+      s.finish(b);
+      finished[size_t(b)] = true;
+      ++done;
+    }
+  int completeRows = 0;
+  while (completeRows < rows &&
+         std::all_of(finished.begin() + completeRows * columns, finished.begin() + (completeRows + 1) * columns,
+                     [](bool f) { return f; }))
+    ++completeRows;
+  EXPECT_GE(completeRows, rows / 3);
+}
+
 TEST(BucketScheduler, ALostServersBucketsGoToOthers) {
-  BucketScheduler s(10);
+  BucketScheduler s(5, 2);
   const int a = s.next(1), b = s.next(1);
-  const int c = s.next(2);  // steals half of server 1's run
+  const int c = s.next(2);  // steals half of server 1's rectangle
   EXPECT_GE(c, 5);
   s.finish(a);
   s.lose(1);
@@ -57,8 +119,17 @@ TEST(BucketScheduler, ALostServersBucketsGoToOthers) {
   EXPECT_TRUE(s.complete());
 }
 
+TEST(BucketScheduler, ALostServersRectangleGoesWholeToTheNextIdleServer) {
+  BucketScheduler s(8, 8);
+  s.next(1);
+  const int first = s.next(2);  // the right half below row 0
+  s.lose(2);
+  EXPECT_EQ(s.next(3), first);
+  EXPECT_EQ(s.next(3), first + 1);
+}
+
 TEST(BucketScheduler, EndOfFrameDuplicatesOutstandingBucketsOnce) {
-  BucketScheduler s(2);
+  BucketScheduler s(2, 1);
   EXPECT_EQ(s.next(1), 0);
   EXPECT_EQ(s.next(2), 1);
   // Nothing new is left: idle servers get the others' outstanding buckets.
@@ -70,26 +141,29 @@ TEST(BucketScheduler, EndOfFrameDuplicatesOutstandingBucketsOnce) {
 }
 
 TEST(BucketScheduler, SkipsBucketsAlreadyDone) {
-  BucketScheduler s(6, {true, false, true, true, false, true});
+  BucketScheduler s(3, 2, {true, false, true, true, false, true});
   EXPECT_EQ(s.remaining(), 2);
   EXPECT_EQ(s.next(1), 1);
   EXPECT_EQ(s.next(1), 4);
   EXPECT_EQ(s.next(1), -1);
 }
 
-}  // namespace
-}  // namespace reyes::farm
-
-namespace reyes::farm {
-namespace {
-
 TEST(BucketScheduler, KnowsWhoWasAskedForWhat) {
-  BucketScheduler s(4);
+  BucketScheduler s(2, 2);
   const int b = s.next(1);
   EXPECT_TRUE(s.isHeldBy(b, 1));
   EXPECT_FALSE(s.isHeldBy(b, 2));
   s.lose(1);
   EXPECT_FALSE(s.isHeldBy(b, 1));
+}
+
+TEST(BucketScheduler, OneColumnOrOneRowIsSplitInHalves) {
+  BucketScheduler column(1, 10);
+  EXPECT_EQ(column.next(1), 0);
+  EXPECT_EQ(column.next(2), 5) << "the second half of rows 1-9";
+  BucketScheduler row(10, 1);
+  EXPECT_EQ(row.next(1), 0);
+  EXPECT_EQ(row.next(2), 5) << "the second half of columns 1-9";
 }
 
 }  // namespace

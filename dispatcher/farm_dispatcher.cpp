@@ -10,7 +10,6 @@
 
 #include "core/io/display_output.h"
 #include "core/render/frame_context.h"
-#include "dispatcher/bucket_order.h"
 #include "dispatcher/bucket_scheduler.h"
 #include "dispatcher/farm_stats.h"
 #include "dispatcher/local_servers.h"
@@ -185,6 +184,7 @@ void Dispatcher::pump(int timeoutMs) {
     }
     receive(identity.to_string(), payload);
   }
+  if (frame_) frame_->journal->flush();
   dropDeadServers();
   if (secondsSince(lastHeartbeat_) >= 1.0) {
     lastHeartbeat_ = Clock::now();
@@ -399,8 +399,7 @@ void Dispatcher::renderFrame(const FramePlan& plan) {
   journaled_.erase(plan.index);
   if (resumed)
     log("resumed " + std::to_string(resumed) + " of " + std::to_string(buckets) + " buckets from " + journalPath_);
-  f.scheduler = std::make_unique<BucketScheduler>(
-      buckets, done, hilbertBucketOrder(f.context->layout.columns(), f.context->layout.rows()));
+  f.scheduler = std::make_unique<BucketScheduler>(f.context->layout.columns(), f.context->layout.rows(), done);
   f.journal = std::make_unique<TileJournal>(journalPath_);
   // Re-journal what was resumed only if the file was lost; it is still there.
   frame_ = std::move(f);
@@ -472,12 +471,12 @@ int Dispatcher::run() {
     } else {
       std::remove(journalPath_.c_str());
     }
-    bindSockets();
+      bindSockets();
     if (options_.localServers > 0)
       localServers_ = std::make_unique<LocalServers>(options_.localServers, localEndpoint_, options_.serverThreads,
                                                      options_.curveKeysDir, options_.quiet);
     if (!package_.frames.empty()) waitForServers(size_t(std::max(1, options_.minServers)), "starting");
-    for (const FramePlan& plan : package_.frames) {
+      for (const FramePlan& plan : package_.frames) {
       try {
         renderFrame(plan);
       } catch (const RibError& e) {

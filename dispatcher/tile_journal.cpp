@@ -2,13 +2,13 @@
 
 #include <fcntl.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
 
-#include "farm/crc32.h"
 
 namespace reyes::farm {
 
@@ -18,6 +18,9 @@ constexpr uint32_t kMaxRecordBytes = uint32_t(kMaxDispatcherMessageBytes);
 
 void putU32(std::string& out, uint32_t v) {
   for (int i = 0; i < 4; ++i) out += char((v >> (8 * i)) & 0xFF);
+}
+uint32_t crc32Of(const char* data, size_t size) {
+  return uint32_t(::crc32_z(::crc32_z(0, nullptr, 0), reinterpret_cast<const Bytef*>(data), size));
 }
 uint32_t getU32(const char* p) {
   uint32_t v = 0;
@@ -32,7 +35,13 @@ TileJournal::TileJournal(std::string path) : path_(std::move(path)) {
 }
 
 TileJournal::~TileJournal() {
-  if (fd_ >= 0) ::close(fd_);
+  if (fd_ < 0) return;
+  try {
+    flush();
+  } catch (const std::exception&) {
+    // A journal that cannot be written only costs re-rendering on --resume.
+  }
+  ::close(fd_);
 }
 
 void TileJournal::append(const std::string& sceneHash, uint32_t frame, const wire::Tile& tile) {
@@ -44,21 +53,27 @@ void TileJournal::append(const std::string& sceneHash, uint32_t frame, const wir
   record.mutable_tile()->clear_credit();
   record.mutable_tile()->clear_counters();
   const std::string payload = record.SerializeAsString();
-  std::string bytes(kMagic, 4);
-  putU32(bytes, uint32_t(payload.size()));
-  bytes += payload;
-  putU32(bytes, crc32(payload.data(), payload.size()));
-  // One write per record, so a record is torn only by a crash inside write().
+  pending_.append(kMagic, 4);
+  putU32(pending_, uint32_t(payload.size()));
+  pending_ += payload;
+  putU32(pending_, crc32Of(payload.data(), payload.size()));
+}
+
+void TileJournal::flush() {
+  if (fd_ < 0) return;
+  // One write per burst, so records are torn only by a crash inside write().
   size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+  while (done < pending_.size()) {
+    const ssize_t n = ::write(fd_, pending_.data() + done, pending_.size() - done);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) throw std::runtime_error("cannot write journal " + path_ + ": " + std::strerror(errno));
     done += size_t(n);
   }
+  pending_.clear();
 }
 
 void TileJournal::remove() {
+  pending_.clear();
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
   ::unlink(path_.c_str());
@@ -74,7 +89,7 @@ std::vector<wire::JournalRecord> readJournal(const std::string& path) {
     const uint32_t length = getU32(data.data() + at + 4);
     if (length > kMaxRecordBytes || data.size() - at - 12 < length) break;
     const char* payload = data.data() + at + 8;
-    if (getU32(payload + length) != crc32(payload, length)) break;
+    if (getU32(payload + length) != crc32Of(payload, length)) break;
     wire::JournalRecord record;
     if (!record.ParseFromArray(payload, int(length))) break;
     records.push_back(std::move(record));

@@ -22,15 +22,20 @@ class TileJournal {
   TileJournal(const TileJournal&) = delete;
   TileJournal& operator=(const TileJournal&) = delete;
 
-  // Written through to the kernel at once: a killed process loses nothing.
+  // Held until flush(): the dispatcher flushes after each burst of messages,
+  // so a burst costs one write(). A killed dispatcher loses at most the
+  // tiles of the burst it was reading, and re-renders them on --resume.
   void append(const std::string& sceneHash, uint32_t frame, const wire::Tile& tile);
-  // Closes and deletes the file.
+  // Hands what was appended to the kernel in one write. Throws std::runtime_error.
+  void flush();
+  // Closes and deletes the file (what was not flushed is dropped).
   void remove();
   const std::string& path() const { return path_; }
 
  private:
   std::string path_;
   int fd_ = -1;
+  std::string pending_;  // records appended since the last flush
 };
 
 // Every intact record of `path` (none if it does not exist).

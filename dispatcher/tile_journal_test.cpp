@@ -39,6 +39,7 @@ TEST_F(Journal, ReadsBackWhatWasAppended) {
   }
   TileJournal again(path);  // appends, keeps the old records
   again.append("def", 0, tile(9));
+  again.flush();
   const auto records = readJournal(path);
   ASSERT_EQ(records.size(), 3u);
   EXPECT_EQ(records[0].scene_hash(), "abc");
@@ -82,6 +83,18 @@ TEST_F(Journal, MissingOrGarbageFilesHoldNothing) {
   EXPECT_TRUE(readJournal(path).empty());
   appendRaw("not a journal at all");
   EXPECT_TRUE(readJournal(path).empty());
+}
+
+TEST_F(Journal, RecordsReachTheFileAtFlush) {
+  TileJournal j(path);
+  j.append("abc", 0, tile(1));
+  j.append("abc", 0, tile(2));
+  EXPECT_TRUE(readJournal(path).empty());
+  j.flush();
+  EXPECT_EQ(readJournal(path).size(), 2u);
+  j.append("abc", 0, tile(3));
+  j.flush();
+  EXPECT_EQ(readJournal(path).size(), 3u);
 }
 
 TEST_F(Journal, RemoveDeletesTheFile) {

@@ -46,7 +46,7 @@ class RenderServer {
   explicit RenderServer(const ServerOptions& options)
       : options_(options),
         threads_(options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()))),
-        slots_(std::max(2, 2 * threads_)),
+        slots_(2 * kBatch * threads_),
         name_(hostAndPid()),
         store_(options.maxSceneBytes),
         parallelism_(tbb::global_control::max_allowed_parallelism, size_t(threads_) + 1),
@@ -85,7 +85,12 @@ class RenderServer {
 
   ServerOptions options_;
   int threads_;
-  int slots_;  // bucket requests held at once: all threads busy and one queued each
+  // Finished tiles go out in batches of kBatch per thread (or sooner when the
+  // server runs out of work): every message costs a wake-up of this thread,
+  // of ZeroMQ's I/O threads and of the dispatcher, and on a machine whose
+  // cores all render, those wake-ups cost as much CPU as the sockets.
+  static constexpr int kBatch = 8;
+  int slots_;  // bucket requests held at once: one batch rendering while the last is answered
   std::string name_;
   SceneStore store_;
   tbb::global_control parallelism_;
@@ -105,6 +110,7 @@ class RenderServer {
 
   std::mutex finishedMutex_;
   std::deque<Outgoing> finished_;
+  std::atomic<int> running_{0};  // jobs enqueued and not finished
 
   std::mutex countersMutex_;
   double loadSortSeconds_ = 0;
@@ -152,6 +158,7 @@ void RenderServer::forgetConnection() {
 
 void RenderServer::startBucket(const wire::BucketRequest& request) {
   const uint64_t generation = generation_;
+  ++running_;
   arena_.enqueue([this, request, generation] {
     Outgoing out{{}, generation};
     if (generation == generation_) {
@@ -180,12 +187,18 @@ void RenderServer::startBucket(const wire::BucketRequest& request) {
         error->set_message(e.what());
       }
     }
+    const bool urgent = !out.envelope.has_tile();  // errors go out at once
+    size_t ready;
     {
       std::lock_guard lock(finishedMutex_);
       finished_.push_back(std::move(out));
+      ready = finished_.size();
     }
-    const char byte = 1;
-    (void)!write(wake_[1], &byte, 1);
+    const bool idle = --running_ == 0;
+    if (idle || urgent || ready >= size_t(kBatch * threads_)) {
+      const char byte = 1;
+      (void)!write(wake_[1], &byte, 1);
+    }
   });
 }
 
