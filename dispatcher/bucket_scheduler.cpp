@@ -67,9 +67,11 @@ void BucketScheduler::split(Run& from, Run& to) {
   to.head.assign(rest.begin() + std::ptrdiff_t(keep), rest.end());
 }
 
-void BucketScheduler::give(int bucket, ServerId server) { holders_[size_t(bucket)].insert(server); }
+void BucketScheduler::give(int bucket, ServerId server) {
+  if (holders_[size_t(bucket)].insert(server).second) ++held_[server];
+}
 
-int BucketScheduler::next(ServerId server) {
+int BucketScheduler::next(ServerId server, int duplicateLimit) {
   while (!returned_.empty()) {
     const int b = *returned_.begin();
     returned_.erase(returned_.begin());
@@ -86,7 +88,7 @@ int BucketScheduler::next(ServerId server) {
     }
   }
   int b = steal(server);
-  if (b < 0) b = duplicate(server);
+  if (b < 0 && held_[server] < duplicateLimit) b = duplicate(server);
   if (b >= 0) give(b, server);
   return b;
 }
@@ -133,6 +135,7 @@ bool BucketScheduler::finish(int bucket) {
   if (bucket < 0 || bucket >= count_ || done_[size_t(bucket)]) return false;
   done_[size_t(bucket)] = true;
   --remaining_;
+  for (ServerId server : holders_[size_t(bucket)]) --held_[server];
   holders_[size_t(bucket)].clear();
   return true;
 }
@@ -153,6 +156,7 @@ void BucketScheduler::lose(ServerId server) {
     auto& h = holders_[size_t(b)];
     if (h.erase(server) && h.empty() && !done_[size_t(b)]) returned_.insert(b);
   }
+  held_.erase(server);
 }
 
 }  // namespace reyes::farm

@@ -31,10 +31,15 @@ class BucketScheduler {
   // already finished (from the journal); may be empty.
   BucketScheduler(int columns, int rows, const std::vector<bool>& done = {});
 
-  // The next bucket for `server`, or -1 when it has nothing to do.
-  int next(ServerId server);
+  // The next bucket for `server`, or -1 when it has nothing to do. When only
+  // buckets other servers hold are left, one of them is handed out only while
+  // `server` holds fewer than `duplicateLimit` buckets (its threads: it gets
+  // what it can start now, not what would wait in its queue).
+  int next(ServerId server, int duplicateLimit = 1);
   // Returns false when the bucket was already done (a late duplicate).
   bool finish(int bucket);
+  // The servers asked for `bucket`, until it is finished.
+  const std::set<ServerId>& holders(int bucket) const { return holders_[size_t(bucket)]; }
   // The server is gone: what it held and had not finished goes to the others.
   void lose(ServerId server);
 
@@ -69,6 +74,7 @@ class BucketScheduler {
   std::map<ServerId, Run> runs_;             // kNobody owns what nobody took yet
   std::set<int> returned_;                   // from lost servers, handed out first
   std::vector<std::set<ServerId>> holders_;  // servers asked for each bucket
+  std::map<ServerId, int> held_;             // buckets each server holds
   static constexpr size_t kMaxHolders = 2;   // a bucket is duplicated at most once at a time
 };
 

@@ -42,6 +42,7 @@ struct Link {
   BucketScheduler::ServerId id;
   std::string name;
   Clock::time_point lastHeard;
+  int threads = 1;
   uint64_t requestsSent = 0;      // bucket requests sent on this connection
   uint64_t requestsReceived = 0;  // ... of which it had received (its last credit)
   uint32_t freeSlots = 0;
@@ -82,6 +83,7 @@ class Dispatcher {
   void handleTile(const std::string& identity, Link& link, const wire::Tile& tile);
   void takeCounters(Link& link, const wire::Credit& credit, const wire::ServerCounters& counters);
   void refuse(const std::string& from, const std::string& why);
+  void cancelDuplicates(int bucket, BucketScheduler::ServerId answered);
   void dropDeadServers();
   void handOutBuckets();
   void waitForServers(size_t wanted, const std::string& why);
@@ -268,7 +270,7 @@ void Dispatcher::handleHello(const std::string& identity, const wire::Hello& hel
     if (frame_) frame_->scheduler->lose(it->second.id);
     links_.erase(it);
   }
-  Link link{nextId_++, hello.name(), Clock::now()};
+  Link link{nextId_++, hello.name(), Clock::now(), int(hello.threads())};
   auto& tally = tallies_[hello.name()];
   if (tally.record.name.empty()) {
     tally.record.name = hello.name();
@@ -324,9 +326,25 @@ void Dispatcher::handleTile(const std::string& identity, Link& link, const wire:
     return refuse(link.name, "tile " + std::to_string(b) + " it was not asked for");
   frame_->journal->append(package_.scene.hash(), frame_->plan->index, wireTile);
   frame_->film->add(std::move(*tile));
+  cancelDuplicates(b, link.id);
   frame_->scheduler->finish(b);
   ++tally.buckets;
   (void)identity;
+}
+
+// The other servers asked for `bucket` need not render it any more.
+void Dispatcher::cancelDuplicates(int bucket, BucketScheduler::ServerId answered) {
+  const auto& holders = frame_->scheduler->holders(bucket);
+  if (holders.size() < 2) return;
+  for (auto& [identity, link] : links_) {
+    if (link.id == answered || !holders.count(link.id)) continue;
+    wire::Envelope e;
+    auto* cancel = e.mutable_cancel();
+    cancel->set_scene_hash(package_.scene.hash());
+    cancel->set_frame(frame_->plan->index);
+    cancel->set_bucket(uint32_t(bucket));
+    send(identity, e);
+  }
 }
 
 void Dispatcher::dropDeadServers() {
@@ -346,7 +364,7 @@ void Dispatcher::handOutBuckets() {
   if (!frame_) return;
   for (auto& [identity, link] : links_) {
     for (int credit = link.credit(); credit > 0; --credit) {
-      const int b = frame_->scheduler->next(link.id);
+      const int b = frame_->scheduler->next(link.id, link.threads);
       if (b < 0) break;
       wire::Envelope e;
       auto* request = e.mutable_bucket_request();

@@ -13,6 +13,7 @@
 #include <mutex>
 #include <set>
 #include <thread>
+#include <tuple>
 #include <zmq.hpp>
 
 #include "farm/process_time.h"
@@ -111,6 +112,11 @@ class RenderServer {
   std::mutex finishedMutex_;
   std::deque<Outgoing> finished_;
   std::atomic<int> running_{0};  // jobs enqueued and not finished
+  // Buckets the dispatcher no longer wants (scene hash, frame, bucket):
+  // skipped if they have not started.
+  std::mutex cancelledMutex_;
+  std::set<std::tuple<std::string, uint32_t, uint32_t>> cancelled_;
+  bool takeCancelled(const wire::BucketRequest& request);
 
   std::mutex countersMutex_;
   double loadSortSeconds_ = 0;
@@ -161,7 +167,7 @@ void RenderServer::startBucket(const wire::BucketRequest& request) {
   ++running_;
   arena_.enqueue([this, request, generation] {
     Outgoing out{{}, generation};
-    if (generation == generation_) {
+    if (generation == generation_ && !takeCancelled(request)) {
       try {
         double loadSort = 0;
         auto frame = store_.frame(request.scene_hash(), request.frame(), &loadSort);
@@ -202,6 +208,11 @@ void RenderServer::startBucket(const wire::BucketRequest& request) {
   });
 }
 
+bool RenderServer::takeCancelled(const wire::BucketRequest& request) {
+  std::lock_guard lock(cancelledMutex_);
+  return cancelled_.erase({request.scene_hash(), request.frame(), request.bucket()}) != 0;
+}
+
 void RenderServer::sendFinished() {
   char drain[256];
   while (read(wake_[0], drain, sizeof drain) > 0) {
@@ -220,7 +231,7 @@ void RenderServer::sendFinished() {
     } else if (out.envelope.has_error()) {
       std::cerr << "reyes-server " << name_ << ": cannot render: " << out.envelope.error().message() << std::endl;
       send(out.envelope);
-    }
+    }  // else cancelled: nothing to send, the slot is free again
   }
 }
 
@@ -293,6 +304,15 @@ void RenderServer::receive(const zmq::message_t& message) {
         }
         waiting.push_back(request);
       }
+      break;
+    }
+    case wire::Envelope::kCancel: {
+      if (!welcomed_ || held_ == 0) break;
+      std::lock_guard lock(cancelledMutex_);
+      // Cancels that came after their bucket had started stay here; the set
+      // is bounded, and forgetting a cancel only costs a render.
+      if (cancelled_.size() >= size_t(2 * slots_)) cancelled_.clear();
+      cancelled_.insert({e.cancel().scene_hash(), e.cancel().frame(), e.cancel().bucket()});
       break;
     }
     case wire::Envelope::kError:
