@@ -4,8 +4,9 @@
 
 namespace reyes::farm {
 
-BucketScheduler::BucketScheduler(int columns, int rows, const std::vector<bool>& done)
-    : columns_(std::max(0, columns)),
+BucketScheduler::BucketScheduler(int columns, int rows, const std::vector<bool>& done, double bucketAspect)
+    : bucketAspect_(bucketAspect > 0 ? bucketAspect : 1),
+      columns_(std::max(0, columns)),
       rows_(std::max(0, rows)),
       count_(columns_ * rows_),
       remaining_(count_),
@@ -42,19 +43,28 @@ int BucketScheduler::takeFrom(Run& run) {
 void BucketScheduler::split(Run& from, Run& to) {
   const int w = from.width();
   const int rowsBelow = w > 0 ? from.r1 - from.r0 - (from.cursor + w - 1) / w : 0;
-  if (w >= 2 && rowsBelow >= 1) {
-    // Columns: the owner finishes the row it is on, then keeps the left half.
+  // Vertical strips keep every server on the same rows, so rows complete
+  // while the frame renders; but strips narrower than half their height
+  // have long sides, and grids on a side are diced twice: cut those across.
+  const bool columns = w >= 2 && rowsBelow >= 1 && w * bucketAspect_ >= 0.5 * rowsBelow;
+  const bool rows = !columns && rowsBelow >= 2;
+  if (columns || rows) {
+    // The owner finishes the row it is on, then keeps the left or top half.
     const int row = from.r1 - rowsBelow;
     for (int k = from.cursor; k < (row - from.r0) * w; ++k)
       from.head.push_back((from.r0 + k / w) * columns_ + from.c0 + k % w);
-    const int middle = from.c0 + w / 2;
-    to.c0 = middle;
-    to.c1 = from.c1;
-    to.r0 = row;
-    to.r1 = from.r1;
-    from.c1 = middle;
     from.r0 = row;
     from.cursor = 0;
+    to = Run{};
+    to.c0 = from.c0;
+    to.c1 = from.c1;
+    to.r0 = from.r0;
+    to.r1 = from.r1;
+    if (columns) {
+      to.c0 = from.c1 = from.c0 + w / 2;
+    } else {
+      to.r0 = from.r1 = row + rowsBelow / 2;
+    }
     return;
   }
   // One column or one row left: the second half of what is left, in order.

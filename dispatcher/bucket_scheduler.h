@@ -2,13 +2,14 @@
 // Which bucket a server renders next. Plain logic, no sockets.
 //
 // Each server owns a rectangle of buckets and renders it row by row, top
-// first. An idle server takes half of the largest rectangle left: the right
-// half of its columns, below the row its owner is on (or, for a rectangle
-// one column wide or one row from its end, the second half of what is left).
-// So a few servers cut the image into vertical strips that all move down
-// together:
+// first. An idle server takes half of the largest rectangle left, below the
+// row its owner is on: the right half of its columns, or the bottom half of
+// its rows once the rectangle is narrower than half its height (or, for a
+// rectangle one column wide or one row from its end, the second half of
+// what is left). So up to about four servers cut the image into vertical
+// strips that all move down together, and more cut those strips across:
 //   - a server's buckets sit together, and grids that span them are diced
-//     once (only grids on a strip's side are diced by two servers);
+//     once (only grids on a rectangle's side are diced by two servers);
 //   - image rows complete while the frame renders, so the dispatcher writes
 //     and compresses them as they come, not all at the end.
 // Buckets of a lost server go back to the others. At the end of the frame,
@@ -28,8 +29,9 @@ class BucketScheduler {
   using ServerId = uint64_t;
 
   // Buckets are numbered row-major over `columns` x `rows`. `done`: buckets
-  // already finished (from the journal); may be empty.
-  BucketScheduler(int columns, int rows, const std::vector<bool>& done = {});
+  // already finished (from the journal); may be empty. `bucketAspect`: a
+  // bucket's width over its height, in pixels.
+  BucketScheduler(int columns, int rows, const std::vector<bool>& done = {}, double bucketAspect = 1);
 
   // The next bucket for `server`, or -1 when it has nothing to do. When only
   // buckets other servers hold are left, one of them is handed out only while
@@ -68,6 +70,7 @@ class BucketScheduler {
   int duplicate(ServerId server);
   void give(int bucket, ServerId server);
 
+  double bucketAspect_;
   int columns_, rows_, count_;
   int remaining_;
   std::vector<bool> done_;

@@ -48,13 +48,13 @@ Assignment renderAll(BucketScheduler& s, uint64_t n, int batch) {
   return a;
 }
 
-TEST(BucketScheduler, ServersGetStripsAndEveryBucketOnce) {
+TEST(BucketScheduler, ServersGetRectanglesAndEveryBucketOnce) {
   const int columns = 80, rows = 45;
   BucketScheduler s(columns, rows);
   const Assignment a = renderAll(s, 8, 4);
   EXPECT_TRUE(s.complete());
   EXPECT_EQ(a.handed.size(), size_t(columns * rows));
-  // Neighbouring buckets of different servers: the strips' sides only.
+  // Neighbouring buckets of different servers: the rectangles' sides only.
   std::vector<uint64_t> owner(size_t(columns * rows));
   for (auto& [server, buckets] : a.byServer)
     for (int b : buckets) owner[size_t(b)] = server;
@@ -65,12 +65,13 @@ TEST(BucketScheduler, ServersGetStripsAndEveryBucketOnce) {
       if (x + 1 < columns && owner[size_t(y * columns + x + 1)] != o) ++shared;
       if (y + 1 < rows && owner[size_t((y + 1) * columns + x)] != o) ++shared;
     }
-  // Eight strips have 7 sides of 45 buckets; the first row (taken by the
-  // first server alone) and the strips' ends, cut up as idle servers steal
-  // them, add a few rows' worth. Buckets dealt round-robin would share ~7000.
-  EXPECT_LE(shared, 7 * rows + 3 * columns);
-  // Every server works down the image: its buckets' rows never go back up
-  // by more than the strip it took over from another.
+  // Four strips cut across make 4 x 2 rectangles: 3 sides of 45 buckets and
+  // one of 80. The first row (taken by the first server alone) and the
+  // rectangles' ends, cut up as idle servers steal them, add a little.
+  // Buckets dealt round-robin would share ~7000.
+  EXPECT_LE(shared, 3 * rows + columns + 2 * columns);
+  // Every server works down the image: its buckets' rows go back up only
+  // when it takes over part of another's rectangle.
   for (auto& [server, buckets] : a.byServer) {
     EXPECT_GT(buckets.size(), size_t(columns * rows / 8 / 2)) << "server " << server << " got too little";
     int backwards = 0;

@@ -417,7 +417,9 @@ void Dispatcher::renderFrame(const FramePlan& plan) {
   journaled_.erase(plan.index);
   if (resumed)
     log("resumed " + std::to_string(resumed) + " of " + std::to_string(buckets) + " buckets from " + journalPath_);
-  f.scheduler = std::make_unique<BucketScheduler>(f.context->layout.columns(), f.context->layout.rows(), done);
+  f.scheduler = std::make_unique<BucketScheduler>(f.context->layout.columns(), f.context->layout.rows(), done,
+                                                  double(f.context->layout.bucketWidth()) /
+                                                      double(f.context->layout.bucketHeight()));
   f.journal = std::make_unique<TileJournal>(journalPath_);
   // Re-journal what was resumed only if the file was lost; it is still there.
   frame_ = std::move(f);

@@ -21,6 +21,8 @@ class BucketLayout {
   int count() const { return nx_ * ny_; }
   int columns() const { return nx_; }
   int rows() const { return ny_; }
+  int bucketWidth() const { return bw_; }
+  int bucketHeight() const { return bh_; }
   const PixelRect& crop() const { return crop_; }
 
   PixelRect bucketRect(int index) const {
