@@ -15,6 +15,7 @@
 #include "dispatcher/local_servers.h"
 #include "dispatcher/scene_package.h"
 #include "dispatcher/tile_journal.h"
+#include "farm/log_limiter.h"
 #include "farm/process_time.h"
 #include "farm/socket_setup.h"
 #include "farm/tile_codec.h"
@@ -92,6 +93,7 @@ class Dispatcher {
   FarmStats stats(double wall) const;
 
   DispatchOptions options_;
+  LogLimiter dropLog_;
   DiagnosticSink sink_;
   ScenePackage package_;
   std::string sceneBytes_;  // the encoded Scene message, made on first request
@@ -162,7 +164,8 @@ std::string Dispatcher::linkName(const std::string& identity) const {
 }
 
 void Dispatcher::refuse(const std::string& from, const std::string& why) {
-  log("dropped a message from " + from + ": " + why);
+  const std::string line = dropLog_.admit("dropped a message from " + from + ": " + why);
+  if (!line.empty()) log(line);
 }
 
 void Dispatcher::pump(int timeoutMs) {

@@ -16,6 +16,7 @@
 #include <tuple>
 #include <zmq.hpp>
 
+#include "farm/log_limiter.h"
 #include "farm/process_time.h"
 #include "farm/socket_setup.h"
 #include "farm/tile_codec.h"
@@ -76,6 +77,10 @@ class RenderServer {
   void log(const std::string& message) {
     if (!options_.quiet) std::cerr << "reyes-server " << name_ << ": " << message << std::endl;
   }
+  void logDropped(const std::string& message) {
+    const std::string line = dropLog_.admit(message);
+    if (!line.empty()) log(line);
+  }
   void send(wire::Envelope& envelope);
   void fillStatus(wire::Credit* credit, wire::ServerCounters* counters);
   void sayHello();
@@ -85,6 +90,7 @@ class RenderServer {
   void forgetConnection();
 
   ServerOptions options_;
+  LogLimiter dropLog_;
   int threads_;
   // Finished tiles go out in batches of kBatch per thread (or sooner when the
   // server runs out of work): every message costs a wake-up of this thread,
@@ -244,7 +250,7 @@ void RenderServer::receive(const zmq::message_t& message) {
       if (d.envelope.error().fatal()) exitCode_ = 3;
       return;
     }
-    log("dropped a message from the dispatcher: " + d.error);
+    logDropped("dropped a message from the dispatcher: " + d.error);
     wire::Envelope e;
     e.mutable_error()->set_message("server " + name_ + " speaks protocol version " +
                                    std::to_string(options_.protocolVersion) + ", not " +
@@ -254,7 +260,7 @@ void RenderServer::receive(const zmq::message_t& message) {
     return;
   }
   if (!d.ok) {
-    log("dropped a message from the dispatcher: " + d.error);
+    logDropped("dropped a message from the dispatcher: " + d.error);
     return;
   }
   lastHeard_ = Clock::now();
@@ -320,7 +326,7 @@ void RenderServer::receive(const zmq::message_t& message) {
       if (e.error().fatal()) exitCode_ = 3;
       break;
     default:
-      log("dropped an unexpected " + bodyName(e) + " message from the dispatcher");
+      logDropped("dropped an unexpected " + bodyName(e) + " message from the dispatcher");
   }
 }
 
@@ -337,7 +343,7 @@ int RenderServer::run() {
         // A multi-part message is junk to us: read it whole and drop it.
         bool more = message.more();
         if (more)
-          log("dropped a multi-part message from the dispatcher");
+          logDropped("dropped a multi-part message from the dispatcher");
         else
           receive(message);
         while (more && socket_.recv(message, zmq::recv_flags::dontwait)) more = message.more();
