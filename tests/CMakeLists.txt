@@ -102,3 +102,8 @@ endif()
 add_test(NAME bench_reference_math
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bench/error_vs_time.py --self-test)
 set_tests_properties(bench_reference_math PROPERTIES TIMEOUT 60)
+
+# Scene loading as a render server does it, without rendering: run under
+# callgrind by bench/load_benchmark.py for instructions per phase.
+add_executable(load_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/load_bench.cpp)
+target_link_libraries(load_bench PRIVATE reyes_core)

@@ -12,31 +12,37 @@ Basis make(const char* name, const double (&m)[4][4], double scale) {
 }
 }  // namespace
 
-// The matrices of the RenderMan Interface 3.2 (RiBezierBasis, ...), row-major:
+// The matrices of the RenderMan Interface 3.2 (RiBezierBasis, ...), row-major,
+// built once (every patch and quadric asks for one):
 // P(t) = [t^3 t^2 t 1] * M * [P0 P1 P2 P3]^T.
 Basis Basis::bezier() {
   static const double m[4][4] = {{-1, 3, -3, 1}, {3, -6, 3, 0}, {-3, 3, 0, 0}, {1, 0, 0, 0}};
-  return make("bezier", m, 1.0);
+  static const Basis basis = make("bezier", m, 1.0);
+  return basis;
 }
 
 Basis Basis::bspline() {
   static const double m[4][4] = {{-1, 3, -3, 1}, {3, -6, 3, 0}, {-3, 0, 3, 0}, {1, 4, 1, 0}};
-  return make("b-spline", m, 1.0 / 6.0);
+  static const Basis basis = make("b-spline", m, 1.0 / 6.0);
+  return basis;
 }
 
 Basis Basis::catmullRom() {
   static const double m[4][4] = {{-1, 3, -3, 1}, {2, -5, 4, -1}, {-1, 0, 1, 0}, {0, 2, 0, 0}};
-  return make("catmull-rom", m, 0.5);
+  static const Basis basis = make("catmull-rom", m, 0.5);
+  return basis;
 }
 
 Basis Basis::hermite() {
   static const double m[4][4] = {{2, 1, -2, 1}, {-3, -2, 3, -1}, {0, 1, 0, 0}, {1, 0, 0, 0}};
-  return make("hermite", m, 1.0);
+  static const Basis basis = make("hermite", m, 1.0);
+  return basis;
 }
 
 Basis Basis::power() {
   static const double m[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
-  return make("power", m, 1.0);
+  static const Basis basis = make("power", m, 1.0);
+  return basis;
 }
 
 bool Basis::byName(const std::string& name, Basis* out) {

@@ -10,6 +10,8 @@ FilterTaps::FilterTaps(const PixelFilter& filter, const SamplePattern& pattern) 
   const std::vector<PixelSample>& samples = pattern.all();
   offsets_.resize(samples.size());
   const float rx = filter.xRadius(), ry = filter.yRadius();
+  // A sample reaches at most 2 rx + 1 columns and 2 ry + 1 rows.
+  weights_.reserve(samples.size() * (size_t(std::ceil(2 * rx + 2 * ry)) + 2));
   for (size_t s = 0; s < samples.size(); ++s) {
     // A sample at offset (ox, oy) of pixel (0, 0) reaches pixels x with
     // |x + 0.5 - ox| < rx: the same rule the hider uses.

@@ -98,7 +98,7 @@ std::unique_ptr<Piece> Piece::make(const Surface& surface, const UvRect& uv, con
 
 std::unique_ptr<Piece> Piece::makeRoot(const Surface& surface, const FrameContext& frame) {
   auto piece = make(surface, UvRect{}, surface.bound(UvRect{}), 0, frame);
-  if (piece) Seam::ofSurface(surface, piece->seams_);
+  if (piece) piece->needsOuterSeams_ = true;
   return piece;
 }
 
@@ -109,6 +109,9 @@ Piece::Action Piece::action(const FrameContext& frame, RenderStats& stats) {
 
 void Piece::decide(const FrameContext& frame, RenderStats& stats) {
   const auto start = Clock::now();
+  // Made here rather than in makeRoot: only the process that renders the
+  // piece pays for them, and every use of the seams comes after decide().
+  if (needsOuterSeams_) Seam::ofSurface(*surface_, seams_);
   const Camera& camera = frame.camera;
   const float nearClip = camera.nearClip();
 

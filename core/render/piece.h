@@ -25,7 +25,7 @@ class Piece {
   // parent's). Returns nullptr when the piece touches no bucket.
   static std::unique_ptr<Piece> make(const Surface& surface, const UvRect& uv, const Bound3& bound, int eyeSplits,
                                      const FrameContext& frame);
-  // A whole surface, with its outer seams.
+  // A whole surface; its outer seams are made when it is first decided on.
   static std::unique_ptr<Piece> makeRoot(const Surface& surface, const FrameContext& frame);
 
   const Surface& surface() const { return *surface_; }
@@ -62,6 +62,7 @@ class Piece {
   bool dyadic_ = true;
   // The seams the piece's edges lie on: v = v0, v = v1, u = u0, u = u1.
   std::shared_ptr<const Seam> seams_[4];
+  bool needsOuterSeams_ = false;  // a root: decide() makes the surface's outer seams
   std::once_flag decided_;
   Action action_ = Action::Cull;
   int nu_ = 0, nv_ = 0;

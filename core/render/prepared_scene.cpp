@@ -9,20 +9,29 @@ namespace reyes {
 PreparedScene::PreparedScene(const Scene& scene, const FrameContext& frame, RenderStats& stats)
     : frame_(frame), lists_(size_t(frame.layout.count())) {
   stats.primitives += scene.surfaces.size();
+  roots_.reserve(scene.surfaces.size());
   for (const auto& surface : scene.surfaces) {
     auto piece = Piece::makeRoot(*surface, frame);
     if (!piece) {
       stats.culled++;
       continue;
     }
-    for (int j = piece->bucketJ0; j <= piece->bucketJ1; ++j)
-      for (int i = piece->bucketI0; i <= piece->bucketI1; ++i)
-        lists_[size_t(j * frame.layout.columns() + i)].push_back(piece.get());
     roots_.push_back(std::move(piece));
   }
-  // Nearest first; ties keep scene order so every process sorts alike.
-  for (auto& list : lists_)
-    std::stable_sort(list.begin(), list.end(), [](const Piece* a, const Piece* b) { return a->zMin() < b->zMin(); });
+  // Nearest first; ties keep scene order so every process sorts alike. One
+  // sort of all the pieces leaves every bucket's list sorted as it is filled.
+  std::vector<Piece*> sorted;
+  sorted.reserve(roots_.size());
+  for (const auto& piece : roots_) sorted.push_back(piece.get());
+  std::stable_sort(sorted.begin(), sorted.end(), [](const Piece* a, const Piece* b) { return a->zMin() < b->zMin(); });
+  auto forEachBucket = [&](const Piece& piece, auto&& f) {
+    for (int j = piece.bucketJ0; j <= piece.bucketJ1; ++j)
+      for (int i = piece.bucketI0; i <= piece.bucketI1; ++i) f(size_t(j * frame.layout.columns() + i));
+  };
+  std::vector<size_t> counts(lists_.size());
+  for (const Piece* piece : sorted) forEachBucket(*piece, [&](size_t b) { ++counts[b]; });
+  for (size_t b = 0; b < lists_.size(); ++b) lists_[b].reserve(counts[b]);
+  for (Piece* piece : sorted) forEachBucket(*piece, [&](size_t b) { lists_[b].push_back(piece); });
 }
 
 namespace {

@@ -11,7 +11,7 @@ namespace reyes {
 namespace {
 
 glm::vec3 colorFrom(RequestArgs& args) {
-  std::vector<double> v = args.numbers(3);
+  const auto v = args.numbers<3>();
   args.expectEnd();
   return glm::vec3(float(v[0]), float(v[1]), float(v[2]));
 }

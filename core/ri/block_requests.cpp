@@ -24,12 +24,14 @@ void RiContext::pushBlock(BlockKind kind, const FileLoc& loc) {
   b.attributes = attributes_;
   b.ctm = ctm_;
   if (kind == BlockKind::Frame || kind == BlockKind::World) {
-    if (kind == BlockKind::Frame) b.options = options_;
-    b.frameNumber = frameNumber_;
-    b.cameraFromWorld = cameraFromWorld_;
-    b.lights = lights_;
-    b.lightHandles = lightHandles_;
-    b.objects = objects_;
+    b.scoped = std::make_unique<Block::Scoped>();
+    Block::Scoped& s = *b.scoped;
+    if (kind == BlockKind::Frame) s.options = options_;
+    s.frameNumber = frameNumber_;
+    s.cameraFromWorld = cameraFromWorld_;
+    s.lights = lights_;
+    s.lightHandles = lightHandles_;
+    s.objects = objects_;
   }
   blocks_.push_back(std::move(b));
 }
@@ -38,13 +40,14 @@ void RiContext::popBlock() {
   Block& b = blocks_.back();
   ctm_ = b.ctm;
   if (b.kind != BlockKind::Transform) attributes_ = std::move(b.attributes);
-  if (b.kind == BlockKind::Frame || b.kind == BlockKind::World) {
-    if (b.kind == BlockKind::Frame) options_ = std::move(b.options);
-    frameNumber_ = b.frameNumber;
-    cameraFromWorld_ = b.cameraFromWorld;
-    lights_ = std::move(b.lights);
-    lightHandles_ = std::move(b.lightHandles);
-    objects_ = std::move(b.objects);
+  if (b.scoped) {
+    Block::Scoped& s = *b.scoped;
+    if (b.kind == BlockKind::Frame) options_ = std::move(s.options);
+    frameNumber_ = s.frameNumber;
+    cameraFromWorld_ = s.cameraFromWorld;
+    lights_ = std::move(s.lights);
+    lightHandles_ = std::move(s.lightHandles);
+    objects_ = std::move(s.objects);
   }
   if (b.kind == BlockKind::World) {
     inWorld_ = false;

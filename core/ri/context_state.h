@@ -16,13 +16,17 @@ struct RiContext::Block {
   FileLoc loc;  // of the begin request
   std::shared_ptr<const Attributes> attributes;
   glm::dmat4 ctm{1.0};
-  // Frame and World blocks also scope these.
-  Options options;  // Frame only
-  int frameNumber = 0;
-  glm::dmat4 cameraFromWorld{1.0};
-  std::vector<std::shared_ptr<const LightShader>> lights;
-  std::map<std::string, std::shared_ptr<const LightShader>> lightHandles;
-  std::map<std::string, std::shared_ptr<const ObjectDefinition>> objects;
+  // Frame and World blocks also scope these (kept apart so that the many
+  // attribute blocks of a scene do not build and move them).
+  struct Scoped {
+    Options options;  // Frame only
+    int frameNumber = 0;
+    glm::dmat4 cameraFromWorld{1.0};
+    std::vector<std::shared_ptr<const LightShader>> lights;
+    std::map<std::string, std::shared_ptr<const LightShader>> lightHandles;
+    std::map<std::string, std::shared_ptr<const ObjectDefinition>> objects;
+  };
+  std::unique_ptr<Scoped> scoped;  // Frame and World blocks only
 };
 
 // ObjectBegin ... ObjectEnd: the requests, replayed by ObjectInstance.

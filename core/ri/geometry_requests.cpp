@@ -64,7 +64,7 @@ void RiContext::addPrimitive(RequestArgs& args, const ParamList& params,
 
 // Sphere radius zmin zmax thetamax ...parameterlist...
 void RiContext::sphere(RequestArgs& args) {
-  std::vector<double> v = args.numbers(4);
+  const auto v = args.numbers<4>();
   ParamList params = args.params();
   addPrimitive(args, params, [&](const PrimitiveSetup& setup, SurfaceList& built) {
     makeSphere(setup, v[0], v[1], v[2], v[3], params, built);
@@ -73,7 +73,7 @@ void RiContext::sphere(RequestArgs& args) {
 
 // Cone height radius thetamax ...parameterlist...
 void RiContext::cone(RequestArgs& args) {
-  std::vector<double> v = args.numbers(3);
+  const auto v = args.numbers<3>();
   ParamList params = args.params();
   addPrimitive(args, params, [&](const PrimitiveSetup& setup, SurfaceList& built) {
     makeCone(setup, v[0], v[1], v[2], params, built);
@@ -82,7 +82,7 @@ void RiContext::cone(RequestArgs& args) {
 
 // Cylinder radius zmin zmax thetamax ...parameterlist...
 void RiContext::cylinder(RequestArgs& args) {
-  std::vector<double> v = args.numbers(4);
+  const auto v = args.numbers<4>();
   ParamList params = args.params();
   addPrimitive(args, params, [&](const PrimitiveSetup& setup, SurfaceList& built) {
     makeCylinder(setup, v[0], v[1], v[2], v[3], params, built);
@@ -91,7 +91,7 @@ void RiContext::cylinder(RequestArgs& args) {
 
 // Disk height radius thetamax ...parameterlist...
 void RiContext::disk(RequestArgs& args) {
-  std::vector<double> v = args.numbers(3);
+  const auto v = args.numbers<3>();
   ParamList params = args.params();
   addPrimitive(args, params, [&](const PrimitiveSetup& setup, SurfaceList& built) {
     makeDisk(setup, v[0], v[1], v[2], params, built);
@@ -100,7 +100,7 @@ void RiContext::disk(RequestArgs& args) {
 
 // Paraboloid rmax zmin zmax thetamax ...parameterlist...
 void RiContext::paraboloid(RequestArgs& args) {
-  std::vector<double> v = args.numbers(4);
+  const auto v = args.numbers<4>();
   ParamList params = args.params();
   addPrimitive(args, params, [&](const PrimitiveSetup& setup, SurfaceList& built) {
     makeParaboloid(setup, v[0], v[1], v[2], v[3], params, built);
@@ -109,7 +109,7 @@ void RiContext::paraboloid(RequestArgs& args) {
 
 // Hyperboloid x1 y1 z1 x2 y2 z2 thetamax ...parameterlist...
 void RiContext::hyperboloid(RequestArgs& args) {
-  std::vector<double> v = args.numbers(7);
+  const auto v = args.numbers<7>();
   ParamList params = args.params();
   addPrimitive(args, params, [&](const PrimitiveSetup& setup, SurfaceList& built) {
     makeHyperboloid(setup, {v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6], params, built);
@@ -118,7 +118,7 @@ void RiContext::hyperboloid(RequestArgs& args) {
 
 // Torus majorradius minorradius phimin phimax thetamax ...parameterlist...
 void RiContext::torus(RequestArgs& args) {
-  std::vector<double> v = args.numbers(5);
+  const auto v = args.numbers<5>();
   ParamList params = args.params();
   addPrimitive(args, params, [&](const PrimitiveSetup& setup, SurfaceList& built) {
     makeTorus(setup, v[0], v[1], v[2], v[3], v[4], params, built);

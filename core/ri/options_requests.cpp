@@ -19,7 +19,7 @@ float toFloat(double x) { return float(glm::clamp(x, double(-FLT_MAX), double(FL
 
 // Format xresolution yresolution pixelaspectratio
 void RiContext::format(RequestArgs& args) {
-  std::vector<double> v = args.numbers(3);
+  const auto v = args.numbers<3>();
   args.expectEnd();
   for (int i = 0; i < 2; ++i)
     if (v[i] != std::floor(v[i])) args.fail("resolution " + formatNumber(v[i]) + " is not an integer; ignored");
@@ -47,7 +47,7 @@ void RiContext::frameAspectRatio(RequestArgs& args) {
 
 // ScreenWindow left right bottom top
 void RiContext::screenWindow(RequestArgs& args) {
-  std::vector<double> v = args.numbers(4);
+  const auto v = args.numbers<4>();
   args.expectEnd();
   if (v[0] == v[1] || v[2] == v[3]) args.fail("the screen window is empty; ignored");
   options_.screenWindow = std::vector<float>{toFloat(v[0]), toFloat(v[1]), toFloat(v[2]), toFloat(v[3])};
@@ -55,7 +55,7 @@ void RiContext::screenWindow(RequestArgs& args) {
 
 // CropWindow xmin xmax ymin ymax (NDC, clamped to [0, 1])
 void RiContext::cropWindow(RequestArgs& args) {
-  std::vector<double> v = args.numbers(4);
+  auto v = args.numbers<4>();
   args.expectEnd();
   for (double& x : v) x = glm::clamp(x, 0.0, 1.0);
   if (!(v[0] < v[1]) || !(v[2] < v[3])) args.fail("the crop window is empty; ignored");
@@ -84,7 +84,7 @@ void RiContext::projection(RequestArgs& args) {
 
 // Clipping near far
 void RiContext::clipping(RequestArgs& args) {
-  std::vector<double> v = args.numbers(2);
+  const auto v = args.numbers<2>();
   args.expectEnd();
   if (!(v[0] >= 1e-10) || !(v[1] > v[0]))
     args.fail("expected 1e-10 <= near < far, got near " + formatNumber(v[0]) + " and far " + formatNumber(v[1]));
@@ -94,7 +94,7 @@ void RiContext::clipping(RequestArgs& args) {
 
 // Shutter opentime closetime
 void RiContext::shutter(RequestArgs& args) {
-  std::vector<double> v = args.numbers(2);
+  const auto v = args.numbers<2>();
   args.expectEnd();
   if (v[1] < v[0]) args.fail("the shutter closes before it opens; ignored");
   options_.shutterOpen = toFloat(v[0]);
@@ -103,7 +103,7 @@ void RiContext::shutter(RequestArgs& args) {
 
 // PixelSamples xsamples ysamples
 void RiContext::pixelSamples(RequestArgs& args) {
-  std::vector<double> v = args.numbers(2);
+  const auto v = args.numbers<2>();
   args.expectEnd();
   for (double s : v)
     if (!(s >= 1 && s <= kMaxPixelSamples))
@@ -117,7 +117,7 @@ void RiContext::pixelSamples(RequestArgs& args) {
 void RiContext::pixelFilter(RequestArgs& args) {
   std::string name = args.choice("filter", {"box", "triangle", "catmull-rom", "separable-catmull-rom", "gaussian",
                                             "sinc", "mitchell"});
-  std::vector<double> width = args.numbers(2);
+  const auto width = args.numbers<2>();
   args.expectEnd();
   for (double w : width)
     if (!(w > 0 && w <= 64)) args.fail("filter widths must be in (0, 64], got " + formatNumber(w));
@@ -128,7 +128,7 @@ void RiContext::pixelFilter(RequestArgs& args) {
 
 // Exposure gain gamma
 void RiContext::exposure(RequestArgs& args) {
-  std::vector<double> v = args.numbers(2);
+  const auto v = args.numbers<2>();
   args.expectEnd();
   if (!(v[0] >= 0)) args.fail("the exposure gain must not be negative");
   if (!(v[1] > 0)) args.fail("the exposure gamma must be positive");
@@ -139,7 +139,7 @@ void RiContext::exposure(RequestArgs& args) {
 // Quantize "rgba"|"z" one min max ditheramplitude
 void RiContext::quantize(RequestArgs& args) {
   std::string type = args.choice("quantize type", {"rgba", "z"});
-  std::vector<double> v = args.numbers(4);
+  const auto v = args.numbers<4>();
   args.expectEnd();
   if (v[0] < 0 || v[3] < 0) args.fail("one and the dither amplitude must not be negative");
   if (v[1] > v[2]) args.fail("min is above max; ignored");

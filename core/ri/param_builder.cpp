@@ -62,17 +62,18 @@ ParamList buildParamList(const Request& request, size_t first, const Declaration
     }
     param.decl = *declaration;
 
-    const std::string quoted = "parameter \"" + param.name + "\" (" + describeDeclaration(param.decl) + ")";
+    // Built only for a message.
+    auto quoted = [&] { return "parameter \"" + param.name + "\" (" + describeDeclaration(param.decl) + ")"; };
     if (param.decl.isString()) {
       if (!value.isStringy())
-        throw RibError(nameValue.loc, request.name, quoted + " expects strings, got " + value.describe());
+        throw RibError(nameValue.loc, request.name, quoted() + " expects strings, got " + value.describe());
       if (value.kind == Value::Kind::String)
         param.strings.push_back(value.string);
       else
         param.strings = value.strings;
     } else {
       if (!value.isNumeric())
-        throw RibError(nameValue.loc, request.name, quoted + " expects numbers, got " + value.describe());
+        throw RibError(nameValue.loc, request.name, quoted() + " expects numbers, got " + value.describe());
       if (value.kind == Value::Kind::Number)
         param.numbers.push_back(value.number);
       else
@@ -80,12 +81,12 @@ ParamList buildParamList(const Request& request, size_t first, const Declaration
       if (param.decl.type == ParamType::Integer)
         for (double x : param.numbers)
           if (x != std::floor(x) || std::fabs(x) > 2147483647.0)
-            throw RibError(nameValue.loc, request.name, quoted + " expects integers, got " + formatNumber(x));
+            throw RibError(nameValue.loc, request.name, quoted() + " expects integers, got " + formatNumber(x));
     }
     size_t components = size_t(param.decl.components());
     if (param.size() % components != 0)
       throw RibError(nameValue.loc, request.name,
-                     quoted + " needs a multiple of " + std::to_string(components) + " values, got " +
+                     quoted() + " needs a multiple of " + std::to_string(components) + " values, got " +
                          std::to_string(param.size()));
 
     // A repeated name: the later one wins, as it would in a renderer reading in order.

@@ -1,5 +1,6 @@
 #include "core/ri/request_args.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/ri/number_format.h"
@@ -23,20 +24,19 @@ void RequestArgs::fail(const FileLoc& loc, const std::string& message) const {
   throw RibError(loc, request_.name, message);
 }
 
-std::vector<double> RequestArgs::numbers(size_t n) {
-  std::vector<double> out;
-  size_t end = next_;
+void RequestArgs::readNumbers(double* out, size_t n) {
+  size_t end = next_, count = 0;
   for (; end < request_.values.size() && request_.values[end].isNumeric() && !request_.values[end].isEmptyArray();
-       ++end) {
-    const Value& v = request_.values[end];
+       ++end)
+    count += request_.values[end].count();
+  if (count != n) fail("expected " + plural(n, "number", "numbers") + ", got " + std::to_string(count));
+  for (; next_ < end; ++next_) {
+    const Value& v = request_.values[next_];
     if (v.kind == Value::Kind::Number)
-      out.push_back(v.number);
+      *out++ = v.number;
     else
-      out.insert(out.end(), v.numbers.begin(), v.numbers.end());
+      out = std::copy(v.numbers.begin(), v.numbers.end(), out);
   }
-  if (out.size() != n) fail("expected " + plural(n, "number", "numbers") + ", got " + std::to_string(out.size()));
-  next_ = end;
-  return out;
 }
 
 const Value& RequestArgs::value(const std::string& what) {

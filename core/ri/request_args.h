@@ -3,6 +3,7 @@
 // messages every request shares ("expected 4 numbers, got 3"), then its
 // parameter list. Every failure throws RibError at the offending value (or
 // at the request name when a value is missing).
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,10 +24,15 @@ class RequestArgs {
   const FileLoc& loc() const { return request_.loc; }
   DiagnosticSink& sink() const { return sink_; }
 
-  // Exactly n numbers, written one by one or grouped in arrays as RIB allows
+  // Exactly N numbers, written one by one or grouped in arrays as RIB allows
   // ("Color 1 0 0" or "Color [1 0 0]"). Counts every leading number.
-  std::vector<double> numbers(size_t n);
-  double number() { return numbers(1)[0]; }
+  template <size_t N>
+  std::array<double, N> numbers() {
+    std::array<double, N> out;
+    readNumbers(out.data(), N);
+    return out;
+  }
+  double number() { return numbers<1>()[0]; }
   // The next value alone: one number (or a one-element array) that must be an integer.
   int integer(const std::string& what);
   // FrameBegin's optional frame number and the like.
@@ -57,6 +63,8 @@ class RequestArgs {
   [[noreturn]] void fail(const FileLoc& loc, const std::string& message) const;
 
  private:
+  void readNumbers(double* out, size_t n);
+
   const Request& request_;
   const DeclarationTable& declarations_;
   DiagnosticSink& sink_;

@@ -10,7 +10,7 @@ namespace reyes {
 
 namespace {
 glm::dmat4 ribMatrix(RequestArgs& args) {
-  std::vector<double> v = args.numbers(16);
+  const auto v = args.numbers<16>();
   args.expectEnd();
   return matrixFromRib(v.data());
 }
@@ -39,14 +39,14 @@ void RiContext::concatTransformRequest(RequestArgs& args) { concatTransform(ribM
 
 // Translate dx dy dz
 void RiContext::translate(RequestArgs& args) {
-  std::vector<double> v = args.numbers(3);
+  const auto v = args.numbers<3>();
   args.expectEnd();
   concatTransform(translation({v[0], v[1], v[2]}), args);
 }
 
 // Rotate angle dx dy dz
 void RiContext::rotate(RequestArgs& args) {
-  std::vector<double> v = args.numbers(4);
+  const auto v = args.numbers<4>();
   args.expectEnd();
   std::optional<glm::dmat4> r = rotation(v[0], {v[1], v[2], v[3]});
   if (!r) args.fail("the rotation axis is zero; ignored");
@@ -55,14 +55,14 @@ void RiContext::rotate(RequestArgs& args) {
 
 // Scale sx sy sz
 void RiContext::scale(RequestArgs& args) {
-  std::vector<double> v = args.numbers(3);
+  const auto v = args.numbers<3>();
   args.expectEnd();
   concatTransform(scaling({v[0], v[1], v[2]}), args);
 }
 
 // Skew angle dx1 dy1 dz1 dx2 dy2 dz2
 void RiContext::skewRequest(RequestArgs& args) {
-  std::vector<double> v = args.numbers(7);
+  const auto v = args.numbers<7>();
   args.expectEnd();
   std::optional<glm::dmat4> m = skew(v[0], {v[1], v[2], v[3]}, {v[4], v[5], v[6]});
   if (!m)

@@ -1,5 +1,6 @@
 #include "core/rib/lexer.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -115,32 +116,45 @@ Token Lexer::error(FileLoc loc, std::string message) {
 }
 
 Token Lexer::next() {
-  if (failed_) return error(locHere(), "the text cannot be read past an earlier error");
-  skipSpaceAndComments();
   Token t;
+  if (failed_) {
+    fail(t, locHere(), "the text cannot be read past an earlier error");
+    return t;
+  }
+  skipSpaceAndComments();
   t.loc = locHere();
   if (atEnd()) {
     t.kind = Token::Kind::End;
     return t;
   }
   char c = peek();
-  if (c == '"') return lexString();
+  if (c == '"') {
+    lexString(t);
+    return t;
+  }
   if (c == '[' || c == ']') {
     t.kind = c == '[' ? Token::Kind::ArrayBegin : Token::Kind::ArrayEnd;
     advance();
     return t;
   }
-  if (isDigit(c) || c == '.' || c == '+' || c == '-') return lexNumber();
-  if (isIdentifierStart(c)) return lexIdentifier();
+  if (isDigit(c) || c == '.' || c == '+' || c == '-') {
+    lexNumber(t);
+    return t;
+  }
+  if (isIdentifierStart(c)) {
+    lexIdentifier(t);
+    return t;
+  }
+  // Every path returns `t` itself, so it is constructed in place (no copy).
   if (static_cast<unsigned char>(c) >= 0x80)
-    return error(t.loc, "binary RIB is not supported (" + describeByte(c) + " where a token should start)");
-  return error(t.loc, "unexpected character " + describeByte(c));
+    fail(t, t.loc, "binary RIB is not supported (" + describeByte(c) + " where a token should start)");
+  else
+    fail(t, t.loc, "unexpected character " + describeByte(c));
+  return t;
 }
 
-Token Lexer::lexString() {
-  Token t;
+void Lexer::lexString(Token& t) {
   t.kind = Token::Kind::String;
-  t.loc = locHere();
   advance();  // opening quote
   std::string& out = t.text;
   auto append = [&](char c) {
@@ -150,19 +164,24 @@ Token Lexer::lexString() {
       t.problem = "string longer than " + std::to_string(maxStringBytes_) + " bytes";
   };
   while (true) {
-    if (atEnd()) return error(t.loc, "unterminated string (missing closing '\"')");
+    if (atEnd()) return fail(t, t.loc, "unterminated string (missing closing '\"')");
     char c = peek();
     if (c == '"') {
       advance();
-      return t;
+      return;
     }
     if (c != '\\') {
-      append(c);
-      advance();
+      // The characters up to the next quote or backslash stand for themselves.
+      size_t end = std::min(text_.find_first_of("\"\\", pos_), text_.size());
+      std::string_view run = text_.substr(pos_, end - pos_);
+      while (pos_ < end) advance();
+      size_t room = maxStringBytes_ - std::min(out.size(), maxStringBytes_);
+      out.append(run.substr(0, room));
+      if (run.size() > room) append(run[room]);  // reports the overflow
       continue;
     }
     advance();  // backslash
-    if (atEnd()) return error(t.loc, "unterminated string (missing closing '\"')");
+    if (atEnd()) return fail(t, t.loc, "unterminated string (missing closing '\"')");
     char e = peek();
     switch (e) {
       case 'n': append('\n'); advance(); break;
@@ -191,10 +210,8 @@ Token Lexer::lexString() {
   }
 }
 
-Token Lexer::lexNumber() {
-  Token t;
+void Lexer::lexNumber(Token& t) {
   t.kind = Token::Kind::Number;
-  t.loc = locHere();
   size_t start = pos_;
   if (peek() == '+' || peek() == '-') ++pos_;
   size_t mantissaDigits = 0;
@@ -205,7 +222,7 @@ Token Lexer::lexNumber() {
   }
   if (mantissaDigits == 0) {
     pos_ = start;
-    return error(t.loc, "unexpected character " + describeByte(peek()));
+    return fail(t, t.loc, "unexpected character " + describeByte(peek()));
   }
   if (peek() == 'e' || peek() == 'E') {
     size_t exponentStart = pos_;
@@ -213,13 +230,13 @@ Token Lexer::lexNumber() {
     if (peek() == '+' || peek() == '-') ++pos_;
     if (!isDigit(peek())) {
       pos_ = exponentStart;
-      return error(t.loc, "malformed number: exponent without digits");
+      return fail(t, t.loc, "malformed number: exponent without digits");
     }
     while (isDigit(peek())) ++pos_;
   }
   if (!isDelimiter(peek())) {
     std::string_view seen = text_.substr(start, pos_ - start + 1);
-    return error(t.loc, "malformed number \"" + std::string(seen) + "\"");
+    return fail(t, t.loc, "malformed number \"" + std::string(seen) + "\"");
   }
   std::string_view digits = text_.substr(start, pos_ - start);
   std::string_view parsed = digits[0] == '+' ? digits.substr(1) : digits;
@@ -230,24 +247,21 @@ Token Lexer::lexNumber() {
     else
       t.problem = "number " + std::string(digits) + " is out of range (not finite)";
   } else if (ec != std::errc() || end != parsed.data() + parsed.size()) {
-    return error(t.loc, "malformed number \"" + std::string(digits) + "\"");
+    return fail(t, t.loc, "malformed number \"" + std::string(digits) + "\"");
   }
   if (t.problem.empty() && !std::isfinite(t.number))
     t.problem = "number " + std::string(digits) + " is not finite";
-  return t;
 }
 
-Token Lexer::lexIdentifier() {
-  Token t;
+void Lexer::lexIdentifier(Token& t) {
   t.kind = Token::Kind::Identifier;
-  t.loc = locHere();
   size_t start = pos_;
   while (isIdentifierChar(peek())) ++pos_;
   if (!isDelimiter(peek())) {
     std::string seen(text_.substr(start, pos_ - start));
-    return error(locHere(), "unexpected character " + describeByte(peek()) + " after \"" + seen + "\"");
+    return fail(t, locHere(), "unexpected character " + describeByte(peek()) + " after \"" + seen + "\"");
   }
-  t.text = std::string(text_.substr(start, pos_ - start));
+  t.text.assign(text_.substr(start, pos_ - start));
   // Some writers print non-finite floats as words; they are values, not requests.
   for (std::string_view word : {"nan", "inf", "infinity"})
     if (equalsIgnoringCase(t.text, word)) {
@@ -256,7 +270,6 @@ Token Lexer::lexIdentifier() {
       t.number = 0;
       break;
     }
-  return t;
 }
 
 }  // namespace reyes

@@ -28,9 +28,11 @@ class Lexer {
   void advance();  // one byte, counting lines
   void skipSpaceAndComments();
   Token error(FileLoc loc, std::string message);
-  Token lexString();
-  Token lexNumber();
-  Token lexIdentifier();
+  void fail(Token& t, FileLoc loc, std::string message) { t = error(std::move(loc), std::move(message)); }
+  // Each fills in `t`, whose loc is already set (an Error token when the text is malformed).
+  void lexString(Token& t);
+  void lexNumber(Token& t);
+  void lexIdentifier(Token& t);
 
   std::string_view text_;
   std::shared_ptr<const std::string> file_;

@@ -53,6 +53,8 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
                           int depth, FileLoc* endLoc) {
   Lexer lexer(text, std::make_shared<const std::string>(name), std::move(includedFrom), limits_.maxStringBytes);
   Token token = lexer.next();
+  // One request object for all: its values keep their capacity from one request to the next.
+  Request request;
   while (token.kind != Token::Kind::End) {
     if (token.kind == Token::Kind::Error) {
       syntaxError(token.loc, token.text);
@@ -67,9 +69,9 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
       return false;
     }
 
-    Request request;
     request.name = std::move(token.text);
     request.loc = std::move(token.loc);
+    request.values.clear();
     std::optional<Refusal> refusal;
     size_t valueCount = 0;
     // A request's values run up to the next request name.
@@ -81,7 +83,7 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
       if (!token.problem.empty() && !refusal) refusal = Refusal{token.loc, token.problem};
       countValue(valueCount, token.loc, refusal);
       if (refusal) continue;  // keep reading to stay in step, but store nothing more
-      Value value;
+      Value& value = request.values.emplace_back();
       value.loc = std::move(token.loc);
       if (token.kind == Token::Kind::Number) {
         value.kind = Value::Kind::Number;
@@ -90,7 +92,6 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
         value.kind = Value::Kind::String;
         value.string = std::move(token.text);
       }
-      request.values.push_back(std::move(value));
     }
     if (token.kind == Token::Kind::Error) {
       syntaxError(token.loc, token.text);
@@ -113,7 +114,8 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
 
 bool RibParser::readArray(Lexer& lexer, const Token& open, Request& request, size_t& valueCount,
                           std::optional<Refusal>& refusal) {
-  Value array;
+  // Built in place; dropped again if the request is refused.
+  Value& array = request.values.emplace_back();
   array.kind = Value::Kind::NumberArray;
   array.loc = open.loc;
   bool sawNumber = false, sawString = false;
@@ -121,7 +123,7 @@ bool RibParser::readArray(Lexer& lexer, const Token& open, Request& request, siz
   for (Token token = lexer.next();; token = lexer.next()) {
     switch (token.kind) {
       case Token::Kind::ArrayEnd:
-        if (!refusal) request.values.push_back(std::move(array));
+        if (refusal) request.values.pop_back();
         return true;
       case Token::Kind::Error:
         syntaxError(token.loc, token.text);
