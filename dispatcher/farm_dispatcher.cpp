@@ -1,5 +1,7 @@
 #include "dispatcher/farm_dispatcher.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <iostream>
 #include <map>
@@ -63,7 +65,6 @@ struct ActiveFrame {
   std::unique_ptr<DisplayStreams> displays;  // declared before the film that streams into it
   std::unique_ptr<Film> film;
   std::unique_ptr<BucketScheduler> scheduler;
-  std::unique_ptr<TileJournal> journal;
 };
 
 class Dispatcher {
@@ -89,6 +90,7 @@ class Dispatcher {
   void handOutBuckets();
   void waitForServers(size_t wanted, const std::string& why);
   void renderFrame(const FramePlan& plan);
+  bool alreadyWritten(const FramePlan& plan);
   std::string linkName(const std::string& identity) const;
   FarmStats stats(double wall) const;
 
@@ -109,7 +111,9 @@ class Dispatcher {
   Clock::time_point lastHeartbeat_ = Clock::now();
   std::optional<ActiveFrame> frame_;
   std::map<uint32_t, std::vector<wire::Tile>> journaled_;  // --resume: tiles by frame index
+  std::map<uint32_t, wire::JournalRecord> written_;        // --resume: frames written, by index
   std::string journalPath_;
+  std::unique_ptr<TileJournal> journal_;
   std::unique_ptr<ProgressBar> bar_;
   std::vector<FrameRecord> frames_;
 };
@@ -189,7 +193,7 @@ void Dispatcher::pump(int timeoutMs) {
     }
     receive(identity.to_string(), payload);
   }
-  if (frame_) frame_->journal->flush();
+  if (journal_) journal_->flush();
   dropDeadServers();
   if (secondsSince(lastHeartbeat_) >= 1.0) {
     lastHeartbeat_ = Clock::now();
@@ -327,7 +331,7 @@ void Dispatcher::handleTile(const std::string& identity, Link& link, const wire:
   }
   if (!frame_->scheduler->isHeldBy(b, link.id))
     return refuse(link.name, "tile " + std::to_string(b) + " it was not asked for");
-  frame_->journal->append(package_.scene.hash(), frame_->plan->index, wireTile);
+  journal_->append(package_.scene.hash(), frame_->plan->index, wireTile);
   frame_->film->add(std::move(*tile));
   cancelDuplicates(b, link.id);
   frame_->scheduler->finish(b);
@@ -423,8 +427,8 @@ void Dispatcher::renderFrame(const FramePlan& plan) {
   f.scheduler = std::make_unique<BucketScheduler>(f.context->layout.columns(), f.context->layout.rows(), done,
                                                   double(f.context->layout.bucketWidth()) /
                                                       double(f.context->layout.bucketHeight()));
-  f.journal = std::make_unique<TileJournal>(journalPath_);
-  // Re-journal what was resumed only if the file was lost; it is still there.
+  // The journal of a killed run is appended to: what was resumed is in it.
+  if (!journal_) journal_ = std::make_unique<TileJournal>(journalPath_);
   frame_ = std::move(f);
 
   const auto start = Clock::now();
@@ -455,13 +459,27 @@ void Dispatcher::renderFrame(const FramePlan& plan) {
   }
   FrameRecord record{plan.frameNumber, 0, buckets, {}};
   record.images = frame_->displays->commit();
-  frame_->journal->remove();
+  journal_->frameWritten(package_.scene.hash(), plan.index, record.images);
   frame_.reset();
   record.wallSeconds = secondsSince(start);
   if (!options_.quiet)
     std::cerr << "reyes-dispatch: frame " << plan.frameNumber << " rendered in " << record.wallSeconds << " s on "
               << links_.size() << " servers\n";
   frames_.push_back(std::move(record));
+}
+
+// --resume: a frame the killed run wrote, whose images are all still there,
+// is not rendered again.
+bool Dispatcher::alreadyWritten(const FramePlan& plan) {
+  auto it = written_.find(plan.index);
+  if (it == written_.end()) return false;
+  const wire::JournalRecord& record = it->second;
+  for (const auto& image : record.images())
+    if (access(image.c_str(), F_OK) != 0) return false;
+  if (!journal_) journal_ = std::make_unique<TileJournal>(journalPath_);
+  journal_->rememberWritten(record);
+  log("frame " + std::to_string(plan.frameNumber) + " was written by the killed run; not rendered again");
+  return true;
 }
 
 FarmStats Dispatcher::stats(double wall) const {
@@ -488,9 +506,13 @@ int Dispatcher::run() {
   try {
     package_ = packageScene(options_.input, sink_);
     if (options_.resume) {
-      for (auto& record : readJournal(journalPath_))
-        if (record.scene_hash() == package_.scene.hash())
+      for (auto& record : readJournal(journalPath_)) {
+        if (record.scene_hash() != package_.scene.hash()) continue;
+        if (record.frame_written())
+          written_[record.frame()] = record;
+        else
           journaled_[record.frame()].push_back(std::move(*record.mutable_tile()));
+      }
     } else {
       std::remove(journalPath_.c_str());
     }
@@ -500,6 +522,7 @@ int Dispatcher::run() {
                                                      options_.curveKeysDir, options_.quiet);
     if (!package_.frames.empty()) waitForServers(size_t(std::max(1, options_.minServers)), "starting");
       for (const FramePlan& plan : package_.frames) {
+      if (alreadyWritten(plan)) continue;
       try {
         renderFrame(plan);
       } catch (const RibError& e) {
@@ -519,6 +542,11 @@ int Dispatcher::run() {
       }
     }
     if (!package_.readable) code = 1;
+    // Every frame is written: the journal has done its job.
+    if (code == 0) {
+      journal_.reset();
+      std::remove(journalPath_.c_str());
+    }
   } catch (const FarmFailure& e) {
     if (bar_) bar_->finish();
     std::cerr << "reyes-dispatch: " << e.what() << std::endl;

@@ -22,6 +22,15 @@ void putU32(std::string& out, uint32_t v) {
 uint32_t crc32Of(const char* data, size_t size) {
   return uint32_t(::crc32_z(::crc32_z(0, nullptr, 0), reinterpret_cast<const Bytef*>(data), size));
 }
+void writeAll(int fd, const std::string& bytes, const std::string& path) {
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw std::runtime_error("cannot write journal " + path + ": " + std::strerror(errno));
+    done += size_t(n);
+  }
+}
 uint32_t getU32(const char* p) {
   uint32_t v = 0;
   for (int i = 0; i < 4; ++i) v |= uint32_t(uint8_t(p[i])) << (8 * i);
@@ -44,6 +53,14 @@ TileJournal::~TileJournal() {
   ::close(fd_);
 }
 
+void TileJournal::add(const wire::JournalRecord& record) {
+  const std::string payload = record.SerializeAsString();
+  pending_.append(kMagic, 4);
+  putU32(pending_, uint32_t(payload.size()));
+  pending_ += payload;
+  putU32(pending_, crc32Of(payload.data(), payload.size()));
+}
+
 void TileJournal::append(const std::string& sceneHash, uint32_t frame, const wire::Tile& tile) {
   if (fd_ < 0) return;
   wire::JournalRecord record;
@@ -52,23 +69,42 @@ void TileJournal::append(const std::string& sceneHash, uint32_t frame, const wir
   *record.mutable_tile() = tile;
   record.mutable_tile()->clear_credit();
   record.mutable_tile()->clear_counters();
-  const std::string payload = record.SerializeAsString();
-  pending_.append(kMagic, 4);
-  putU32(pending_, uint32_t(payload.size()));
-  pending_ += payload;
-  putU32(pending_, crc32Of(payload.data(), payload.size()));
+  add(record);
+}
+
+void TileJournal::frameWritten(const std::string& sceneHash, uint32_t frame, const std::vector<std::string>& images) {
+  if (fd_ < 0) return;
+  wire::JournalRecord record;
+  record.set_scene_hash(sceneHash);
+  record.set_frame(frame);
+  record.set_frame_written(true);
+  for (const auto& image : images) record.add_images(image);
+  written_.push_back(record);
+  // The new file holds only the written frames; rename() swaps it in whole.
+  pending_.clear();
+  for (const auto& r : written_) add(r);
+  const std::string temporary = path_ + ".tmp";
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write journal " + temporary + ": " + std::strerror(errno));
+  try {
+    writeAll(fd, pending_, temporary);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  ::close(fd);
+  pending_.clear();
+  if (::rename(temporary.c_str(), path_.c_str()) != 0)
+    throw std::runtime_error("cannot replace journal " + path_ + ": " + std::strerror(errno));
+  ::close(fd_);
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd_ < 0) throw std::runtime_error("cannot open journal " + path_ + ": " + std::strerror(errno));
 }
 
 void TileJournal::flush() {
   if (fd_ < 0) return;
   // One write per burst, so records are torn only by a crash inside write().
-  size_t done = 0;
-  while (done < pending_.size()) {
-    const ssize_t n = ::write(fd_, pending_.data() + done, pending_.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error("cannot write journal " + path_ + ": " + std::strerror(errno));
-    done += size_t(n);
-  }
+  writeAll(fd_, pending_, path_);
   pending_.clear();
 }
 

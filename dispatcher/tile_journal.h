@@ -1,6 +1,7 @@
 #pragma once
 // The dispatcher's journal of finished tiles, so a killed dispatcher can
-// resume a frame (--resume) and re-render only the missing buckets.
+// resume (--resume): frames whose images were written are skipped, and the
+// frame under way re-renders only its missing buckets.
 //
 // Append-only records: "RTJ1", payload length (u32 LE), payload (a
 // JournalRecord: scene hash, frame, tile), CRC-32 of the payload (u32 LE).
@@ -28,6 +29,12 @@ class TileJournal {
   void append(const std::string& sceneHash, uint32_t frame, const wire::Tile& tile);
   // Hands what was appended to the kernel in one write. Throws std::runtime_error.
   void flush();
+  // The frame's images are written: its tiles are no longer needed. The
+  // file is replaced (atomically) by the list of written frames.
+  void frameWritten(const std::string& sceneHash, uint32_t frame, const std::vector<std::string>& images);
+  // A frame a killed run wrote (read back with readJournal): kept in the
+  // list frameWritten() writes. The file is not touched.
+  void rememberWritten(const wire::JournalRecord& record) { written_.push_back(record); }
   // Closes and deletes the file (what was not flushed is dropped).
   void remove();
   const std::string& path() const { return path_; }
@@ -35,7 +42,9 @@ class TileJournal {
  private:
   std::string path_;
   int fd_ = -1;
-  std::string pending_;  // records appended since the last flush
+  std::string pending_;                       // records appended since the last flush
+  std::vector<wire::JournalRecord> written_;  // frames written, kept across frameWritten()
+  void add(const wire::JournalRecord& record);
 };
 
 // Every intact record of `path` (none if it does not exist).

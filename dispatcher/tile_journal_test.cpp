@@ -97,6 +97,33 @@ TEST_F(Journal, RecordsReachTheFileAtFlush) {
   EXPECT_EQ(readJournal(path).size(), 3u);
 }
 
+TEST_F(Journal, AWrittenFrameReplacesItsTilesByOneRecord) {
+  TileJournal j(path);
+  wire::JournalRecord earlier;  // a frame a killed run wrote
+  earlier.set_scene_hash("abc");
+  earlier.set_frame(0);
+  earlier.set_frame_written(true);
+  earlier.add_images("a.0001.exr");
+  j.rememberWritten(earlier);
+  j.append("abc", 1, tile(1));
+  j.append("abc", 1, tile(2));
+  j.flush();
+  j.frameWritten("abc", 1, {"a.0002.exr", "a.0002.png"});
+  j.append("abc", 2, tile(7));
+  j.flush();
+  const auto records = readJournal(path);
+  ASSERT_EQ(records.size(), 3u);
+  EXPECT_TRUE(records[0].frame_written());
+  EXPECT_EQ(records[0].frame(), 0u);
+  EXPECT_TRUE(records[1].frame_written());
+  EXPECT_EQ(records[1].frame(), 1u);
+  ASSERT_EQ(records[1].images_size(), 2);
+  EXPECT_EQ(records[1].images(1), "a.0002.png");
+  EXPECT_FALSE(records[2].frame_written());
+  EXPECT_EQ(records[2].tile().bucket(), 7u);
+  EXPECT_NE(access((path + ".tmp").c_str(), F_OK), 0) << "no temporary left behind";
+}
+
 TEST_F(Journal, RemoveDeletesTheFile) {
   TileJournal j(path);
   j.append("abc", 0, tile(1));

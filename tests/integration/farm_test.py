@@ -325,6 +325,36 @@ class Faults(FarmCase):
         self.assertLess(s["totals"]["buckets"], s["frames"][0]["buckets"])
         self.assertFalse(os.path.exists(journal))
 
+    def test_resumed_sequence_skips_the_frames_already_written(self):
+        # Frame 1 is quick, frame 2 slow: the dispatcher is killed in frame 2.
+        frames = ""
+        for n, count in ((1, 30), (2, 800)):
+            frames += f"FrameBegin {n}\n" + spheres_scene(count, (560, 420), 7).replace(
+                'Display "slow.exr"', f'Display "{self.tmp}/seq.%04d.exr"') + "FrameEnd\n"
+        rib = self.write("seq.rib", frames)
+        journal = rib + ".journal"
+        first = self.start(tool("reyes-dispatch"), rib, "--local", "2")
+        first.wait_for(r"frame 1 rendered")
+        self.wait_for_journal(journal, records=20)
+        os.kill(first.proc.pid, signal.SIGKILL)
+        first.wait()
+        frame1 = os.path.join(self.tmp, "seq.0001.exr")
+        written = os.stat(frame1).st_mtime_ns
+        stats = os.path.join(self.tmp, "s.json")
+        r = subprocess.run([tool("reyes-dispatch"), rib, "--local", "2", "--resume", "--stats", stats],
+                           capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("frame 1 was written by the killed run; not rendered again", r.stderr)
+        self.assertRegex(r.stderr, r"resumed \d+ of \d+ buckets")
+        self.assertEqual(os.stat(frame1).st_mtime_ns, written, "frame 1 is not written again")
+        self.assertEqual([f["frame"] for f in self.stats(stats)["frames"]], [2])
+        self.assertFalse(os.path.exists(journal))
+        for n in (1, 2):
+            ref = os.path.join(self.tmp, f"ref{n}.exr")
+            single = self.write(f"frame{n}.rib", frames.split("FrameEnd\n")[n - 1] + "FrameEnd\n")
+            self.reyes(single, ref)
+            same_pixels(self, ref, os.path.join(self.tmp, f"seq.{n:04d}.exr"))
+
     def test_all_servers_gone_fails_and_keeps_the_journal(self):
         out = os.path.join(self.tmp, "o.exr")
         d, endpoint = self.dispatcher(self.slow_rib, "-o", out, "--heartbeat-timeout", "1", "--server-timeout", "1.5")
