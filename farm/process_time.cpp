@@ -1,6 +1,7 @@
 #include "farm/process_time.h"
 
 #include <sys/resource.h>
+#include <time.h>
 
 namespace reyes::farm {
 
@@ -9,6 +10,12 @@ double processCpuSeconds() {
   getrusage(RUSAGE_SELF, &usage);
   return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
          1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 }  // namespace reyes::farm

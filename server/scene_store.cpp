@@ -1,18 +1,17 @@
 #include "server/scene_store.h"
 
 #include <algorithm>
-#include <chrono>
 #include <stdexcept>
 
 #include "core/ri/context.h"
 #include "core/rib/memory_filesystem.h"
 #include "core/rib/parser.h"
 #include "farm/content_hash.h"
+#include "farm/process_time.h"
 #include "farm/scene_hash.h"
 
 namespace reyes::farm {
 
-using Clock = std::chrono::steady_clock;
 
 struct SceneStore::Entry {
   wire::Scene files;
@@ -68,7 +67,7 @@ std::shared_ptr<const PreparedFrame> SceneStore::frame(const std::string& hash, 
   if (!entry->failure.empty()) throw std::runtime_error(entry->failure);
   if (auto it = entry->prepared.find(frame); it != entry->prepared.end()) return it->second;
 
-  const auto start = Clock::now();
+  const double start = threadCpuSeconds();
   if (!entry->parsed) {
     entry->parsed = true;
     MemoryFileSystem files;
@@ -103,7 +102,7 @@ std::shared_ptr<const PreparedFrame> SceneStore::frame(const std::string& hash, 
     it = it->first < frame ? entry->prepared.erase(it) : std::next(it);
   for (uint32_t f = 0; f < frame; ++f) entry->frames[f].reset();
   entry->prepared[frame] = ready;
-  *loadSortSeconds += std::chrono::duration<double>(Clock::now() - start).count();
+  *loadSortSeconds += threadCpuSeconds() - start;
   return ready;
 }
 

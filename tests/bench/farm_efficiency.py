@@ -11,7 +11,7 @@ and reports for every farm size:
   machine (more servers than cores just take turns on the same cores);
 - work efficiency: the single process's CPU time / (CPU time of all servers +
   the dispatcher's), meaningful for every N because it counts work, not time;
-- the redundant work split out: scene load and sort (every server loads and
+- the redundant work split out: scene load and sort in CPU seconds (every server loads and
   sorts the whole scene), grids diced more than once (a grid that straddles
   buckets rendered by different servers is diced by each), bytes moved;
 - whether the farm's image equals the single-process image bit for bit.
@@ -21,10 +21,12 @@ prints the table.
 
     python3 tests/bench/farm_efficiency.py [--runs R] [--servers 1 2 4 8]
         [--scenes scenes/bench/spheres4000.rib scenes/demo.rib]
-        [--build build | --bin-dir DIR] [--out out/bench] [--dry-run]
+        [--build build | --bin-dir DIR] [--out out/bench] [--dry-run] [--instructions]
 
 --dry-run checks that the binaries and scenes exist and prints the commands
-without running them.
+without running them. --instructions also counts the instructions of every
+process under callgrind (one run each): work efficiency free of the noise and
+of the cost of processes sharing cores.
 """
 import argparse
 import json
@@ -273,6 +275,41 @@ def bench_scene(bins, scene, args, work):
     return result
 
 
+def instruction_count(cmd, work, tag, timeout):
+    """Instructions executed by cmd and every process it starts (callgrind,
+    --trace-children): a count of work done that noise and shared cores do
+    not change, so the farm's overhead can be told from contention."""
+    prefix = os.path.join(work, f"{tag}.cg")
+    vg = ["valgrind", "--tool=callgrind", "--trace-children=yes", f"--callgrind-out-file={prefix}.%p"]
+    run_timed(vg + cmd, os.path.join(work, tag + ".cg.log"), timeout * 100)
+    total = 0
+    for name in os.listdir(work):
+        if name.startswith(os.path.basename(prefix) + "."):
+            with open(os.path.join(work, name)) as f:
+                for line in f:
+                    if line.startswith("summary:"):
+                        total += int(line.split()[1])
+            os.remove(os.path.join(work, name))
+    if total == 0:
+        raise RunFailed(f"callgrind counted nothing: {shlex.join(cmd)}")
+    return total
+
+
+def bench_instructions(bins, scene, args, work):
+    """reyes --threads 1 and the farm at each size, once each under callgrind."""
+    name = os.path.splitext(os.path.basename(scene))[0]
+    print(f"farm_efficiency: {os.path.relpath(scene, ROOT)}: instructions (callgrind)", file=sys.stderr)
+    out = os.path.join(work, name + "-cg")
+    single = instruction_count(reyes_command(bins, scene, out + ".exr", out + ".json"), work, name + "-cg-reyes",
+                               args.timeout)
+    rows = []
+    for n in args.servers:
+        farm = instruction_count(farm_command(bins, scene, out + f"{n}.exr", out + f"{n}.json", n), work,
+                                 f"{name}-cg-farm{n}", args.timeout)
+        rows.append({"servers": n, "instructions": farm, "work_efficiency": single / farm})
+    return {"scene": os.path.relpath(scene, ROOT), "single_instructions": single, "farm": rows}
+
+
 def goals(results):
     """Goal verdicts over all scenes: met only where measured and met everywhere."""
     def verdict(servers, key, goal):
@@ -324,7 +361,7 @@ def markdown(report):
         " the values marked * run more servers than cores, so they share cores and say nothing about scaling.",
         "- Work efficiency = single-process CPU / (all servers' CPU + dispatcher CPU): meaningful for every N,"
         " since it counts work done, not time.",
-        "- Redundant work: every server loads and sorts the whole scene (load+sort Σ; 'extra' is Σ minus the one"
+        "- Redundant work: every server loads and sorts the whole scene (load+sort Σ, CPU seconds; 'extra' is Σ minus the one"
         " server's load+sort), a grid straddling buckets of different servers is diced by each"
         " ('extra grids diced' = Σ servers' grids − reyes's), and bytes moved = scene out + tiles back.",
         f"- Extra process start: each process spends {report['process_start_cpu_seconds']:.3f} s of CPU before"
@@ -351,6 +388,17 @@ def markdown(report):
                              " the servers it waited for.")
     if not report["all_identical"]:
         lines.append("- Some farm images DIFFER from the single-process image: the farm is broken.")
+    if report.get("instructions"):
+        lines += ["", "## Work efficiency in instructions", "",
+                  "Instructions executed by every process (callgrind, `--trace-children`; one run each): the work"
+                  " the farm adds, without the cost of processes sharing cores (cache refills, context switches)"
+                  " that the CPU times above include.", "",
+                  "| scene | reyes --threads 1 (G) | " + " | ".join(f"farm, {f['servers']} (G) | work eff."
+                                                           for f in report["instructions"][0]["farm"]) + " |",
+                  "|---|---|" + "---|---|" * len(report["instructions"][0]["farm"])]
+        for r in report["instructions"]:
+            lines.append(f"| {r['scene']} | {r['single_instructions'] / 1e9:.2f} | " + " | ".join(
+                f"{f['instructions'] / 1e9:.2f} | {percent(f['work_efficiency'])}" for f in r["farm"]) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -372,6 +420,9 @@ def main():
     parser.add_argument("--timeout", type=float, default=900, help="seconds allowed for one render")
     parser.add_argument("--keep", action="store_true", help="keep the work directory (images, stats, logs)")
     parser.add_argument("--dry-run", action="store_true", help="check inputs and print the commands only")
+    parser.add_argument("--instructions", action="store_true",
+                        help="also count instructions under callgrind, once per configuration (slow: about a minute"
+                             " per farm run of spheres4000)")
     args = parser.parse_args()
     if args.runs < 1 or any(n < 1 for n in args.servers):
         parser.error("--runs and --servers must be positive")
@@ -383,6 +434,8 @@ def main():
                 for p in missing] + [f"missing scene {s}" for s in absent]
     if shutil.which("idiff") is None:
         problems.append("idiff not found (openimageio-tools; bash deploy/install-deps.sh)")
+    if args.instructions and shutil.which("valgrind") is None:
+        problems.append("valgrind not found (needed by --instructions; bash deploy/install-deps.sh)")
 
     if args.dry_run:
         for s in scenes:
@@ -405,6 +458,12 @@ def main():
     work = tempfile.mkdtemp(prefix="farm_efficiency-")
     try:
         results = [bench_scene(bins, s, args, work) for s in scenes]
+        instructions = []
+        if args.instructions:
+            try:
+                instructions = [bench_instructions(bins, s, args, work) for s in scenes]
+            except RunFailed as e:
+                results[0]["errors"].append(f"instruction count: {e}")
     finally:
         if args.keep:
             print(f"farm_efficiency: work directory kept: {work}", file=sys.stderr)
@@ -422,6 +481,7 @@ def main():
         "scenes": results,
         "all_identical": all(f["identical"] for r in results for f in r["farm"]),
         "errors": [e for r in results for e in r["errors"]],
+        "instructions": instructions,
     }
     report["goals"] = goals(results)
     text = markdown(report)
