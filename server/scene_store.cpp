@@ -3,22 +3,19 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "core/ri/context.h"
-#include "core/rib/memory_filesystem.h"
-#include "core/rib/parser.h"
 #include "farm/content_hash.h"
 #include "farm/process_time.h"
 #include "farm/scene_hash.h"
+#include "server/frame_feed.h"
 
 namespace reyes::farm {
 
 
 struct SceneStore::Entry {
-  wire::Scene files;
-  std::mutex mutex;  // guards everything below
-  bool parsed = false;
-  std::string failure;  // why it could not be loaded
-  std::vector<std::shared_ptr<const Scene>> frames;
+  wire::Scene files;    // until the feed starts
+  std::mutex mutex;     // guards everything below
+  std::unique_ptr<FrameFeed> feed;
+  double parseSecondsCounted = 0;  // of feed->parseSeconds(), already reported
   std::map<uint32_t, std::shared_ptr<const PreparedFrame>> prepared;
 };
 
@@ -64,35 +61,18 @@ std::shared_ptr<const PreparedFrame> SceneStore::frame(const std::string& hash, 
   auto entry = find(hash);
   if (!entry) throw std::runtime_error("scene " + hash + " is not on this server");
   std::lock_guard lock(entry->mutex);
-  if (!entry->failure.empty()) throw std::runtime_error(entry->failure);
   if (auto it = entry->prepared.find(frame); it != entry->prepared.end()) return it->second;
 
-  const double start = threadCpuSeconds();
-  if (!entry->parsed) {
-    entry->parsed = true;
-    MemoryFileSystem files;
-    std::string mainText;
-    for (const auto& f : entry->files.files()) {
-      files.add(f.path(), f.contents());
-      if (f.path() == entry->files.main_path()) mainText = f.contents();
-    }
-    DiagnosticSink sink;
-    RiContext ri(sink, [entry](Scene& scene) { entry->frames.push_back(std::make_shared<Scene>(std::move(scene))); });
-    parseRibString(mainText, entry->files.main_path(), ri, sink, files);
-    std::string errors;
-    for (const auto& d : sink.all())
-      if (d.severity >= Severity::Error) errors += "\n" + d.format();
-    if (entry->frames.empty()) entry->failure = "the scene has no frame to render" + errors;
-    entry->files.Clear();  // parsed: the bytes are no longer needed
-  }
-  if (!entry->failure.empty()) throw std::runtime_error(entry->failure);
-  if (frame >= entry->frames.size())
-    throw std::runtime_error("the scene has " + std::to_string(entry->frames.size()) + " frames, not frame index " +
-                             std::to_string(frame));
+  if (!entry->feed) entry->feed = std::make_unique<FrameFeed>(std::move(entry->files));
+  std::shared_ptr<const Scene> scene = entry->feed->frame(frame);  // waits for the parser
+  const double parsed = entry->feed->parseSeconds();
+  *loadSortSeconds += parsed - entry->parseSecondsCounted;
+  entry->parseSecondsCounted = parsed;
+  if (!scene) return nullptr;  // already rendered and let go: a late request
 
-  if (!entry->frames[frame]) return nullptr;  // already rendered and let go: a late request
+  const double start = threadCpuSeconds();
   auto ready = std::make_shared<PreparedFrame>();
-  ready->scene = entry->frames[frame];
+  ready->scene = std::move(scene);
   ready->sink = std::make_unique<DiagnosticSink>();
   ready->context = std::make_unique<FrameContext>(ready->scene->options, ready->scene->frameNumber, *ready->sink);
   RenderStats stats;
@@ -100,7 +80,6 @@ std::shared_ptr<const PreparedFrame> SceneStore::frame(const std::string& hash, 
   // Frames are rendered in order: earlier ones are done with.
   for (auto it = entry->prepared.begin(); it != entry->prepared.end();)
     it = it->first < frame ? entry->prepared.erase(it) : std::next(it);
-  for (uint32_t f = 0; f < frame; ++f) entry->frames[f].reset();
   entry->prepared[frame] = ready;
   *loadSortSeconds += threadCpuSeconds() - start;
   return ready;

@@ -1,5 +1,7 @@
 #include "server/scene_store.h"
 
+#include "server/frame_feed.h"
+
 #include <gtest/gtest.h>
 
 #include "farm/content_hash.h"
@@ -50,6 +52,39 @@ TEST(SceneStore, LoadsShippedFilesAndPreparesFramesInOrder) {
   EXPECT_EQ(store.frame(scene.hash(), 0, &seconds), nullptr) << "an earlier frame is let go";
   EXPECT_THROW(store.frame(scene.hash(), 2, &seconds), std::runtime_error);
   EXPECT_GE(seconds, 0.0);
+}
+
+// A sequence: the parser stays a frame ahead of the frame asked for.
+TEST(FrameFeed, HoldsTheFrameAskedForAndOneMore) {
+  std::string rib = "Format 16 16 1\n";
+  for (int n = 1; n <= 6; ++n)
+    rib += "FrameBegin " + std::to_string(n) + "\nWorldBegin\nSphere 1 -1 1 360\nWorldEnd\nFrameEnd\n";
+  FrameFeed feed(makeScene({{"seq.rib", rib}}, "seq.rib"));
+  for (uint32_t k = 0; k < 6; ++k) {
+    auto scene = feed.frame(k);
+    ASSERT_TRUE(scene);
+    EXPECT_EQ(scene->frameNumber, int(k) + 1);
+    EXPECT_LE(feed.framesHeld(), 2u) << "frame index " << k;
+  }
+  EXPECT_EQ(feed.frame(2), nullptr) << "an earlier frame is let go";
+  EXPECT_THROW(feed.frame(6), std::runtime_error);
+  EXPECT_GT(feed.parseSeconds(), 0.0);
+}
+
+TEST(FrameFeed, SkipsFramesNotAskedFor) {
+  std::string rib;
+  for (int n = 1; n <= 40; ++n) rib += "FrameBegin " + std::to_string(n) + "\nWorldBegin\nWorldEnd\nFrameEnd\n";
+  FrameFeed feed(makeScene({{"seq.rib", rib}}, "seq.rib"));
+  auto last = feed.frame(39);
+  ASSERT_TRUE(last);
+  EXPECT_EQ(last->frameNumber, 40);
+  EXPECT_LE(feed.framesHeld(), 2u);
+}
+
+TEST(FrameFeed, GoingAwayStopsTheParse) {
+  std::string rib;
+  for (int n = 1; n <= 1000; ++n) rib += "FrameBegin " + std::to_string(n) + "\nWorldBegin\nWorldEnd\nFrameEnd\n";
+  { FrameFeed feed(makeScene({{"seq.rib", rib}}, "seq.rib")); }  // returns: the parser waits at frame 2, is stopped
 }
 
 TEST(SceneStore, RefusesFilesThatDoNotMatchTheirHashes) {

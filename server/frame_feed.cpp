@@ -1,0 +1,92 @@
+#include "server/frame_feed.h"
+
+#include <stdexcept>
+
+#include "core/ri/context.h"
+#include "core/rib/memory_filesystem.h"
+#include "core/rib/parser.h"
+#include "farm/process_time.h"
+
+namespace reyes::farm {
+
+namespace {
+// Thrown from the WorldEnd callback to end the parse early. Not a
+// std::exception, so the parser's handlers (which report those as errors)
+// let it through.
+struct StopParsing {};
+}  // namespace
+
+FrameFeed::FrameFeed(wire::Scene files) : thread_([this, f = std::move(files)]() mutable { parse(std::move(f)); }) {}
+
+FrameFeed::~FrameFeed() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();
+}
+
+void FrameFeed::parse(wire::Scene files) {
+  const double start = threadCpuSeconds();
+  MemoryFileSystem fs;
+  std::string mainText;
+  for (const auto& f : files.files()) {
+    fs.add(f.path(), f.contents());
+    if (f.path() == files.main_path()) mainText = f.contents();
+  }
+  files.clear_files();  // the memory file system holds the bytes now
+  DiagnosticSink sink;
+  RiContext ri(sink, [&](Scene& scene) {
+    std::unique_lock lock(mutex_);
+    if (stop_) throw StopParsing{};
+    const uint32_t index = parsed_++;
+    if (index >= wanted_) ready_[index] = std::make_shared<const Scene>(std::move(scene));  // else skipped over
+    parseSeconds_ = threadCpuSeconds() - start;
+    changed_.notify_all();
+    changed_.wait(lock, [&] { return stop_ || parsed_ <= wanted_ + kAhead; });
+    if (stop_) throw StopParsing{};
+  });
+  try {
+    parseRibString(mainText, files.main_path(), ri, sink, fs);
+  } catch (const StopParsing&) {
+  } catch (const std::exception& e) {
+    sink.error({}, "", std::string("internal error: ") + e.what());
+  }
+  std::string errors;
+  for (const auto& d : sink.all())
+    if (d.severity >= Severity::Error) {
+      errors += '\n';  // (not "\n" + ...: GCC 12 warns falsely about that, -Wrestrict)
+      errors += d.format();
+    }
+  std::lock_guard lock(mutex_);
+  errors_ = std::move(errors);
+  parseSeconds_ = threadCpuSeconds() - start;
+  done_ = true;
+  changed_.notify_all();
+}
+
+std::shared_ptr<const Scene> FrameFeed::frame(uint32_t index) {
+  std::unique_lock lock(mutex_);
+  if (index < wanted_) return nullptr;  // a late request for a frame let go
+  wanted_ = index;
+  ready_.erase(ready_.begin(), ready_.lower_bound(index));
+  changed_.notify_all();  // the parser may go on
+  changed_.wait(lock, [&] { return done_ || parsed_ > index; });
+  if (auto it = ready_.find(index); it != ready_.end()) return it->second;
+  if (parsed_ == 0) throw std::runtime_error("the scene has no frame to render" + errors_);
+  throw std::runtime_error("the scene has " + std::to_string(parsed_) + " frames, not frame index " +
+                           std::to_string(index));
+}
+
+double FrameFeed::parseSeconds() const {
+  std::lock_guard lock(mutex_);
+  return parseSeconds_;
+}
+
+size_t FrameFeed::framesHeld() const {
+  std::lock_guard lock(mutex_);
+  return ready_.size();
+}
+
+}  // namespace reyes::farm
