@@ -1,5 +1,6 @@
 #include "core/render/filter_taps.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace reyes {
@@ -22,6 +23,8 @@ FilterTaps::FilterTaps(const PixelFilter& filter, const SamplePattern& pattern) 
     o.first = weights_.size();
     for (int x = 0; x < o.columns; ++x) weights_.push_back(filter.weightX(float(o.x0 + x) + 0.5f - ox));
     for (int y = 0; y < o.rows; ++y) weights_.push_back(filter.weightY(float(o.y0 + y) + 0.5f - oy));
+    reach_.x0 = std::min(reach_.x0, o.x0), reach_.x1 = std::max(reach_.x1, o.x0 + o.columns - 1);
+    reach_.y0 = std::min(reach_.y0, o.y0), reach_.y1 = std::max(reach_.y1, o.y0 + o.rows - 1);
   }
 }
 

@@ -27,6 +27,13 @@ class FilterTaps {
     const Offsets& o = offsets_[sample];
     return {o.x0, o.y0, o.columns, o.rows, &weights_[o.first], &weights_[o.first + size_t(o.columns)]};
   }
+  // The pixels any sample's taps reach, relative to the sample's pixel: a
+  // tile that holds this reach around every pixel of its bucket needs no
+  // clipping of taps.
+  struct Reach {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // inclusive
+  };
+  const Reach& reach() const { return reach_; }
 
  private:
   struct Offsets {
@@ -35,6 +42,7 @@ class FilterTaps {
   };
   std::vector<Offsets> offsets_;
   std::vector<float> weights_;
+  Reach reach_;
 };
 
 }  // namespace reyes

@@ -41,17 +41,24 @@ struct Triangle {
 // function places samples and bounds, so a sample inside a bound always lies
 // in a cell of the bound's range.
 int cellOf(float v, float origin, int n) { return int((v - origin) * float(n)); }
+int cellOf(float v, float origin, float n) { return int((v - origin) * n); }  // n converted once
 
-// pixel + offset, nudged (by an ulp or two, rarely) so that cellOf() puts it
-// in cell `cell`: rounding could push it into the neighbouring one.
-float placeInCell(float pixel, float offset, float origin, int n, int cell) {
-  float v = pixel + offset;
+// v nudged (by an ulp or two) until cellOf() puts it in cell `cell`. Out
+// of line: it is rare, and its calls would make the sample loop spill.
+[[gnu::noinline]] float nudgeIntoCell(float v, float origin, int n, int cell) {
   for (int guard = 0; guard < 64; ++guard) {
     const int c = cellOf(v, origin, n);
     if (c == cell) break;
     v = c < cell ? std::nextafter(v, INFINITY) : std::nextafter(v, -INFINITY);
   }
   return v;
+}
+
+// pixel + offset, nudged (rarely) so that cellOf() puts it in cell `cell`:
+// rounding could push it into the neighbouring one.
+float placeInCell(float pixel, float offset, float origin, int n, float floatN, int cell) {
+  const float v = pixel + offset;
+  return cellOf(v, origin, floatN) == cell ? v : nudgeIntoCell(v, origin, n, cell);
 }
 
 struct ConvexPart {
@@ -75,41 +82,51 @@ BucketHider::BucketHider(const FrameContext& frame, int bucket)
       stratified_(frame.pattern.stratifiedOnGrid()) {
   const size_t pixels = size_t(rect_.width()) * size_t(rect_.height());
   const size_t samples = size_t(cellColumns_) * size_t(cellRows_);
-  position_.resize(samples);
+  // Every cell is written below: no zeroing first.
+  samples_ = samples;
+  position_ = std::make_unique_for_overwrite<glm::vec2[]>(samples);
+  cellPixel_ = std::make_unique_for_overwrite<uint32_t[]>(samples);
+  cellSample_ = std::make_unique_for_overwrite<uint32_t[]>(samples);
   nearestZ_.assign(samples, kInfinity);
   nearest_.assign(samples, glm::vec4(0));
   firstFragment_.assign(samples, -1);
   pixelMaxZ_.assign(pixels, kInfinity);
   pixelDirty_.assign(pixels, 0);
-  cellPixel_.resize(samples);
-  cellSample_.resize(samples);
-  const int spp = nx_ * ny_;
-  const float ox = float(rect_.x0), oy = float(rect_.y0);
-  const PixelSample* table = frame.pattern.all().data();
-  const int width = rect_.width();
-  for (int y = rect_.y0; y < rect_.y1; ++y) {
-    const size_t rowCells = size_t(y - rect_.y0) * size_t(ny_) * size_t(cellColumns_);
-    for (int x = rect_.x0; x < rect_.x1; ++x) {
-      const uint32_t first = frame.pattern.firstSample(x, y);
+  // Locals, not members, in the loop: the compiler must otherwise reload
+  // members after every uint32_t store (they may alias the ints).
+  const int nx = nx_, ny = ny_, spp = nx * ny, x0 = rect_.x0, y0 = rect_.y0;
+  const size_t columns = size_t(cellColumns_);
+  const bool stratified = stratified_;
+  const float ox = float(x0), oy = float(y0), floatNx = float(nx), floatNy = float(ny);
+  const SamplePattern& pattern = frame.pattern;
+  const PixelSample* table = pattern.all().data();
+  const SamplePattern::Stratum* strata = pattern.strata();
+  glm::vec2* const position = position_.get();
+  uint32_t* const cellPixel = cellPixel_.get();
+  uint32_t* const cellSample = cellSample_.get();
+  uint32_t pixelIndex = 0;
+  for (int y = y0; y < rect_.y1; ++y) {
+    const int cellY = (y - y0) * ny;  // the pixel's first cell row
+    for (int x = x0; x < rect_.x1; ++x, ++pixelIndex) {
+      const uint32_t first = pattern.firstSample(x, y);
       const PixelSample* pixel = table + first;
-      const uint32_t pixelIndex = uint32_t((y - rect_.y0) * width + (x - rect_.x0));
-      const size_t pixelCells = rowCells + size_t(x - rect_.x0) * size_t(nx_);
+      const int cellX = (x - x0) * nx;  // the pixel's first cell column
+      const size_t pixelCells = size_t(cellY) * columns + size_t(cellX);
       for (int k = 0; k < spp; ++k) {
         size_t cell;
-        if (stratified_) {
+        if (stratified) {
           // The pattern puts one sample in each of the pixel's nx x ny strata.
-          const SamplePattern::Stratum st = frame.pattern.stratum(first + uint32_t(k));
-          cell = pixelCells + size_t(st.y) * size_t(cellColumns_) + st.x;
-          position_[cell] =
-              glm::vec2(placeInCell(float(x), pixel[k].offset.x, ox, nx_, (x - rect_.x0) * nx_ + st.x),
-                        placeInCell(float(y), pixel[k].offset.y, oy, ny_, (y - rect_.y0) * ny_ + st.y));
+          const SamplePattern::Stratum st = strata[first + uint32_t(k)];
+          cell = pixelCells + size_t(st.y) * columns + st.x;
+          position[cell] = glm::vec2(placeInCell(float(x), pixel[k].offset.x, ox, nx, floatNx, cellX + st.x),
+                                     placeInCell(float(y), pixel[k].offset.y, oy, ny, floatNy, cellY + st.y));
         } else {
           // Sample k takes the pixel's cell k; bounds visit the whole pixel.
-          cell = pixelCells + size_t(k / nx_) * size_t(cellColumns_) + size_t(k % nx_);
-          position_[cell] = glm::vec2(float(x) + pixel[k].offset.x, float(y) + pixel[k].offset.y);
+          cell = pixelCells + size_t(k / nx) * columns + size_t(k % nx);
+          position[cell] = glm::vec2(float(x) + pixel[k].offset.x, float(y) + pixel[k].offset.y);
         }
-        cellPixel_[cell] = pixelIndex;
-        cellSample_[cell] = first + uint32_t(k);
+        cellPixel[cell] = pixelIndex;
+        cellSample[cell] = first + uint32_t(k);
       }
     }
   }
@@ -355,7 +372,7 @@ bool BucketHider::occluded(float minX, float minY, float maxX, float maxY, float
 
 void BucketHider::composite() {
   std::vector<std::pair<float, int>> order;  // (z, fragment) of one sample
-  const size_t samples = position_.size();
+  const size_t samples = samples_;
   for (size_t s = 0; s < samples; ++s) {
     if (firstFragment_[s] < 0) continue;  // the nearest opaque point (or nothing) is the value
     order.clear();
@@ -407,12 +424,12 @@ Tile BucketHider::finish(RenderStats& stats) {
     filterDirect(tile);
   if (frame_.wantDepth) {
     tile.depth.assign(size_t(rect_.width()) * size_t(rect_.height()), kInfinity);
-    for (size_t s = 0; s < position_.size(); ++s) {
+    for (size_t s = 0; s < samples_; ++s) {
       float& d = tile.depth[pixelOf(s)];
       d = std::min(d, nearestZ_[s]);
     }
   }
-  stats.samples += position_.size();
+  stats.samples += samples_;
   stats.filterSeconds += std::chrono::duration<double>(Clock::now() - start).count();
   return tile;
 }
@@ -430,34 +447,51 @@ __attribute__((optimize("no-tree-vectorize"))) void BucketHider::filterWithTaps(
   // order, so every pixel sums its contributions in one fixed order.
   const FilterTaps& taps = frame_.taps;
   const PixelRect& out = tile.rect;
-  const int width = out.width();
+  const size_t width = size_t(out.width());
   float* __restrict const sums = tile.weightedColor.data();  // 4 per pixel
   float* __restrict const weights = tile.weight.data();
-  for (int cy = 0; cy < cellRows_; ++cy) {
-    const int py = rect_.y0 + cy / ny_;
-    const size_t rowBase = size_t(cy) * size_t(cellColumns_);
-    for (int cx = 0; cx < cellColumns_; ++cx) {
-      const size_t s = rowBase + size_t(cx);
-      Float4 value;
-      std::memcpy(&value, &nearest_[s], sizeof value);
-      const FilterTaps::Taps t = taps.of(cellSample_[s]);
-      const int x0 = rect_.x0 + cx / nx_ + t.x0, y0 = py + t.y0;
-      // Only the crop clips a tile: elsewhere it holds every tap of its samples.
-      const int c0 = std::max(0, out.x0 - x0), c1 = std::min(t.columns, out.x1 - x0);
-      const int r0 = std::max(0, out.y0 - y0), r1 = std::min(t.rows, out.y1 - y0);
-      for (int r = r0; r < r1; ++r) {
-        const float wy = t.wy[r];
-        const size_t pixel = size_t(y0 + r - out.y0) * size_t(width) + size_t(x0 - out.x0);
-        for (int c = c0; c < c1; ++c) {
-          const float w = t.wx[c] * wy;
+  const glm::vec4* const values = nearest_.data();
+  const uint32_t* const tableSample = cellSample_.get();
+  // Only the crop clips a tile: a bucket away from its edge keeps every tap
+  // of its samples and skips the clipping.
+  const FilterTaps::Reach& reach = taps.reach();
+  const bool clip = rect_.x0 + reach.x0 < out.x0 || rect_.x1 - 1 + reach.x1 >= out.x1 ||
+                    rect_.y0 + reach.y0 < out.y0 || rect_.y1 - 1 + reach.y1 >= out.y1;
+  const int bx0 = rect_.x0, bx1 = rect_.x1, by0 = rect_.y0, nx = nx_, ny = ny_, rows = cellRows_;
+  size_t s = 0;
+  for (int cy = 0; cy < rows; ++cy) {
+    const int py = by0 + cy / ny;
+    for (int px = bx0; px < bx1; ++px)
+      for (int k = 0; k < nx; ++k, ++s) {
+        Float4 value;
+        std::memcpy(&value, &values[s], sizeof value);
+        auto add = [&](size_t pixel, float w) {
           Float4 sum;
-          std::memcpy(&sum, sums + 4 * (pixel + size_t(c)), sizeof sum);
+          std::memcpy(&sum, sums + 4 * pixel, sizeof sum);
           sum += w * value;
-          std::memcpy(sums + 4 * (pixel + size_t(c)), &sum, sizeof sum);
-          weights[pixel + size_t(c)] += w;
+          std::memcpy(sums + 4 * pixel, &sum, sizeof sum);
+          weights[pixel] += w;
+        };
+        const FilterTaps::Taps t = taps.of(tableSample[s]);
+        const int x0 = px + t.x0, y0 = py + t.y0;
+        if (!clip && t.columns == 2 && t.rows == 2) {  // the common case, written out
+          const size_t pixel = size_t(y0 - out.y0) * width + size_t(x0 - out.x0);
+          add(pixel, t.wx[0] * t.wy[0]);
+          add(pixel + 1, t.wx[1] * t.wy[0]);
+          add(pixel + width, t.wx[0] * t.wy[1]);
+          add(pixel + width + 1, t.wx[1] * t.wy[1]);
+          continue;
+        }
+        int c0 = 0, c1 = t.columns, r0 = 0, r1 = t.rows;
+        if (clip) {
+          c0 = std::max(0, out.x0 - x0), c1 = std::min(t.columns, out.x1 - x0);
+          r0 = std::max(0, out.y0 - y0), r1 = std::min(t.rows, out.y1 - y0);
+        }
+        for (int r = r0; r < r1; ++r) {
+          const size_t pixel = size_t(y0 + r - out.y0) * width + size_t(x0 - out.x0);
+          for (int c = c0; c < c1; ++c) add(pixel + size_t(c), t.wx[c] * t.wy[r]);
         }
       }
-    }
   }
 }
 
@@ -466,7 +500,7 @@ void BucketHider::filterDirect(Tile& tile) const {
   const PixelFilter& filter = frame_.filter;
   const float rx = filter.xRadius(), ry = filter.yRadius();
   const PixelRect& out = tile.rect;
-  for (size_t s = 0; s < position_.size(); ++s) {
+  for (size_t s = 0; s < samples_; ++s) {
     const glm::vec4 value = nearest_[s];
     const glm::vec2 p = position_[s];
     const int x0 = std::max(out.x0, int(std::ceil(p.x - rx - 0.5f)));

@@ -3,6 +3,7 @@
 // pixel, placed by the SamplePattern), the visible points each one sees, and
 // their compositing and filtering into a Tile.
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -56,9 +57,10 @@ class BucketHider {
   // sample may lie anywhere in the pixel: bounds then visit whole pixels.
   int cellColumns_, cellRows_;
   bool stratified_;
-  std::vector<glm::vec2> position_;   // raster position of each sample
-  std::vector<uint32_t> cellPixel_;   // the bucket pixel each sample lies in
-  std::vector<uint32_t> cellSample_;  // which sample of the pattern table it is
+  size_t samples_;                          // cellColumns_ x cellRows_
+  std::unique_ptr<glm::vec2[]> position_;   // raster position of each sample
+  std::unique_ptr<uint32_t[]> cellPixel_;   // the bucket pixel each sample lies in
+  std::unique_ptr<uint32_t[]> cellSample_;  // which sample of the pattern table it is
   std::vector<float> nearestZ_;       // nearest opaque point (infinity: none)
   std::vector<glm::vec4> nearest_;    // its colour and alpha (0 for matte)
   std::vector<int> firstFragment_;    // -1: none

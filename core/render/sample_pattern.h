@@ -49,6 +49,7 @@ class SamplePattern {
     uint16_t x, y;
   };
   Stratum stratum(uint32_t s) const { return strata_[s]; }
+  const Stratum* strata() const { return strata_.data(); }  // stratum(s) is strata()[s]
 
   // A pattern scrambled by `seed`, computed directly (the table holds these).
   PixelSample generate(uint32_t seed, int k) const;
