@@ -64,9 +64,9 @@ float placeInCell(float pixel, float offset, float origin, int n, float floatN, 
 struct ConvexPart {
   EdgeFunction edges[4];  // a triangle's fourth edge is degenerate (always passes)
   bool empty;             // a degenerate triangle: never inside
-  bool inside(float x, float y) const {
-    return !empty && edges[0].inside(x, y) && edges[1].inside(x, y) && edges[2].inside(x, y) && edges[3].inside(x, y);
-  }
+  EdgeQuad packed;        // the edges, packed by pack() once they are final
+  void pack() { packed = EdgeQuad::make(edges); }
+  bool inside(float x, float y) const { return !empty && packed.inside(x, y); }
 };
 
 }  // namespace
@@ -227,6 +227,7 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
               if (i + 2 == nu) parts[0].edges[1].widen(kSeamSlack);
               if (j + 2 == grid.nv) parts[0].edges[2].widen(kSeamSlack);
               if (i == 0) parts[0].edges[3].widen(kSeamSlack);
+              parts[0].pack();
               tris[0].set(ka, kb, kc, a, b, c);
               tris[1].set(ka, kc, kd, a, c, d);
             } else {
@@ -246,6 +247,7 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
                 parts[t].edges[2] = EdgeFunction::make(p2, p0, w);
                 parts[t].edges[3] = EdgeFunction::make(p0, p0, w);
                 parts[t].empty = w == 0;
+                parts[t].pack();
               }
             }
             // Flat shading uses the micropolygon's mean colour.

@@ -6,6 +6,9 @@
 // exactly on it is given to exactly one of them (the one on the canonical
 // left). Collapsed edges (poles, triangles) are skipped.
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <glm/glm.hpp>
 
 namespace reyes {
@@ -53,6 +56,44 @@ struct EdgeFunction {
   // place its vertices on the same straight line only up to float rounding:
   // widen the edge by `distance` pixels so no sample falls between them.
   void widen(float distance) { slack = distance * (std::abs(dx) + std::abs(dy)); }
+};
+
+// The four edge functions of a convex part tested at once, one per SIMD lane
+// (GCC and Clang vector extensions, so no instruction set is named): the same
+// products and comparisons as EdgeFunction::inside, so the same answers, for
+// any finite sample position.
+struct EdgeQuad {
+  typedef float Lanes __attribute__((vector_size(16)));
+  Lanes sx, sy, dx, dy;
+  // An edge passes when v >= atLeast (interior on the positive side: -slack)
+  // or v < below (negative side: slack). NaN stands for "never": every
+  // comparison with it is false.
+  Lanes atLeast, below;
+
+  static EdgeQuad make(const EdgeFunction (&e)[4]) {
+    constexpr float kNever = std::numeric_limits<float>::quiet_NaN();
+    constexpr float kAlways = -std::numeric_limits<float>::infinity();  // v >= -inf: degenerate edges pass
+    EdgeQuad q;
+    q.sx = Lanes{e[0].sx, e[1].sx, e[2].sx, e[3].sx};
+    q.sy = Lanes{e[0].sy, e[1].sy, e[2].sy, e[3].sy};
+    q.dx = Lanes{e[0].dx, e[1].dx, e[2].dx, e[3].dx};
+    q.dy = Lanes{e[0].dy, e[1].dy, e[2].dy, e[3].dy};
+    const Lanes sign{e[0].sign, e[1].sign, e[2].sign, e[3].sign};
+    const Lanes slack{e[0].slack, e[1].slack, e[2].slack, e[3].slack};
+    const Lanes never = Lanes{} + kNever, always = Lanes{} + kAlways;
+    q.atLeast = sign > 0 ? -slack : (sign < 0 ? never : always);
+    q.below = sign < 0 ? slack : never;
+    return q;
+  }
+  bool inside(float x, float y) const {
+    const Lanes v = dx * (y - sy) - dy * (x - sx);
+    const auto pass = (v >= atLeast) | (v < below);  // lanes of all ones or zeros
+    // All four lanes pass: the two halves ANDed are all ones.
+    uint64_t low, high;
+    std::memcpy(&low, &pass, sizeof low);
+    std::memcpy(&high, reinterpret_cast<const char*>(&pass) + sizeof low, sizeof high);
+    return (low & high) == ~uint64_t(0);
+  }
 };
 
 }  // namespace reyes

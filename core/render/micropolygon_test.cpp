@@ -83,5 +83,38 @@ TEST(Micropolygon, CollapsedEdgesAlwaysPass) {
   EXPECT_TRUE(e.inside(5, -3));
 }
 
+// The packed test gives the four scalar tests' answer for every point: on
+// the edges, at the vertices, within the slack, either winding, with
+// collapsed edges.
+TEST(Micropolygon, PackedEdgesAgreeWithTheScalarTests) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-1, 1);
+  int disagreements = 0, insides = 0;
+  for (int quad = 0; quad < 2000; ++quad) {
+    const glm::vec2 origin(700.0f + 50 * u(rng), 400.0f + 50 * u(rng));  // raster scale, as in the hider
+    glm::vec2 q[4];
+    for (int k = 0; k < 4; ++k) q[k] = origin + glm::vec2(u(rng), u(rng));
+    if (quad % 5 == 0) q[3] = q[2];  // a collapsed edge (a triangle)
+    const float winding = quad % 2 ? 1.0f : -1.0f;
+    EdgeFunction edges[4];
+    for (int e = 0; e < 4; ++e) {
+      edges[e] = EdgeFunction::make(q[e], q[(e + 1) % 4], winding);
+      if ((quad + e) % 3 == 0) edges[e].widen(2e-4f);
+    }
+    const EdgeQuad packed = EdgeQuad::make(edges);
+    std::vector<glm::vec2> points(q, q + 4);
+    for (int e = 0; e < 4; ++e) points.push_back(0.5f * (q[e] + q[(e + 1) % 4]));
+    for (int k = 0; k < 40; ++k) points.push_back(origin + glm::vec2(u(rng), u(rng)));
+    for (const glm::vec2& p : points) {
+      bool scalar = true;
+      for (const EdgeFunction& e : edges) scalar = scalar && e.inside(p.x, p.y);
+      disagreements += scalar != packed.inside(p.x, p.y);
+      insides += scalar;
+    }
+  }
+  EXPECT_EQ(disagreements, 0);
+  EXPECT_GT(insides, 1000);  // the test saw both answers
+}
+
 }  // namespace
 }  // namespace reyes
