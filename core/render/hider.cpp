@@ -67,7 +67,16 @@ struct ConvexPart {
   EdgeQuad packed;        // the edges, packed by pack() once they are final
   void pack() { packed = EdgeQuad::make(edges); }
   bool inside(float x, float y) const { return !empty && packed.inside(x, y); }
+  EdgeQuad::Mask insideLanes(EdgeQuad::Lanes x, EdgeQuad::Lanes y) const {
+    return empty ? EdgeQuad::Mask{} : packed.insideLanes(x, y);
+  }
 };
+
+// Lane k of a mask as bit k.
+int laneBits(EdgeQuad::Mask m) {
+  const EdgeQuad::Mask bits = m & EdgeQuad::Mask{1, 2, 4, 8};
+  return bits[0] | bits[1] | bits[2] | bits[3];
+}
 
 }  // namespace
 
@@ -269,50 +278,85 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
             cx1 = std::min(cellColumns_ - 1, cx1 - cx1 % nx_ + nx_ - 1);
             cy1 = std::min(cellRows_ - 1, cy1 - cy1 % ny_ + ny_ - 1);
           }
+          // A sample that passed the depth, bound and inside tests: interpolate
+          // in the triangle that holds it and keep it if it is nearer.
+          auto sample = [&](size_t s, int part) {
+            const glm::vec2 p = position_[s];
+            const Triangle* tri = &tris[part];
+            if (convex) {
+              const float side = cross(c - a, p - a) * sign;  // > 0: the (a, c, d) half
+              tri = (side > 0 && tris[1].invArea != 0) || tris[0].invArea == 0 ? &tris[1] : &tris[0];
+            }
+            if (tri->invArea == 0) return;
+            float beta, gamma;
+            tri->weights(p, &beta, &gamma);
+            const float alpha = 1.0f - beta - gamma;
+            const float z =
+                alpha * grid.raster[tri->k0].z + beta * grid.raster[tri->k1].z + gamma * grid.raster[tri->k2].z;
+            if (z >= nearestZ_[s]) return;
+            if (opaque && !grid.smooth) {
+              // The common case, written out: the nearest opaque point so far.
+              nearestZ_[s] = z;
+              nearest_[s] = flatOpaque;
+              pixelDirty_[cellPixel_[s]] = 1;
+              bucketDirty_ = true;
+              return;
+            }
+            if (grid.smooth) {
+              const glm::vec3 C = alpha * grid.Ci[tri->k0] + beta * grid.Ci[tri->k1] + gamma * grid.Ci[tri->k2];
+              const glm::vec3 O = alpha * grid.Oi[tri->k0] + beta * grid.Oi[tri->k1] + gamma * grid.Oi[tri->k2];
+              hit(s, z, C, O, grid);
+            } else {
+              hit(s, z, flatC, flatO, grid);
+            }
+          };
+
+          using Lanes = EdgeQuad::Lanes;
+          using Mask = EdgeQuad::Mask;
           for (int cy = cy0; cy <= cy1; ++cy) {
-            {
-              const size_t rowBase = size_t(cy) * size_t(cellColumns_);
+            const size_t rowBase = size_t(cy) * size_t(cellColumns_);
+            if (cellColumns_ < 4) {  // a bucket narrower than four cells: one cell at a time
               for (int cx = cx0; cx <= cx1; ++cx) {
                 const size_t s = rowBase + size_t(cx);
                 if (opaque && minZ >= nearestZ_[s]) continue;
                 const glm::vec2 p = position_[s];
                 if (p.x < minX || p.x > maxX || p.y < minY || p.y > maxY) continue;
                 if (!prepared && !prepare()) goto nextMicropolygon;
-                int part = -1;
                 for (int t = 0; t < partCount; ++t)
                   if (parts[t].inside(p.x, p.y)) {
-                    part = t;
+                    sample(s, t);
                     break;
                   }
-                if (part < 0) continue;
-                // Interpolate in the triangle that holds the sample.
-                const Triangle* tri = &tris[part];
-                if (convex) {
-                  const float side = cross(c - a, p - a) * sign;  // > 0: the (a, c, d) half
-                  tri = (side > 0 && tris[1].invArea != 0) || tris[0].invArea == 0 ? &tris[1] : &tris[0];
-                }
-                if (tri->invArea == 0) continue;
-                float beta, gamma;
-                tri->weights(p, &beta, &gamma);
-                const float alpha = 1.0f - beta - gamma;
-                const float z =
-                    alpha * grid.raster[tri->k0].z + beta * grid.raster[tri->k1].z + gamma * grid.raster[tri->k2].z;
-                if (z >= nearestZ_[s]) continue;
-                if (opaque && !grid.smooth) {
-                  // The common case, written out: the nearest opaque point so far.
-                  nearestZ_[s] = z;
-                  nearest_[s] = flatOpaque;
-                  pixelDirty_[cellPixel_[s]] = 1;
-                  bucketDirty_ = true;
-                  continue;
-                }
-                if (grid.smooth) {
-                  const glm::vec3 C = alpha * grid.Ci[tri->k0] + beta * grid.Ci[tri->k1] + gamma * grid.Ci[tri->k2];
-                  const glm::vec3 O = alpha * grid.Oi[tri->k0] + beta * grid.Oi[tri->k1] + gamma * grid.Oi[tri->k2];
-                  hit(s, z, C, O, grid);
-                } else {
-                  hit(s, z, flatC, flatO, grid);
-                }
+              }
+              continue;
+            }
+            // Four cells of the row at a time, with the same tests as one at
+            // a time but one branch per four cells (each test alone is poorly
+            // predicted). The last group is shifted left to stay in the row;
+            // lanes outside [cx0, cx1] or already visited are masked off.
+            for (int g = cx0; g <= cx1; g += 4) {
+              const int first = std::min(g, cellColumns_ - 4);
+              const size_t s0 = rowBase + size_t(first);
+              Lanes z, xy0, xy1;
+              std::memcpy(&z, &nearestZ_[s0], sizeof z);
+              std::memcpy(&xy0, &position_[s0], sizeof xy0);
+              std::memcpy(&xy1, &position_[s0 + 2], sizeof xy1);
+              const Lanes x = __builtin_shufflevector(xy0, xy1, 0, 2, 4, 6);
+              const Lanes y = __builtin_shufflevector(xy0, xy1, 1, 3, 5, 7);
+              const Mask cell = Mask{0, 1, 2, 3} + first;
+              Mask candidates = (cell >= g) & (cell <= cx1);
+              if (opaque) candidates &= ~(minZ >= z);
+              candidates &= ~((x < minX) | (x > maxX) | (y < minY) | (y > maxY));
+              int bits = laneBits(candidates);
+              if (!bits) continue;
+              if (!prepared && !prepare()) goto nextMicropolygon;
+              const Mask in0 = parts[0].insideLanes(x, y);
+              const Mask in1 = partCount > 1 ? parts[1].insideLanes(x, y) : Mask{};
+              const int bits0 = laneBits(in0);
+              bits &= bits0 | laneBits(in1);
+              for (; bits; bits &= bits - 1) {  // in cell order
+                const int k = __builtin_ctz(unsigned(bits));
+                sample(s0 + size_t(k), (bits0 >> k) & 1 ? 0 : 1);
               }
             }
           }
@@ -323,19 +367,17 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
   stats.sampleSeconds += std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-float BucketHider::pixelMaxZ(size_t pixel) {
-  if (pixelDirty_[pixel]) {
-    const int width = rect_.width();
-    const size_t px = pixel % size_t(width), py = pixel / size_t(width);
-    const size_t first = py * size_t(ny_) * size_t(cellColumns_) + px * size_t(nx_);
-    float farthest = 0;
-    for (int row = 0; row < ny_; ++row)
-      for (int col = 0; col < nx_; ++col)
-        farthest = std::max(farthest, nearestZ_[first + size_t(row) * size_t(cellColumns_) + size_t(col)]);
-    pixelMaxZ_[pixel] = farthest;
-    pixelDirty_[pixel] = 0;
-  }
-  return pixelMaxZ_[pixel];
+float BucketHider::recomputePixelMaxZ(size_t pixel) {
+  const int width = rect_.width();
+  const size_t px = pixel % size_t(width), py = pixel / size_t(width);
+  const size_t first = py * size_t(ny_) * size_t(cellColumns_) + px * size_t(nx_);
+  float farthest = 0;
+  for (int row = 0; row < ny_; ++row)
+    for (int col = 0; col < nx_; ++col)
+      farthest = std::max(farthest, nearestZ_[first + size_t(row) * size_t(cellColumns_) + size_t(col)]);
+  pixelMaxZ_[pixel] = farthest;
+  pixelDirty_[pixel] = 0;
+  return farthest;
 }
 
 bool BucketHider::occluded(float minX, float minY, float maxX, float maxY, float z) {

@@ -42,7 +42,10 @@ class BucketHider {
   void filterDirect(Tile& tile) const;
   void hit(size_t sample, float z, const glm::vec3& color, const glm::vec3& opacity, const RasterGrid& grid);
 
-  float pixelMaxZ(size_t pixel);  // farthest nearest-opaque depth of its samples
+  // Farthest nearest-opaque depth of the pixel's samples. Inline: occluded()
+  // asks for many pixels, and few of them need recomputing.
+  float pixelMaxZ(size_t pixel) { return pixelDirty_[pixel] ? recomputePixelMaxZ(pixel) : pixelMaxZ_[pixel]; }
+  float recomputePixelMaxZ(size_t pixel);
   size_t pixelOf(size_t sample) const { return cellPixel_[sample]; }
 
   const FrameContext& frame_;

@@ -85,6 +85,17 @@ struct EdgeQuad {
     q.below = sign < 0 ? slack : never;
     return q;
   }
+  // Four samples at once, one per lane: all ones where a sample is inside.
+  // Each lane computes exactly what inside() computes for its sample.
+  typedef int Mask __attribute__((vector_size(16)));
+  Mask insideLanes(Lanes x, Lanes y) const {
+    Mask in = Mask{} - 1;
+    for (int e = 0; e < 4; ++e) {
+      const Lanes v = dx[e] * (y - sy[e]) - dy[e] * (x - sx[e]);
+      in &= (v >= atLeast[e]) | (v < below[e]);
+    }
+    return in;
+  }
   bool inside(float x, float y) const {
     const Lanes v = dx * (y - sy) - dy * (x - sx);
     const auto pass = (v >= atLeast) | (v < below);  // lanes of all ones or zeros
