@@ -74,8 +74,12 @@ struct ConvexPart {
 
 // Lane k of a mask as bit k.
 int laneBits(EdgeQuad::Mask m) {
+#if defined(__SSE2__)
+  return __builtin_ia32_movmskps(reinterpret_cast<EdgeQuad::Lanes>(m));  // one instruction, not twelve
+#else
   const EdgeQuad::Mask bits = m & EdgeQuad::Mask{1, 2, 4, 8};
   return bits[0] | bits[1] | bits[2] | bits[3];
+#endif
 }
 
 }  // namespace
