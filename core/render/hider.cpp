@@ -41,11 +41,11 @@ struct Triangle {
 // function places samples and bounds, so a sample inside a bound always lies
 // in a cell of the bound's range.
 int cellOf(float v, float origin, int n) { return int((v - origin) * float(n)); }
+int cellOf(float v, float origin, float n) { return int((v - origin) * n); }  // n converted once
 
-// pixel + offset, nudged (by an ulp or two, rarely) so that cellOf() puts it
-// in cell `cell`: rounding could push it into the neighbouring one.
-float placeInCell(float pixel, float offset, float origin, int n, int cell) {
-  float v = pixel + offset;
+// v nudged (by an ulp or two) until cellOf() puts it in cell `cell`. Out
+// of line: it is rare, and its calls would make the sample loop spill.
+[[gnu::noinline]] float nudgeIntoCell(float v, float origin, int n, int cell) {
   for (int guard = 0; guard < 64; ++guard) {
     const int c = cellOf(v, origin, n);
     if (c == cell) break;
@@ -54,13 +54,33 @@ float placeInCell(float pixel, float offset, float origin, int n, int cell) {
   return v;
 }
 
+// pixel + offset, nudged (rarely) so that cellOf() puts it in cell `cell`:
+// rounding could push it into the neighbouring one.
+float placeInCell(float pixel, float offset, float origin, int n, float floatN, int cell) {
+  const float v = pixel + offset;
+  return cellOf(v, origin, floatN) == cell ? v : nudgeIntoCell(v, origin, n, cell);
+}
+
 struct ConvexPart {
   EdgeFunction edges[4];  // a triangle's fourth edge is degenerate (always passes)
   bool empty;             // a degenerate triangle: never inside
-  bool inside(float x, float y) const {
-    return !empty && edges[0].inside(x, y) && edges[1].inside(x, y) && edges[2].inside(x, y) && edges[3].inside(x, y);
+  EdgeQuad packed;        // the edges, packed by pack() once they are final
+  void pack() { packed = EdgeQuad::make(edges); }
+  bool inside(float x, float y) const { return !empty && packed.inside(x, y); }
+  EdgeQuad::Mask insideLanes(EdgeQuad::Lanes x, EdgeQuad::Lanes y) const {
+    return empty ? EdgeQuad::Mask{} : packed.insideLanes(x, y);
   }
 };
+
+// Lane k of a mask as bit k.
+int laneBits(EdgeQuad::Mask m) {
+#if defined(__SSE2__)
+  return __builtin_ia32_movmskps(reinterpret_cast<EdgeQuad::Lanes>(m));  // one instruction, not twelve
+#else
+  const EdgeQuad::Mask bits = m & EdgeQuad::Mask{1, 2, 4, 8};
+  return bits[0] | bits[1] | bits[2] | bits[3];
+#endif
+}
 
 }  // namespace
 
@@ -75,41 +95,51 @@ BucketHider::BucketHider(const FrameContext& frame, int bucket)
       stratified_(frame.pattern.stratifiedOnGrid()) {
   const size_t pixels = size_t(rect_.width()) * size_t(rect_.height());
   const size_t samples = size_t(cellColumns_) * size_t(cellRows_);
-  position_.resize(samples);
+  // Every cell is written below: no zeroing first.
+  samples_ = samples;
+  position_ = std::make_unique_for_overwrite<glm::vec2[]>(samples);
+  cellPixel_ = std::make_unique_for_overwrite<uint32_t[]>(samples);
+  cellSample_ = std::make_unique_for_overwrite<uint32_t[]>(samples);
   nearestZ_.assign(samples, kInfinity);
   nearest_.assign(samples, glm::vec4(0));
   firstFragment_.assign(samples, -1);
   pixelMaxZ_.assign(pixels, kInfinity);
   pixelDirty_.assign(pixels, 0);
-  cellPixel_.resize(samples);
-  cellSample_.resize(samples);
-  const int spp = nx_ * ny_;
-  const float ox = float(rect_.x0), oy = float(rect_.y0);
-  const PixelSample* table = frame.pattern.all().data();
-  const int width = rect_.width();
-  for (int y = rect_.y0; y < rect_.y1; ++y) {
-    const size_t rowCells = size_t(y - rect_.y0) * size_t(ny_) * size_t(cellColumns_);
-    for (int x = rect_.x0; x < rect_.x1; ++x) {
-      const uint32_t first = frame.pattern.firstSample(x, y);
+  // Locals, not members, in the loop: the compiler must otherwise reload
+  // members after every uint32_t store (they may alias the ints).
+  const int nx = nx_, ny = ny_, spp = nx * ny, x0 = rect_.x0, y0 = rect_.y0;
+  const size_t columns = size_t(cellColumns_);
+  const bool stratified = stratified_;
+  const float ox = float(x0), oy = float(y0), floatNx = float(nx), floatNy = float(ny);
+  const SamplePattern& pattern = frame.pattern;
+  const PixelSample* table = pattern.all().data();
+  const SamplePattern::Stratum* strata = pattern.strata();
+  glm::vec2* const position = position_.get();
+  uint32_t* const cellPixel = cellPixel_.get();
+  uint32_t* const cellSample = cellSample_.get();
+  uint32_t pixelIndex = 0;
+  for (int y = y0; y < rect_.y1; ++y) {
+    const int cellY = (y - y0) * ny;  // the pixel's first cell row
+    for (int x = x0; x < rect_.x1; ++x, ++pixelIndex) {
+      const uint32_t first = pattern.firstSample(x, y);
       const PixelSample* pixel = table + first;
-      const uint32_t pixelIndex = uint32_t((y - rect_.y0) * width + (x - rect_.x0));
-      const size_t pixelCells = rowCells + size_t(x - rect_.x0) * size_t(nx_);
+      const int cellX = (x - x0) * nx;  // the pixel's first cell column
+      const size_t pixelCells = size_t(cellY) * columns + size_t(cellX);
       for (int k = 0; k < spp; ++k) {
         size_t cell;
-        if (stratified_) {
+        if (stratified) {
           // The pattern puts one sample in each of the pixel's nx x ny strata.
-          const SamplePattern::Stratum st = frame.pattern.stratum(first + uint32_t(k));
-          cell = pixelCells + size_t(st.y) * size_t(cellColumns_) + st.x;
-          position_[cell] =
-              glm::vec2(placeInCell(float(x), pixel[k].offset.x, ox, nx_, (x - rect_.x0) * nx_ + st.x),
-                        placeInCell(float(y), pixel[k].offset.y, oy, ny_, (y - rect_.y0) * ny_ + st.y));
+          const SamplePattern::Stratum st = strata[first + uint32_t(k)];
+          cell = pixelCells + size_t(st.y) * columns + st.x;
+          position[cell] = glm::vec2(placeInCell(float(x), pixel[k].offset.x, ox, nx, floatNx, cellX + st.x),
+                                     placeInCell(float(y), pixel[k].offset.y, oy, ny, floatNy, cellY + st.y));
         } else {
           // Sample k takes the pixel's cell k; bounds visit the whole pixel.
-          cell = pixelCells + size_t(k / nx_) * size_t(cellColumns_) + size_t(k % nx_);
-          position_[cell] = glm::vec2(float(x) + pixel[k].offset.x, float(y) + pixel[k].offset.y);
+          cell = pixelCells + size_t(k / nx) * columns + size_t(k % nx);
+          position[cell] = glm::vec2(float(x) + pixel[k].offset.x, float(y) + pixel[k].offset.y);
         }
-        cellPixel_[cell] = pixelIndex;
-        cellSample_[cell] = first + uint32_t(k);
+        cellPixel[cell] = pixelIndex;
+        cellSample[cell] = first + uint32_t(k);
       }
     }
   }
@@ -210,6 +240,7 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
               if (i + 2 == nu) parts[0].edges[1].widen(kSeamSlack);
               if (j + 2 == grid.nv) parts[0].edges[2].widen(kSeamSlack);
               if (i == 0) parts[0].edges[3].widen(kSeamSlack);
+              parts[0].pack();
               tris[0].set(ka, kb, kc, a, b, c);
               tris[1].set(ka, kc, kd, a, c, d);
             } else {
@@ -229,6 +260,7 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
                 parts[t].edges[2] = EdgeFunction::make(p2, p0, w);
                 parts[t].edges[3] = EdgeFunction::make(p0, p0, w);
                 parts[t].empty = w == 0;
+                parts[t].pack();
               }
             }
             // Flat shading uses the micropolygon's mean colour.
@@ -250,50 +282,85 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
             cx1 = std::min(cellColumns_ - 1, cx1 - cx1 % nx_ + nx_ - 1);
             cy1 = std::min(cellRows_ - 1, cy1 - cy1 % ny_ + ny_ - 1);
           }
+          // A sample that passed the depth, bound and inside tests: interpolate
+          // in the triangle that holds it and keep it if it is nearer.
+          auto sample = [&](size_t s, int part) {
+            const glm::vec2 p = position_[s];
+            const Triangle* tri = &tris[part];
+            if (convex) {
+              const float side = cross(c - a, p - a) * sign;  // > 0: the (a, c, d) half
+              tri = (side > 0 && tris[1].invArea != 0) || tris[0].invArea == 0 ? &tris[1] : &tris[0];
+            }
+            if (tri->invArea == 0) return;
+            float beta, gamma;
+            tri->weights(p, &beta, &gamma);
+            const float alpha = 1.0f - beta - gamma;
+            const float z =
+                alpha * grid.raster[tri->k0].z + beta * grid.raster[tri->k1].z + gamma * grid.raster[tri->k2].z;
+            if (z >= nearestZ_[s]) return;
+            if (opaque && !grid.smooth) {
+              // The common case, written out: the nearest opaque point so far.
+              nearestZ_[s] = z;
+              nearest_[s] = flatOpaque;
+              pixelDirty_[cellPixel_[s]] = 1;
+              bucketDirty_ = true;
+              return;
+            }
+            if (grid.smooth) {
+              const glm::vec3 C = alpha * grid.Ci[tri->k0] + beta * grid.Ci[tri->k1] + gamma * grid.Ci[tri->k2];
+              const glm::vec3 O = alpha * grid.Oi[tri->k0] + beta * grid.Oi[tri->k1] + gamma * grid.Oi[tri->k2];
+              hit(s, z, C, O, grid);
+            } else {
+              hit(s, z, flatC, flatO, grid);
+            }
+          };
+
+          using Lanes = EdgeQuad::Lanes;
+          using Mask = EdgeQuad::Mask;
           for (int cy = cy0; cy <= cy1; ++cy) {
-            {
-              const size_t rowBase = size_t(cy) * size_t(cellColumns_);
+            const size_t rowBase = size_t(cy) * size_t(cellColumns_);
+            if (cellColumns_ < 4) {  // a bucket narrower than four cells: one cell at a time
               for (int cx = cx0; cx <= cx1; ++cx) {
                 const size_t s = rowBase + size_t(cx);
                 if (opaque && minZ >= nearestZ_[s]) continue;
                 const glm::vec2 p = position_[s];
                 if (p.x < minX || p.x > maxX || p.y < minY || p.y > maxY) continue;
                 if (!prepared && !prepare()) goto nextMicropolygon;
-                int part = -1;
                 for (int t = 0; t < partCount; ++t)
                   if (parts[t].inside(p.x, p.y)) {
-                    part = t;
+                    sample(s, t);
                     break;
                   }
-                if (part < 0) continue;
-                // Interpolate in the triangle that holds the sample.
-                const Triangle* tri = &tris[part];
-                if (convex) {
-                  const float side = cross(c - a, p - a) * sign;  // > 0: the (a, c, d) half
-                  tri = (side > 0 && tris[1].invArea != 0) || tris[0].invArea == 0 ? &tris[1] : &tris[0];
-                }
-                if (tri->invArea == 0) continue;
-                float beta, gamma;
-                tri->weights(p, &beta, &gamma);
-                const float alpha = 1.0f - beta - gamma;
-                const float z =
-                    alpha * grid.raster[tri->k0].z + beta * grid.raster[tri->k1].z + gamma * grid.raster[tri->k2].z;
-                if (z >= nearestZ_[s]) continue;
-                if (opaque && !grid.smooth) {
-                  // The common case, written out: the nearest opaque point so far.
-                  nearestZ_[s] = z;
-                  nearest_[s] = flatOpaque;
-                  pixelDirty_[cellPixel_[s]] = 1;
-                  bucketDirty_ = true;
-                  continue;
-                }
-                if (grid.smooth) {
-                  const glm::vec3 C = alpha * grid.Ci[tri->k0] + beta * grid.Ci[tri->k1] + gamma * grid.Ci[tri->k2];
-                  const glm::vec3 O = alpha * grid.Oi[tri->k0] + beta * grid.Oi[tri->k1] + gamma * grid.Oi[tri->k2];
-                  hit(s, z, C, O, grid);
-                } else {
-                  hit(s, z, flatC, flatO, grid);
-                }
+              }
+              continue;
+            }
+            // Four cells of the row at a time, with the same tests as one at
+            // a time but one branch per four cells (each test alone is poorly
+            // predicted). The last group is shifted left to stay in the row;
+            // lanes outside [cx0, cx1] or already visited are masked off.
+            for (int g = cx0; g <= cx1; g += 4) {
+              const int first = std::min(g, cellColumns_ - 4);
+              const size_t s0 = rowBase + size_t(first);
+              Lanes z, xy0, xy1;
+              std::memcpy(&z, &nearestZ_[s0], sizeof z);
+              std::memcpy(&xy0, &position_[s0], sizeof xy0);
+              std::memcpy(&xy1, &position_[s0 + 2], sizeof xy1);
+              const Lanes x = __builtin_shufflevector(xy0, xy1, 0, 2, 4, 6);
+              const Lanes y = __builtin_shufflevector(xy0, xy1, 1, 3, 5, 7);
+              const Mask cell = Mask{0, 1, 2, 3} + first;
+              Mask candidates = (cell >= g) & (cell <= cx1);
+              if (opaque) candidates &= ~(minZ >= z);
+              candidates &= ~((x < minX) | (x > maxX) | (y < minY) | (y > maxY));
+              int bits = laneBits(candidates);
+              if (!bits) continue;
+              if (!prepared && !prepare()) goto nextMicropolygon;
+              const Mask in0 = parts[0].insideLanes(x, y);
+              const Mask in1 = partCount > 1 ? parts[1].insideLanes(x, y) : Mask{};
+              const int bits0 = laneBits(in0);
+              bits &= bits0 | laneBits(in1);
+              for (; bits; bits &= bits - 1) {  // in cell order
+                const int k = __builtin_ctz(unsigned(bits));
+                sample(s0 + size_t(k), (bits0 >> k) & 1 ? 0 : 1);
               }
             }
           }
@@ -304,19 +371,17 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
   stats.sampleSeconds += std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-float BucketHider::pixelMaxZ(size_t pixel) {
-  if (pixelDirty_[pixel]) {
-    const int width = rect_.width();
-    const size_t px = pixel % size_t(width), py = pixel / size_t(width);
-    const size_t first = py * size_t(ny_) * size_t(cellColumns_) + px * size_t(nx_);
-    float farthest = 0;
-    for (int row = 0; row < ny_; ++row)
-      for (int col = 0; col < nx_; ++col)
-        farthest = std::max(farthest, nearestZ_[first + size_t(row) * size_t(cellColumns_) + size_t(col)]);
-    pixelMaxZ_[pixel] = farthest;
-    pixelDirty_[pixel] = 0;
-  }
-  return pixelMaxZ_[pixel];
+float BucketHider::recomputePixelMaxZ(size_t pixel) {
+  const int width = rect_.width();
+  const size_t px = pixel % size_t(width), py = pixel / size_t(width);
+  const size_t first = py * size_t(ny_) * size_t(cellColumns_) + px * size_t(nx_);
+  float farthest = 0;
+  for (int row = 0; row < ny_; ++row)
+    for (int col = 0; col < nx_; ++col)
+      farthest = std::max(farthest, nearestZ_[first + size_t(row) * size_t(cellColumns_) + size_t(col)]);
+  pixelMaxZ_[pixel] = farthest;
+  pixelDirty_[pixel] = 0;
+  return farthest;
 }
 
 bool BucketHider::occluded(float minX, float minY, float maxX, float maxY, float z) {
@@ -355,7 +420,7 @@ bool BucketHider::occluded(float minX, float minY, float maxX, float maxY, float
 
 void BucketHider::composite() {
   std::vector<std::pair<float, int>> order;  // (z, fragment) of one sample
-  const size_t samples = position_.size();
+  const size_t samples = samples_;
   for (size_t s = 0; s < samples; ++s) {
     if (firstFragment_[s] < 0) continue;  // the nearest opaque point (or nothing) is the value
     order.clear();
@@ -407,12 +472,12 @@ Tile BucketHider::finish(RenderStats& stats) {
     filterDirect(tile);
   if (frame_.wantDepth) {
     tile.depth.assign(size_t(rect_.width()) * size_t(rect_.height()), kInfinity);
-    for (size_t s = 0; s < position_.size(); ++s) {
+    for (size_t s = 0; s < samples_; ++s) {
       float& d = tile.depth[pixelOf(s)];
       d = std::min(d, nearestZ_[s]);
     }
   }
-  stats.samples += position_.size();
+  stats.samples += samples_;
   stats.filterSeconds += std::chrono::duration<double>(Clock::now() - start).count();
   return tile;
 }
@@ -430,34 +495,51 @@ __attribute__((optimize("no-tree-vectorize"))) void BucketHider::filterWithTaps(
   // order, so every pixel sums its contributions in one fixed order.
   const FilterTaps& taps = frame_.taps;
   const PixelRect& out = tile.rect;
-  const int width = out.width();
+  const size_t width = size_t(out.width());
   float* __restrict const sums = tile.weightedColor.data();  // 4 per pixel
   float* __restrict const weights = tile.weight.data();
-  for (int cy = 0; cy < cellRows_; ++cy) {
-    const int py = rect_.y0 + cy / ny_;
-    const size_t rowBase = size_t(cy) * size_t(cellColumns_);
-    for (int cx = 0; cx < cellColumns_; ++cx) {
-      const size_t s = rowBase + size_t(cx);
-      Float4 value;
-      std::memcpy(&value, &nearest_[s], sizeof value);
-      const FilterTaps::Taps t = taps.of(cellSample_[s]);
-      const int x0 = rect_.x0 + cx / nx_ + t.x0, y0 = py + t.y0;
-      // Only the crop clips a tile: elsewhere it holds every tap of its samples.
-      const int c0 = std::max(0, out.x0 - x0), c1 = std::min(t.columns, out.x1 - x0);
-      const int r0 = std::max(0, out.y0 - y0), r1 = std::min(t.rows, out.y1 - y0);
-      for (int r = r0; r < r1; ++r) {
-        const float wy = t.wy[r];
-        const size_t pixel = size_t(y0 + r - out.y0) * size_t(width) + size_t(x0 - out.x0);
-        for (int c = c0; c < c1; ++c) {
-          const float w = t.wx[c] * wy;
+  const glm::vec4* const values = nearest_.data();
+  const uint32_t* const tableSample = cellSample_.get();
+  // Only the crop clips a tile: a bucket away from its edge keeps every tap
+  // of its samples and skips the clipping.
+  const FilterTaps::Reach& reach = taps.reach();
+  const bool clip = rect_.x0 + reach.x0 < out.x0 || rect_.x1 - 1 + reach.x1 >= out.x1 ||
+                    rect_.y0 + reach.y0 < out.y0 || rect_.y1 - 1 + reach.y1 >= out.y1;
+  const int bx0 = rect_.x0, bx1 = rect_.x1, by0 = rect_.y0, nx = nx_, ny = ny_, rows = cellRows_;
+  size_t s = 0;
+  for (int cy = 0; cy < rows; ++cy) {
+    const int py = by0 + cy / ny;
+    for (int px = bx0; px < bx1; ++px)
+      for (int k = 0; k < nx; ++k, ++s) {
+        Float4 value;
+        std::memcpy(&value, &values[s], sizeof value);
+        auto add = [&](size_t pixel, float w) {
           Float4 sum;
-          std::memcpy(&sum, sums + 4 * (pixel + size_t(c)), sizeof sum);
+          std::memcpy(&sum, sums + 4 * pixel, sizeof sum);
           sum += w * value;
-          std::memcpy(sums + 4 * (pixel + size_t(c)), &sum, sizeof sum);
-          weights[pixel + size_t(c)] += w;
+          std::memcpy(sums + 4 * pixel, &sum, sizeof sum);
+          weights[pixel] += w;
+        };
+        const FilterTaps::Taps t = taps.of(tableSample[s]);
+        const int x0 = px + t.x0, y0 = py + t.y0;
+        if (!clip && t.columns == 2 && t.rows == 2) {  // the common case, written out
+          const size_t pixel = size_t(y0 - out.y0) * width + size_t(x0 - out.x0);
+          add(pixel, t.wx[0] * t.wy[0]);
+          add(pixel + 1, t.wx[1] * t.wy[0]);
+          add(pixel + width, t.wx[0] * t.wy[1]);
+          add(pixel + width + 1, t.wx[1] * t.wy[1]);
+          continue;
+        }
+        int c0 = 0, c1 = t.columns, r0 = 0, r1 = t.rows;
+        if (clip) {
+          c0 = std::max(0, out.x0 - x0), c1 = std::min(t.columns, out.x1 - x0);
+          r0 = std::max(0, out.y0 - y0), r1 = std::min(t.rows, out.y1 - y0);
+        }
+        for (int r = r0; r < r1; ++r) {
+          const size_t pixel = size_t(y0 + r - out.y0) * width + size_t(x0 - out.x0);
+          for (int c = c0; c < c1; ++c) add(pixel + size_t(c), t.wx[c] * t.wy[r]);
         }
       }
-    }
   }
 }
 
@@ -466,7 +548,7 @@ void BucketHider::filterDirect(Tile& tile) const {
   const PixelFilter& filter = frame_.filter;
   const float rx = filter.xRadius(), ry = filter.yRadius();
   const PixelRect& out = tile.rect;
-  for (size_t s = 0; s < position_.size(); ++s) {
+  for (size_t s = 0; s < samples_; ++s) {
     const glm::vec4 value = nearest_[s];
     const glm::vec2 p = position_[s];
     const int x0 = std::max(out.x0, int(std::ceil(p.x - rx - 0.5f)));

@@ -3,6 +3,7 @@
 // pixel, placed by the SamplePattern), the visible points each one sees, and
 // their compositing and filtering into a Tile.
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -41,7 +42,10 @@ class BucketHider {
   void filterDirect(Tile& tile) const;
   void hit(size_t sample, float z, const glm::vec3& color, const glm::vec3& opacity, const RasterGrid& grid);
 
-  float pixelMaxZ(size_t pixel);  // farthest nearest-opaque depth of its samples
+  // Farthest nearest-opaque depth of the pixel's samples. Inline: occluded()
+  // asks for many pixels, and few of them need recomputing.
+  float pixelMaxZ(size_t pixel) { return pixelDirty_[pixel] ? recomputePixelMaxZ(pixel) : pixelMaxZ_[pixel]; }
+  float recomputePixelMaxZ(size_t pixel);
   size_t pixelOf(size_t sample) const { return cellPixel_[sample]; }
 
   const FrameContext& frame_;
@@ -56,9 +60,10 @@ class BucketHider {
   // sample may lie anywhere in the pixel: bounds then visit whole pixels.
   int cellColumns_, cellRows_;
   bool stratified_;
-  std::vector<glm::vec2> position_;   // raster position of each sample
-  std::vector<uint32_t> cellPixel_;   // the bucket pixel each sample lies in
-  std::vector<uint32_t> cellSample_;  // which sample of the pattern table it is
+  size_t samples_;                          // cellColumns_ x cellRows_
+  std::unique_ptr<glm::vec2[]> position_;   // raster position of each sample
+  std::unique_ptr<uint32_t[]> cellPixel_;   // the bucket pixel each sample lies in
+  std::unique_ptr<uint32_t[]> cellSample_;  // which sample of the pattern table it is
   std::vector<float> nearestZ_;       // nearest opaque point (infinity: none)
   std::vector<glm::vec4> nearest_;    // its colour and alpha (0 for matte)
   std::vector<int> firstFragment_;    // -1: none
