@@ -157,7 +157,8 @@ void BucketScheduler::lose(ServerId server) {
     // Its untouched run goes to nobody, for the next idle server to take.
     if (run.left() > 0) {
       Run& nobody = runs_[kNobody];
-      if (nobody.left() == 0) nobody = std::move(run);
+      if (nobody.left() == 0)
+        nobody = std::move(run);
       else
         for (int b = takeFrom(run); b >= 0; b = takeFrom(run)) returned_.insert(b);
     }

@@ -96,9 +96,8 @@ TEST(BucketScheduler, RowsCompleteWhileTheFrameRenders) {
       ++done;
     }
   int completeRows = 0;
-  while (completeRows < rows &&
-         std::all_of(finished.begin() + completeRows * columns, finished.begin() + (completeRows + 1) * columns,
-                     [](bool f) { return f; }))
+  while (completeRows < rows && std::all_of(finished.begin() + completeRows * columns,
+                                            finished.begin() + (completeRows + 1) * columns, [](bool f) { return f; }))
     ++completeRows;
   EXPECT_GE(completeRows, rows / 3);
 }

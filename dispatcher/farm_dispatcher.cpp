@@ -8,9 +8,11 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <thread>
 #include <zmq.hpp>
 
 #include "core/io/display_output.h"
+#include "core/io/image_writer.h"
 #include "core/render/frame_context.h"
 #include "dispatcher/bucket_scheduler.h"
 #include "dispatcher/farm_stats.h"
@@ -424,9 +426,9 @@ void Dispatcher::renderFrame(const FramePlan& plan) {
   journaled_.erase(plan.index);
   if (resumed)
     log("resumed " + std::to_string(resumed) + " of " + std::to_string(buckets) + " buckets from " + journalPath_);
-  f.scheduler = std::make_unique<BucketScheduler>(f.context->layout.columns(), f.context->layout.rows(), done,
-                                                  double(f.context->layout.bucketWidth()) /
-                                                      double(f.context->layout.bucketHeight()));
+  f.scheduler = std::make_unique<BucketScheduler>(
+      f.context->layout.columns(), f.context->layout.rows(), done,
+      double(f.context->layout.bucketWidth()) / double(f.context->layout.bucketHeight()));
   // The journal of a killed run is appended to: what was resumed is in it.
   if (!journal_) journal_ = std::make_unique<TileJournal>(journalPath_);
   frame_ = std::move(f);
@@ -516,12 +518,15 @@ int Dispatcher::run() {
     } else {
       std::remove(journalPath_.c_str());
     }
-      bindSockets();
+    bindSockets();
+    // The image is encoded on the cores local servers leave free.
+    const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+    setImageEncodeThreads(cores - options_.localServers * std::max(1, options_.serverThreads));
     if (options_.localServers > 0)
       localServers_ = std::make_unique<LocalServers>(options_.localServers, localEndpoint_, options_.serverThreads,
                                                      options_.curveKeysDir, options_.quiet);
     if (!package_.frames.empty()) waitForServers(size_t(std::max(1, options_.minServers)), "starting");
-      for (const FramePlan& plan : package_.frames) {
+    for (const FramePlan& plan : package_.frames) {
       if (alreadyWritten(plan)) continue;
       try {
         renderFrame(plan);

@@ -9,7 +9,6 @@
 #include <iterator>
 #include <stdexcept>
 
-
 namespace reyes::farm {
 
 namespace {

@@ -22,8 +22,8 @@ class LogLimiter {
   int burst_;
   Clock::duration window_;
   Clock::time_point windowStart_{};
-  int logged_ = 0;            // lines logged in this window
-  uint64_t suppressed_ = 0;   // lines not logged since the last one that was
+  int logged_ = 0;           // lines logged in this window
+  uint64_t suppressed_ = 0;  // lines not logged since the last one that was
 };
 
 }  // namespace reyes::farm

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "core/io/display_output.h"
+#include "core/io/image_writer.h"
 #include "core/util/json_string.h"
 #include "core/render/frame_renderer.h"
 #include "core/ri/context.h"
@@ -88,6 +89,7 @@ int main(int argc, char** argv) {
 
   const auto wallStart = Clock::now();
   if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  reyes::setImageEncodeThreads(int(std::thread::hardware_concurrency()) - threads);
 
   reyes::DiagnosticSink sink([quiet](const reyes::Diagnostic& d) {
     if (quiet && d.severity < reyes::Severity::Error) return;

@@ -10,10 +10,9 @@
 
 namespace reyes::farm {
 
-
 struct SceneStore::Entry {
-  wire::Scene files;    // until the feed starts
-  std::mutex mutex;     // guards everything below
+  wire::Scene files;  // until the feed starts
+  std::mutex mutex;   // guards everything below
   std::unique_ptr<FrameFeed> feed;
   double parseSecondsCounted = 0;  // of feed->parseSeconds(), already reported
   std::map<uint32_t, std::shared_ptr<const PreparedFrame>> prepared;

@@ -1,11 +1,10 @@
 #include "server/scene_store.h"
 
-#include "server/frame_feed.h"
-
 #include <gtest/gtest.h>
 
 #include "farm/content_hash.h"
 #include "farm/scene_hash.h"
+#include "server/frame_feed.h"
 
 namespace reyes::farm {
 namespace {

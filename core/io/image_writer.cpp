@@ -152,6 +152,8 @@ Encoded encode(ImageFormat format, const ImageBuffer& image, const std::vector<Q
 
 }  // namespace
 
+void setImageEncodeThreads(int threads) { OIIO::attribute("exr_threads", std::max(1, threads)); }
+
 ImageWriteOptions imageWriteOptionsFrom(const ParamList& displayParams) {
   ImageWriteOptions o;
   const std::string pixelType = displayParams.getString("exrpixeltype", "float");

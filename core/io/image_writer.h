@@ -42,6 +42,12 @@ struct ImageWriteOptions {
 // "float") and "compression". Throws RibError at a parameter of the wrong type.
 ImageWriteOptions imageWriteOptionsFrom(const ParamList& displayParams);
 
+// Threads OpenEXR may compress with (OpenImageIO's "exr_threads"; its default
+// is one per core). Images are written while the frame renders, so a
+// process should give the encoder the cores its render threads leave free
+// (at least one), not make it compete with them.
+void setImageEncodeThreads(int threads);
+
 // An image written a band of rows at a time, top first, as the renderer
 // finishes them, to a temporary file that commit() renames over the target
 // (destroyed without commit(), nothing is left behind). The constructor checks
