@@ -1,7 +1,5 @@
 // reyes: the single-node renderer. Reads a RIB file (or stdin), renders every
 // frame with threads and writes the images its Display requests name.
-#include <sys/resource.h>
-
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -15,6 +13,7 @@
 #include "core/io/display_output.h"
 #include "core/io/image_writer.h"
 #include "core/util/json_string.h"
+#include "core/util/process_time.h"
 #include "core/render/frame_renderer.h"
 #include "core/ri/context.h"
 #include "core/rib/filesystem.h"
@@ -24,19 +23,6 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double cpuSeconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-         1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
-
-long peakMemoryKiB() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss;
-}
 
 struct FrameReport {
   int frame;
@@ -52,7 +38,7 @@ bool writeStats(const std::string& path, const std::string& input, int threads, 
   for (auto& f : frames) total.merge(f.stats);
   std::ostringstream out;
   out << "{\n  \"input\": " << reyes::jsonString(input) << ",\n  \"threads\": " << threads << ",\n  \"wall_seconds\": " << wall
-      << ",\n  \"cpu_seconds\": " << cpu << ",\n  \"peak_memory_bytes\": " << peakMemoryKiB() * 1024L
+      << ",\n  \"cpu_seconds\": " << cpu << ",\n  \"peak_memory_bytes\": " << reyes::peakMemoryKiB() * 1024L
       << ",\n  \"parse_seconds\": " << parseSeconds << ",\n  \"errors\": " << errors
       << ",\n  \"warnings\": " << warnings << ",\n  \"totals\": " << total.toJson(2) << ",\n  \"frames\": [";
   for (size_t i = 0; i < frames.size(); ++i) {
@@ -150,8 +136,8 @@ int main(int argc, char** argv) {
     for (auto& f : frames)
       std::cerr << "reyes: frame " << f.frame << " rendered in " << f.seconds << " s (" << f.stats.micropolygons
                 << " micropolygons)\n";
-  if (!statsPath.empty() && !writeStats(statsPath, input, threads, wall, cpuSeconds(), parseSeconds, frames,
-                                        sink.errorCount(), sink.warningCount())) {
+  if (!statsPath.empty() && !writeStats(statsPath, input, threads, wall, reyes::processCpuSeconds(), parseSeconds,
+                                        frames, sink.errorCount(), sink.warningCount())) {
     std::cerr << "reyes: cannot write " << statsPath << "\n";
     return 1;
   }

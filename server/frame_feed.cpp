@@ -5,7 +5,7 @@
 #include "core/ri/context.h"
 #include "core/rib/memory_filesystem.h"
 #include "core/rib/parser.h"
-#include "farm/process_time.h"
+#include "core/util/process_time.h"
 
 namespace reyes::farm {
 

@@ -16,8 +16,8 @@
 #include <tuple>
 #include <zmq.hpp>
 
+#include "core/util/process_time.h"
 #include "farm/log_limiter.h"
-#include "farm/process_time.h"
 #include "farm/socket_setup.h"
 #include "farm/tile_codec.h"
 #include "server/scene_store.h"

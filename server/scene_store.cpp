@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/util/process_time.h"
 #include "farm/content_hash.h"
-#include "farm/process_time.h"
 #include "farm/scene_hash.h"
 #include "server/frame_feed.h"
 

@@ -1,9 +1,9 @@
-#include "farm/process_time.h"
+#include "core/util/process_time.h"
 
 #include <sys/resource.h>
 #include <time.h>
 
-namespace reyes::farm {
+namespace reyes {
 
 double processCpuSeconds() {
   rusage usage{};
@@ -18,4 +18,10 @@ double threadCpuSeconds() {
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
-}  // namespace reyes::farm
+long peakMemoryKiB() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+}  // namespace reyes
