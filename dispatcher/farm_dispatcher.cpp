@@ -84,7 +84,7 @@ class Dispatcher {
   void pump(int timeoutMs);
   void receive(const std::string& identity, const zmq::message_t& payload);
   void handleHello(const std::string& identity, const wire::Hello& hello);
-  void handleTile(const std::string& identity, Link& link, const wire::Tile& tile);
+  void handleTile(Link& link, const wire::Tile& tile);
   void takeCounters(Link& link, const wire::Credit& credit, const wire::ServerCounters& counters);
   void refuse(const std::string& from, const std::string& why);
   void cancelDuplicates(int bucket, BucketScheduler::ServerId answered);
@@ -239,9 +239,9 @@ void Dispatcher::receive(const std::string& identity, const zmq::message_t& payl
     case wire::Envelope::kHeartbeat:
       takeCounters(link, e.heartbeat().credit(), e.heartbeat().counters());
       break;
-    case wire::Envelope::kTile:
-      takeCounters(link, e.tile().credit(), e.tile().counters());
-      handleTile(identity, link, e.tile());
+    case wire::Envelope::kTiles:
+      takeCounters(link, e.tiles().credit(), e.tiles().counters());
+      for (const wire::Tile& tile : e.tiles().tiles()) handleTile(link, tile);
       break;
     case wire::Envelope::kSceneWanted:
       if (e.scene_wanted().hash() != package_.scene.hash()) {
@@ -308,7 +308,7 @@ void Dispatcher::takeCounters(Link& link, const wire::Credit& credit, const wire
   if (counters.cpu_seconds() >= tally.last.cpu_seconds()) tally.last = counters;
 }
 
-void Dispatcher::handleTile(const std::string& identity, Link& link, const wire::Tile& wireTile) {
+void Dispatcher::handleTile(Link& link, const wire::Tile& wireTile) {
   auto& tally = tallies_[link.name].record;
   if (wireTile.scene_hash() != package_.scene.hash())
     return refuse(link.name, "tile for another scene (" + wireTile.scene_hash() + ")");
@@ -338,7 +338,6 @@ void Dispatcher::handleTile(const std::string& identity, Link& link, const wire:
   cancelDuplicates(b, link.id);
   frame_->scheduler->finish(b);
   ++tally.buckets;
-  (void)identity;
 }
 
 // The other servers asked for `bucket` need not render it any more.
@@ -372,17 +371,18 @@ void Dispatcher::dropDeadServers() {
 void Dispatcher::handOutBuckets() {
   if (!frame_) return;
   for (auto& [identity, link] : links_) {
+    wire::Envelope e;
+    auto* request = e.mutable_bucket_request();
     for (int credit = link.credit(); credit > 0; --credit) {
       const int b = frame_->scheduler->next(link.id, link.threads);
       if (b < 0) break;
-      wire::Envelope e;
-      auto* request = e.mutable_bucket_request();
-      request->set_scene_hash(package_.scene.hash());
-      request->set_frame(frame_->plan->index);
-      request->set_bucket(uint32_t(b));
-      send(identity, e);
-      ++link.requestsSent;
+      request->add_buckets(uint32_t(b));
     }
+    if (request->buckets().empty()) continue;
+    request->set_scene_hash(package_.scene.hash());
+    request->set_frame(frame_->plan->index);
+    link.requestsSent += uint64_t(request->buckets_size());
+    send(identity, e);
   }
 }
 

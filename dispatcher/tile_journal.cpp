@@ -66,8 +66,6 @@ void TileJournal::append(const std::string& sceneHash, uint32_t frame, const wir
   record.set_scene_hash(sceneHash);
   record.set_frame(frame);
   *record.mutable_tile() = tile;
-  record.mutable_tile()->clear_credit();
-  record.mutable_tile()->clear_counters();
   add(record);
 }
 

@@ -12,7 +12,8 @@ namespace reyes::farm {
 namespace wire = reyes::farm::v1;
 
 // Bump when a peer of the previous version could misread a message.
-constexpr uint32_t kProtocolVersion = 1;
+// Version 2 batches bucket requests and tiles.
+constexpr uint32_t kProtocolVersion = 2;
 
 // Largest message each side accepts (also ZMQ_MAXMSGSIZE on its socket).
 constexpr int64_t kMaxDispatcherMessageBytes = int64_t(64) << 20;  // tiles, hellos

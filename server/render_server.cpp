@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 #include <tuple>
@@ -36,12 +37,25 @@ std::string hostAndPid() {
   return std::string(host) + ":" + std::to_string(getpid());
 }
 
-// A finished job's message, with the connection generation it belongs to:
-// results of a connection the dispatcher forgot are not sent.
-struct Outgoing {
-  wire::Envelope envelope;
-  uint64_t generation;
+// One bucket the dispatcher asked for.
+struct BucketJob {
+  std::string sceneHash;
+  uint32_t frame = 0;
+  uint32_t bucket = 0;
 };
+
+// A finished job, with the connection generation it belongs to: results of a
+// connection the dispatcher forgot are not sent. Neither a tile nor an error
+// means the bucket was cancelled.
+struct Outgoing {
+  uint64_t generation;
+  std::optional<wire::Tile> tile;
+  std::optional<wire::Error> error;
+};
+
+// Tiles are sent in messages of at most this many bytes (a server with many
+// threads and large buckets finishes more at once).
+constexpr size_t kMaxTilesMessageBytes = size_t(8) << 20;
 
 class RenderServer {
  public:
@@ -85,7 +99,7 @@ class RenderServer {
   void fillStatus(wire::Credit* credit, wire::ServerCounters* counters);
   void sayHello();
   void receive(const zmq::message_t& message);
-  void startBucket(const wire::BucketRequest& request);
+  void startBucket(const BucketJob& job);
   void sendFinished();
   void forgetConnection();
 
@@ -113,7 +127,7 @@ class RenderServer {
   uint64_t requestsReceived_ = 0;
   int held_ = 0;  // requests received, their result not yet sent
   std::atomic<uint64_t> generation_{0};
-  std::map<std::string, std::vector<wire::BucketRequest>> waitingForScene_;
+  std::map<std::string, std::vector<BucketJob>> waitingForScene_;
 
   std::mutex finishedMutex_;
   std::deque<Outgoing> finished_;
@@ -122,7 +136,7 @@ class RenderServer {
   // skipped if they have not started.
   std::mutex cancelledMutex_;
   std::set<std::tuple<std::string, uint32_t, uint32_t>> cancelled_;
-  bool takeCancelled(const wire::BucketRequest& request);
+  bool takeCancelled(const BucketJob& job);
 
   std::mutex countersMutex_;
   double loadSortSeconds_ = 0;
@@ -168,25 +182,25 @@ void RenderServer::forgetConnection() {
   requestsReceived_ = 0;
 }
 
-void RenderServer::startBucket(const wire::BucketRequest& request) {
+void RenderServer::startBucket(const BucketJob& job) {
   const uint64_t generation = generation_;
   ++running_;
-  arena_.enqueue([this, request, generation] {
-    Outgoing out{{}, generation};
-    if (generation == generation_ && !takeCancelled(request)) {
+  arena_.enqueue([this, job, generation] {
+    Outgoing out{generation, {}, {}};
+    if (generation == generation_ && !takeCancelled(job)) {
       try {
         double loadSort = 0;
-        auto frame = store_.frame(request.scene_hash(), request.frame(), &loadSort);
+        auto frame = store_.frame(job.sceneHash, job.frame, &loadSort);
         if (frame) {
-          if (request.bucket() >= uint32_t(frame->context->layout.count()))
-            throw std::runtime_error("bucket " + std::to_string(request.bucket()) + " is not in frame index " +
-                                     std::to_string(request.frame()));
+          if (job.bucket >= uint32_t(frame->context->layout.count()))
+            throw std::runtime_error("bucket " + std::to_string(job.bucket) + " is not in frame index " +
+                                     std::to_string(job.frame));
           RenderStats stats;
-          const Tile tile = renderBucket(*frame->prepared, int(request.bucket()), stats);
-          auto* t = out.envelope.mutable_tile();
-          tileToWire(tile, t);
-          t->set_scene_hash(request.scene_hash());
-          t->set_frame(request.frame());
+          const Tile tile = renderBucket(*frame->prepared, int(job.bucket), stats);
+          wire::Tile& t = out.tile.emplace();
+          tileToWire(tile, &t);
+          t.set_scene_hash(job.sceneHash);
+          t.set_frame(job.frame);
           std::lock_guard lock(countersMutex_);
           loadSortSeconds_ += loadSort;
           ++buckets_;
@@ -194,12 +208,13 @@ void RenderServer::startBucket(const wire::BucketRequest& request) {
           micropolygons_ += stats.micropolygons;
         }
       } catch (const std::exception& e) {
-        auto* error = out.envelope.mutable_error();
-        error->set_scene_hash(request.scene_hash());
-        error->set_message(e.what());
+        out.tile.reset();
+        wire::Error& error = out.error.emplace();
+        error.set_scene_hash(job.sceneHash);
+        error.set_message(e.what());
       }
     }
-    const bool urgent = !out.envelope.has_tile();  // errors go out at once
+    const bool urgent = !out.tile;  // errors and cancels free their slot at once
     size_t ready;
     {
       std::lock_guard lock(finishedMutex_);
@@ -214,9 +229,9 @@ void RenderServer::startBucket(const wire::BucketRequest& request) {
   });
 }
 
-bool RenderServer::takeCancelled(const wire::BucketRequest& request) {
+bool RenderServer::takeCancelled(const BucketJob& job) {
   std::lock_guard lock(cancelledMutex_);
-  return cancelled_.erase({request.scene_hash(), request.frame(), request.bucket()}) != 0;
+  return cancelled_.erase({job.sceneHash, job.frame, job.bucket}) != 0;
 }
 
 void RenderServer::sendFinished() {
@@ -228,16 +243,31 @@ void RenderServer::sendFinished() {
     std::lock_guard lock(finishedMutex_);
     ready.swap(finished_);
   }
+  // Every finished slot is free again before the credit is stated.
+  std::vector<wire::Envelope> batches(1);
+  size_t batchBytes = 0;
   for (auto& out : ready) {
     if (out.generation != generation_) continue;  // held_ was reset with the generation
     --held_;
-    if (out.envelope.has_tile()) {
-      fillStatus(out.envelope.mutable_tile()->mutable_credit(), out.envelope.mutable_tile()->mutable_counters());
-      send(out.envelope);
-    } else if (out.envelope.has_error()) {
-      std::cerr << "reyes-server " << name_ << ": cannot render: " << out.envelope.error().message() << std::endl;
-      send(out.envelope);
-    }  // else cancelled: nothing to send, the slot is free again
+    if (out.tile) {
+      const size_t bytes = out.tile->ByteSizeLong();
+      if (batchBytes > 0 && batchBytes + bytes > kMaxTilesMessageBytes) {
+        batches.emplace_back();
+        batchBytes = 0;
+      }
+      *batches.back().mutable_tiles()->add_tiles() = std::move(*out.tile);
+      batchBytes += bytes;
+    } else if (out.error) {
+      std::cerr << "reyes-server " << name_ << ": cannot render: " << out.error->message() << std::endl;
+      wire::Envelope e;
+      *e.mutable_error() = std::move(*out.error);
+      send(e);
+    }  // else cancelled: nothing to send
+  }
+  if (batchBytes == 0) return;
+  for (auto& batch : batches) {
+    fillStatus(batch.mutable_tiles()->mutable_credit(), batch.mutable_tiles()->mutable_counters());
+    send(batch);
   }
 }
 
@@ -296,19 +326,23 @@ void RenderServer::receive(const zmq::message_t& message) {
     }
     case wire::Envelope::kBucketRequest: {
       if (!welcomed_) break;
-      ++requestsReceived_;
-      ++held_;
       const auto& request = e.bucket_request();
-      if (store_.has(request.scene_hash())) {
-        startBucket(request);
-      } else {
-        auto& waiting = waitingForScene_[request.scene_hash()];
+      const bool loaded = store_.has(request.scene_hash());
+      for (uint32_t bucket : request.buckets()) {
+        ++requestsReceived_;
+        ++held_;
+        BucketJob job{request.scene_hash(), request.frame(), bucket};
+        if (loaded) {
+          startBucket(job);
+          continue;
+        }
+        auto& waiting = waitingForScene_[job.sceneHash];
         if (waiting.empty()) {
           wire::Envelope want;
-          want.mutable_scene_wanted()->set_hash(request.scene_hash());
+          want.mutable_scene_wanted()->set_hash(job.sceneHash);
           send(want);
         }
-        waiting.push_back(request);
+        waiting.push_back(std::move(job));
       }
       break;
     }

@@ -384,7 +384,7 @@ class BadInput(FarmCase):
         for n in (0, 1, 7, 100, 5000):
             junk.send(bytes(rng.randrange(256) for _ in range(n)))
         junk.send_multipart([b"two", b"parts"])
-        junk.send(b"\x08\x01\x42\x05" + b"\xff" * 5)  # version 1, a tile field with a bad length
+        junk.send(b"\x08\x02\x62\x05" + b"\xff" * 5)  # version 2, a tiles field with a bad length
         # Junk to a server: it talks to the dispatcher through this relay,
         # which slips garbage in among the dispatcher's messages.
         relay = ctx.socket(zmq.ROUTER)
@@ -399,11 +399,13 @@ class BadInput(FarmCase):
         poller.register(upstream, zmq.POLLIN)
         server_id = None
         injected = 0
+        tile_messages = 0  # from the server, big enough to hold a tile (12x12 pixels, 5 floats each)
         deadline = time.time() + 60
         while d.proc.poll() is None and time.time() < deadline:
             for sock, _ in poller.poll(50):
                 if sock is relay:
                     server_id, payload = relay.recv_multipart()
+                    tile_messages += len(payload) > 12 * 12 * 5 * 4
                     upstream.send(payload)
                 else:
                     payload = upstream.recv()
@@ -416,6 +418,9 @@ class BadInput(FarmCase):
         ctx.destroy(linger=0)
         self.assertEqual(d.wait(), 0, d.text())
         self.assertGreater(injected, 5)
+        # Tiles travel in batches: far fewer messages than the 12x9 buckets.
+        self.assertGreater(tile_messages, 0)
+        self.assertLess(tile_messages, 12 * 9 // 2)
         same_pixels(self, ref, out)
         self.assertIn("dropped a message", d.text())
         self.assertIn("dropped", server.text())
