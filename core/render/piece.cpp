@@ -103,7 +103,7 @@ std::unique_ptr<Piece> Piece::makeRoot(const Surface& surface, const FrameContex
 }
 
 Piece::Action Piece::action(const FrameContext& frame, RenderStats& stats) {
-  std::call_once(decided_, [&] { decide(frame, stats); });
+  decided_.call([&] { decide(frame, stats); });
   return action_;
 }
 
@@ -255,7 +255,7 @@ void Piece::splitInto(bool alongU, float fraction, bool eyeSplit, const FrameCon
 }
 
 std::shared_ptr<const RasterGrid> Piece::grid(const FrameContext& frame, RenderStats& stats) {
-  std::call_once(gridMade_, [&] { grid_ = makeRasterGrid(*surface_, uv_, nu_, nv_, seams_, !dyadic_, frame, stats); });
+  gridMade_.call([&] { grid_ = makeRasterGrid(*surface_, uv_, nu_, nv_, seams_, !dyadic_, frame, stats); });
   return grid_;
 }
 

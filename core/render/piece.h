@@ -6,7 +6,6 @@
 // done with it, which keeps memory bounded by the band of active buckets.
 #include <atomic>
 #include <memory>
-#include <mutex>
 #include <vector>
 
 #include "core/geometry/surface.h"
@@ -14,6 +13,7 @@
 #include "core/render/raster_grid.h"
 #include "core/render/render_stats.h"
 #include "core/render/seam.h"
+#include "core/util/once_flag.h"
 
 namespace reyes {
 
@@ -63,11 +63,11 @@ class Piece {
   // The seams the piece's edges lie on: v = v0, v = v1, u = u0, u = u1.
   std::shared_ptr<const Seam> seams_[4];
   bool needsOuterSeams_ = false;  // a root: decide() makes the surface's outer seams
-  std::once_flag decided_;
+  OnceFlag decided_;
   Action action_ = Action::Cull;
   int nu_ = 0, nv_ = 0;
   std::vector<std::unique_ptr<Piece>> children_;
-  std::once_flag gridMade_;
+  OnceFlag gridMade_;
   std::shared_ptr<const RasterGrid> grid_;
   std::atomic<int> pendingBuckets_{0};
 };
