@@ -44,7 +44,8 @@ class TileJournal {
   int fd_ = -1;
   std::string pending_;                       // records appended since the last flush
   std::vector<wire::JournalRecord> written_;  // frames written, kept across frameWritten()
-  void add(const wire::JournalRecord& record);
+  // Appends `record`, with `tile` (if not null) as its tile.
+  void add(const wire::JournalRecord& record, const wire::Tile* tile = nullptr);
 };
 
 // Every intact record of `path` (none if it does not exist).

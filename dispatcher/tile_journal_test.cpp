@@ -45,6 +45,7 @@ TEST_F(Journal, ReadsBackWhatWasAppended) {
   EXPECT_EQ(records[0].scene_hash(), "abc");
   EXPECT_EQ(records[1].frame(), 2u);
   EXPECT_EQ(records[1].tile().bucket(), 5u);
+  EXPECT_EQ(records[1].tile().SerializeAsString(), tile(5).SerializeAsString());  // the whole tile
   EXPECT_EQ(records[2].scene_hash(), "def");
 }
 
