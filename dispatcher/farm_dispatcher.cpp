@@ -506,6 +506,15 @@ int Dispatcher::run() {
   const auto start = Clock::now();
   int code = 0;
   try {
+    // Local servers start first: they load their libraries and connect while
+    // this process reads the scene.
+    bindSockets();
+    // The image is encoded on the cores local servers leave free.
+    const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+    setImageEncodeThreads(cores - options_.localServers * std::max(1, options_.serverThreads));
+    if (options_.localServers > 0)
+      localServers_ = std::make_unique<LocalServers>(options_.localServers, localEndpoint_, options_.serverThreads,
+                                                     options_.curveKeysDir, options_.quiet);
     package_ = packageScene(options_.input, sink_);
     if (options_.resume) {
       for (auto& record : readJournal(journalPath_)) {
@@ -518,13 +527,6 @@ int Dispatcher::run() {
     } else {
       std::remove(journalPath_.c_str());
     }
-    bindSockets();
-    // The image is encoded on the cores local servers leave free.
-    const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
-    setImageEncodeThreads(cores - options_.localServers * std::max(1, options_.serverThreads));
-    if (options_.localServers > 0)
-      localServers_ = std::make_unique<LocalServers>(options_.localServers, localEndpoint_, options_.serverThreads,
-                                                     options_.curveKeysDir, options_.quiet);
     if (!package_.frames.empty()) waitForServers(size_t(std::max(1, options_.minServers)), "starting");
     for (const FramePlan& plan : package_.frames) {
       if (alreadyWritten(plan)) continue;
