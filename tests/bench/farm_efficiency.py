@@ -376,6 +376,18 @@ def markdown(report):
         f"({', '.join(percent(v) for v in g['parallel_efficiency']['values']) or 'not measured'}).",
         f"- For comparison: {PEERS}.",
     ]
+    # With as many servers as cores, the frame cannot take less wall time than
+    # all the CPU time spread over all the cores: T_N >= CPU_N / cores, hence
+    # T1 / (N * T_N) <= T1 / CPU_N. A farm that uses more CPU than reyes's
+    # wall time cannot reach 100%, however well it overlaps.
+    for r in report["scenes"]:
+        for f in r["farm"]:
+            if f["servers"] == cores and "single" in r:
+                ceiling = r["single"]["wall_seconds"] / f["cpu_seconds"]
+                lines.append(f"- {r['scene']}, {cores} servers: the farm used {f['cpu_seconds']:.2f} s of CPU, so"
+                             f" its wall time is at least {f['cpu_seconds'] / cores:.2f} s and its parallel"
+                             f" efficiency at most T1/CPU = {percent(ceiling)} (measured"
+                             f" {percent(f['parallel_efficiency'])}).")
     if report["load_average_before"] > 0.5:
         lines.append(f"- WARNING: the machine was busy (1-minute load average {report['load_average_before']:.1f}"
                      " before the benchmark): wall times, speedups and parallel efficiencies are not trustworthy;"
