@@ -2,9 +2,6 @@
 
 #include <fcntl.h>
 #include <unistd.h>
-#include <google/protobuf/io/coded_stream.h>
-#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
-#include <google/protobuf/wire_format_lite.h>
 #include <zlib.h>
 
 #include <cstring>
@@ -55,26 +52,12 @@ TileJournal::~TileJournal() {
   ::close(fd_);
 }
 
-void TileJournal::add(const wire::JournalRecord& record, const wire::Tile* tile) {
+void TileJournal::add(const wire::JournalRecord& record) {
+  const std::string payload = record.SerializeAsString();
   pending_.append(kMagic, 4);
-  const size_t lengthAt = pending_.size();
-  putU32(pending_, 0);
-  const size_t payloadAt = pending_.size();
-  record.AppendToString(&pending_);
-  if (tile) {
-    // The record's tile field, serialized in place rather than copied into
-    // the record first: protobuf reads a field appended after the others
-    // as part of the message.
-    google::protobuf::io::StringOutputStream stream(&pending_);
-    google::protobuf::io::CodedOutputStream out(&stream);
-    out.WriteTag(google::protobuf::internal::WireFormatLite::MakeTag(
-        wire::JournalRecord::kTileFieldNumber, google::protobuf::internal::WireFormatLite::WIRETYPE_LENGTH_DELIMITED));
-    out.WriteVarint32(uint32_t(tile->ByteSizeLong()));
-    tile->SerializeWithCachedSizes(&out);
-  }
-  const size_t length = pending_.size() - payloadAt;
-  for (int i = 0; i < 4; ++i) pending_[lengthAt + size_t(i)] = char((length >> (8 * i)) & 0xFF);
-  putU32(pending_, crc32Of(pending_.data() + payloadAt, length));
+  putU32(pending_, uint32_t(payload.size()));
+  pending_ += payload;
+  putU32(pending_, crc32Of(payload.data(), payload.size()));
 }
 
 void TileJournal::append(const std::string& sceneHash, uint32_t frame, const wire::Tile& tile) {
@@ -82,7 +65,8 @@ void TileJournal::append(const std::string& sceneHash, uint32_t frame, const wir
   wire::JournalRecord record;
   record.set_scene_hash(sceneHash);
   record.set_frame(frame);
-  add(record, &tile);
+  *record.mutable_tile() = tile;
+  add(record);
 }
 
 void TileJournal::frameWritten(const std::string& sceneHash, uint32_t frame, const std::vector<std::string>& images) {

@@ -44,8 +44,7 @@ class TileJournal {
   int fd_ = -1;
   std::string pending_;                       // records appended since the last flush
   std::vector<wire::JournalRecord> written_;  // frames written, kept across frameWritten()
-  // Appends `record`, with `tile` (if not null) as its tile.
-  void add(const wire::JournalRecord& record, const wire::Tile* tile = nullptr);
+  void add(const wire::JournalRecord& record);
 };
 
 // Every intact record of `path` (none if it does not exist).
