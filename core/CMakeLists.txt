@@ -12,6 +12,8 @@ function(reyes_layer name)
     endif()
   endforeach()
   list(FILTER sources EXCLUDE REGEX "_test\\.cpp$")
+  # io/oiio_module.cpp is the module libreyes_oiio.so, below.
+  list(FILTER sources EXCLUDE REGEX "/io/oiio_module\\.cpp$")
   # ri/params.cpp belongs to reyes_base, not reyes_ri.
   if(NOT name STREQUAL "reyes_base")
     list(FILTER sources EXCLUDE REGEX "/ri/params\\.cpp$")
@@ -43,9 +45,19 @@ target_link_libraries(reyes_ri PUBLIC reyes_rib reyes_geometry reyes_shading)
 reyes_layer(reyes_render scene render film)
 # render_rib.cpp drives the RenderMan interface (RiContext), hence reyes_ri.
 target_link_libraries(reyes_render PUBLIC reyes_shading reyes_ri PRIVATE TBB::tbb Threads::Threads)
-# Image output through OpenImageIO: the images a Display asks for.
+# Image output: the images a Display asks for. OpenImageIO itself is behind
+# the module libreyes_oiio.so, loaded with dlopen on a thread of its own
+# (core/io/oiio_module.h), so no program pays for its couple of hundred
+# libraries before main().
 reyes_layer(reyes_output io)
-target_link_libraries(reyes_output PUBLIC reyes_render PRIVATE PkgConfig::OIIO)
+target_link_libraries(reyes_output PUBLIC reyes_render PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
+add_library(reyes_oiio MODULE io/oiio_module.cpp)
+target_include_directories(reyes_oiio PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(reyes_oiio PRIVATE PkgConfig::OIIO)
+# Beside the programs, where the loader looks first.
+set_target_properties(reyes_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin PREFIX "lib"
+                                            OUTPUT_NAME reyes_oiio CXX_VISIBILITY_PRESET hidden)
+add_dependencies(reyes_output reyes_oiio)
 
 add_library(reyes_core INTERFACE)
 target_link_libraries(reyes_core INTERFACE reyes_ri reyes_render reyes_output)

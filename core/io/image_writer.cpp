@@ -1,12 +1,12 @@
 #include "core/io/image_writer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <stdexcept>
 
-#include <OpenImageIO/imageio.h>
-
 #include "core/io/atomic_file.h"
+#include "core/io/oiio_module.h"
 #include "core/io/quantize.h"
 #include "core/util/diagnostics.h"
 
@@ -14,17 +14,17 @@ namespace reyes {
 
 namespace {
 
-OIIO::TypeDesc oiioType(SampleType t) {
+PixelStorage storageOf(SampleType t) {
   switch (t) {
-    case SampleType::UInt8: return OIIO::TypeDesc::UINT8;
-    case SampleType::UInt16: return OIIO::TypeDesc::UINT16;
-    case SampleType::UInt32: return OIIO::TypeDesc::UINT32;
-    case SampleType::Int8: return OIIO::TypeDesc::INT8;
-    case SampleType::Int16: return OIIO::TypeDesc::INT16;
-    case SampleType::Int32: return OIIO::TypeDesc::INT32;
-    case SampleType::Float: return OIIO::TypeDesc::FLOAT;
+    case SampleType::UInt8: return PixelStorage::UInt8;
+    case SampleType::UInt16: return PixelStorage::UInt16;
+    case SampleType::UInt32: return PixelStorage::UInt32;
+    case SampleType::Int8: return PixelStorage::Int8;
+    case SampleType::Int16: return PixelStorage::Int16;
+    case SampleType::Int32: return PixelStorage::Int32;
+    case SampleType::Float: return PixelStorage::Float;
   }
-  return OIIO::TypeDesc::FLOAT;
+  return PixelStorage::Float;
 }
 
 size_t bytesOf(SampleType t) {
@@ -67,7 +67,7 @@ struct Layout {
   std::vector<SampleType> channelType;
   SampleType bufferType = SampleType::Float;  // all channels in memory
   bool normalise = false;                     // integer codes as code / scale floats
-  std::vector<OIIO::TypeDesc> fileFormats;    // per file channel
+  std::vector<PixelStorage> fileFormats;      // per file channel
 };
 
 Layout plan(ImageFormat format, const ImageBuffer& image, const std::vector<QuantizeSpec>& quantize,
@@ -104,15 +104,14 @@ Layout plan(ImageFormat format, const ImageBuffer& image, const std::vector<Quan
     L.bufferType = SampleType::Float;
     L.normalise = true;
     for (SampleType t : L.channelType)
-      L.fileFormats.push_back(t == SampleType::Float && options.halfFloat ? OIIO::TypeDesc::HALF
-                                                                          : OIIO::TypeDesc::FLOAT);
+      L.fileFormats.push_back(t == SampleType::Float && options.halfFloat ? PixelStorage::Half : PixelStorage::Float);
   } else if (allSame) {
     L.bufferType = L.channelType[0];
-    L.fileFormats.assign(n, oiioType(L.bufferType));
+    L.fileFormats.assign(n, storageOf(L.bufferType));
   } else {
     L.bufferType = SampleType::Float;
     L.normalise = true;
-    L.fileFormats.assign(n, OIIO::TypeDesc::FLOAT);
+    L.fileFormats.assign(n, PixelStorage::Float);
   }
   return L;
 }
@@ -152,7 +151,13 @@ Encoded encode(ImageFormat format, const ImageBuffer& image, const std::vector<Q
 
 }  // namespace
 
-void setImageEncodeThreads(int threads) { OIIO::attribute("exr_threads", std::max(1, threads)); }
+namespace {
+// Applied when a stream opens its file: setting it must not wait for the
+// module to load.
+std::atomic<int> encodeThreads{0};  // 0: OpenImageIO's default
+}  // namespace
+
+void setImageEncodeThreads(int threads) { encodeThreads = std::max(1, threads); }
 
 ImageWriteOptions imageWriteOptionsFrom(const ParamList& displayParams) {
   ImageWriteOptions o;
@@ -180,15 +185,30 @@ struct ImageStream::State {
   std::vector<QuantizeSpec> quantize;
   ImageWriteOptions options;
   Layout layout;
-  std::unique_ptr<OIIO::ImageOutput> out;
+  OiioImageSpec spec;
+  std::unique_ptr<OiioWriter> out;  // made by the first write or commit
   std::unique_ptr<AtomicFile> file;
   int nextRow = 0;
   bool open = false;
 
   [[noreturn]] void fail(const std::string& why) const { throw std::runtime_error("cannot write " + path + ": " + why); }
-  std::string oiioError() const {
-    std::string why = out ? out->geterror() : OIIO::geterror();
-    return why.empty() ? std::string("OpenImageIO failed without saying why") : why;
+  [[noreturn]] void failOiio(std::string why) const {
+    fail(why.empty() ? std::string("OpenImageIO failed without saying why") : why);
+  }
+  // Opens the temporary file through OpenImageIO. Done on first use, on the
+  // thread that writes: the constructor runs before the render, and must not
+  // wait for the OpenImageIO module to load.
+  OiioWriter& writer() {
+    if (out) return *out;
+    OiioModule& oiio = oiioModule();
+    if (const int threads = encodeThreads; threads > 0) oiio.setEncodeThreads(threads);
+    std::string error;
+    out = oiio.open(formatName(format), file->tempPath(), spec, &error);
+    if (!out) {
+      open = false;
+      failOiio(error);
+    }
+    return *out;
   }
 };
 
@@ -222,51 +242,37 @@ ImageStream::ImageStream(const std::string& path, ImageFormat format, const Imag
   }
 
   st.layout = plan(format, image, quantize, options, path);
-  st.out = OIIO::ImageOutput::create(formatName(format));
-  if (!st.out) st.fail(std::string("OpenImageIO has no ") + formatName(format) + " writer: " + OIIO::geterror());
   const Layout& layout = st.layout;
-  const int nch = int(layout.source.size());
-  OIIO::ImageSpec spec(image.width, image.height, nch, layout.fileFormats[0]);
-  const bool perChannel = std::any_of(layout.fileFormats.begin(), layout.fileFormats.end(),
-                                      [&](OIIO::TypeDesc t) { return t != layout.fileFormats[0]; });
-  if (perChannel) spec.channelformats = layout.fileFormats;
-  spec.channelnames.clear();
-  spec.alpha_channel = -1;
-  spec.z_channel = -1;
-  for (int k = 0; k < nch; ++k) {
-    const std::string& name = image.channels[size_t(layout.source[size_t(k)])];
-    spec.channelnames.push_back(name);
-    if (name == "A") spec.alpha_channel = k;
-    if (name == "Z") spec.z_channel = k;
-  }
+  OiioImageSpec& spec = st.spec;
+  spec.width = image.width;
+  spec.height = image.height;
   spec.x = image.x;
   spec.y = image.y;
-  spec.full_x = 0;
-  spec.full_y = 0;
-  spec.full_width = image.displayWidth();
-  spec.full_height = image.displayHeight();
-  spec.attribute("Software", "NetReyes");
+  spec.fullWidth = image.displayWidth();
+  spec.fullHeight = image.displayHeight();
+  for (int c : layout.source) spec.channelNames.push_back(image.channels[size_t(c)]);
+  spec.channelStorage = layout.fileFormats;
+  spec.attributes.push_back({"Software", "NetReyes"});
   if (!options.compression.empty())
-    spec.attribute("compression", options.compression);
+    spec.attributes.push_back({"compression", options.compression});
   else if (format == ImageFormat::OpenEXR)
     // Lossless zip at level 1: rendered float pixels are noisy and barely
     // compress, so higher levels cost 3x the time for about 2% smaller files.
-    spec.attribute("compression", "zip:1");
+    spec.attributes.push_back({"compression", "zip:1"});
   else if (format == ImageFormat::TIFF)
-    spec.attribute("compression", "zip");
+    spec.attributes.push_back({"compression", "zip"});
   else if (format == ImageFormat::JPEG)
-    spec.attribute("compression", "jpeg:98");
-  if (format == ImageFormat::PNG) spec.attribute("oiio:UnassociatedAlpha", 1);  // divided in encode()
+    spec.attributes.push_back({"compression", "jpeg:98"});
+  spec.unassociatedAlpha = format == ImageFormat::PNG;  // divided in encode()
 
   st.file = std::make_unique<AtomicFile>(path);
-  if (!st.out->open(st.file->tempPath(), spec)) st.fail(st.oiioError());
   st.open = true;
   st.nextRow = image.y;
 }
 
 ImageStream::~ImageStream() {
   // Not committed: close the file; the AtomicFile removes the temporary.
-  if (state_ && state_->open) state_->out->close();
+  if (state_ && state_->open && state_->out) state_->out->close();
 }
 
 void ImageStream::write(const ImageBuffer& rows) {
@@ -278,11 +284,11 @@ void ImageStream::write(const ImageBuffer& rows) {
     st.fail("rows " + std::to_string(rows.y) + " to " + std::to_string(rows.y + rows.height) +
             " do not continue the image (next row " + std::to_string(st.nextRow) + ")");
   const Encoded encoded = encode(st.format, rows, st.quantize, st.layout);
-  if (!st.out->write_scanlines(rows.y, rows.y + rows.height, 0, oiioType(encoded.type), encoded.data.data())) {
-    const std::string why = st.oiioError();
+  if (!st.writer().writeScanlines(rows.y, rows.y + rows.height, storageOf(encoded.type), encoded.data.data())) {
+    const std::string why = st.out->error();
     st.out->close();
     st.open = false;
-    st.fail(why);
+    st.failOiio(why);
   }
   st.nextRow = rows.y + rows.height;
 }
@@ -293,8 +299,9 @@ void ImageStream::commit() {
   if (st.nextRow != st.header.y + st.header.height)
     st.fail("only rows up to " + std::to_string(st.nextRow) + " of " +
             std::to_string(st.header.y + st.header.height) + " were written");
+  OiioWriter& writer = st.writer();
   st.open = false;
-  if (!st.out->close()) st.fail(st.oiioError());
+  if (!writer.close()) st.failOiio(writer.error());
   st.out.reset();
   if (st.options.beforeCommit) st.options.beforeCommit(st.file->tempPath());
   st.file->commit();

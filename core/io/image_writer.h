@@ -1,6 +1,8 @@
 #pragma once
 // Image output through OpenImageIO: OpenEXR, TIFF, PNG (and JPEG), quantized
 // per channel as RiQuantize says, written atomically (see atomic_file.h).
+// OpenImageIO is reached through a module loaded on first use, or earlier
+// with startLoadingOiioModule() (oiio_module.h).
 //
 // Storage per channel, from its QuantizeSpec:
 //   one == 0          floats: OpenEXR float (half with ImageWriteOptions::halfFloat),
@@ -43,16 +45,19 @@ struct ImageWriteOptions {
 ImageWriteOptions imageWriteOptionsFrom(const ParamList& displayParams);
 
 // Threads OpenEXR may compress with (OpenImageIO's "exr_threads"; its default
-// is one per core). Images are written while the frame renders, so a
-// process should give the encoder the cores its render threads leave free
-// (at least one), not make it compete with them.
+// is one per core), applied to the streams opened after it. Images are
+// written while the frame renders, so a process should give the encoder the
+// cores its render threads leave free (at least one), not make it compete
+// with them.
 void setImageEncodeThreads(int threads);
 
 // An image written a band of rows at a time, top first, as the renderer
 // finishes them, to a temporary file that commit() renames over the target
 // (destroyed without commit(), nothing is left behind). The constructor checks
-// everything it can before touching the file system; every error throws
-// std::runtime_error with the file name and the reason.
+// everything it can before touching the file system, then reserves the
+// temporary file; OpenImageIO opens it on the first write (which may wait
+// for the module to load). Every error throws std::runtime_error with the
+// file name and the reason.
 class ImageStream {
  public:
   // `header`: the whole image's size, window and channels (its pixels are not used).

@@ -11,10 +11,11 @@ RUN bash deploy/install-deps.sh && rm -rf /var/lib/apt/lists/*
 COPY . .
 ARG JOBS=2
 RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DNETREYES_BUILD_TESTS=OFF \
- && cmake --build /build -j "$JOBS" --target reyes reyes-server reyes-dispatch \
- && mkdir -p /out/bin \
+ && cmake --build /build -j "$JOBS" --target reyes reyes-server reyes-dispatch reyes_oiio \
+ && mkdir -p /out/bin /out/lib/netreyes \
  && install -m 0755 /build/bin/reyes /build/bin/reyes-server /build/bin/reyes-dispatch /out/bin/ \
- && bash deploy/docker/runtime-packages.sh /out/bin/* > /out/runtime-packages.txt
+ && install -m 0644 /build/bin/libreyes_oiio.so /out/lib/netreyes/ \
+ && bash deploy/docker/runtime-packages.sh /out/bin/* /out/lib/netreyes/* > /out/runtime-packages.txt
 
 FROM debian:12-slim
 COPY --from=build /out/runtime-packages.txt /tmp/runtime-packages.txt
@@ -26,7 +27,9 @@ RUN apt-get update -qq \
  && rm -rf /var/lib/apt/lists/* /tmp/runtime-packages.txt \
  && useradd --system --uid 10001 --user-group --home-dir /data --no-create-home netreyes
 # reyes-dispatch --local starts the reyes-server beside it: keep them together.
+# The programs load OpenImageIO through ../lib/netreyes/libreyes_oiio.so.
 COPY --from=build /out/bin/ /usr/local/bin/
+COPY --from=build /out/lib/ /usr/local/lib/
 COPY scenes/ /usr/local/share/netreyes/scenes/
 USER 10001:10001
 WORKDIR /data

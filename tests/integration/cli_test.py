@@ -7,6 +7,7 @@ import json
 import os
 import subprocess
 import sys
+import shutil
 import tempfile
 import unittest
 
@@ -131,6 +132,26 @@ class Cli(unittest.TestCase):
         r = reyes(rib)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("forbidden", r.stderr)
+
+    def test_image_output_module_beside_or_under_lib(self):
+        # reyes loads OpenImageIO through libreyes_oiio.so: beside the
+        # program, or in ../lib/netreyes/ (an install under a prefix).
+        prefix = os.path.join(self.tmp, "prefix")
+        os.makedirs(os.path.join(prefix, "bin"))
+        os.makedirs(os.path.join(prefix, "lib", "netreyes"))
+        program = os.path.join(prefix, "bin", "reyes")
+        shutil.copy(os.path.join(BIN, "reyes"), program)
+        out = os.path.join(self.tmp, "m.exr")
+        rib = self.write("s.rib", SMALL.format(name=out, mode="rgba"))
+        r = subprocess.run([program, rib], capture_output=True, text=True, timeout=300)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("cannot load the image output module libreyes_oiio.so", r.stderr)
+        self.assertFalse(os.path.exists(out))
+        self.assertEqual([f for f in os.listdir(self.tmp) if "tmp" in f], [], "no temporary file left")
+        shutil.copy(os.path.join(BIN, "libreyes_oiio.so"), os.path.join(prefix, "lib", "netreyes"))
+        r = subprocess.run([program, rib], capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(os.path.getsize(out) > 0)
 
     def test_demo_scene_renders_both_displays(self):
         r = reyes(os.path.join(SRC, "scenes", "demo.rib"), cwd=self.tmp)

@@ -155,8 +155,9 @@ class Shell(unittest.TestCase):
     def test_runtime_packages_lists_the_libraries_reyes_links(self):
         if not shutil.which("dpkg-query"):
             self.skipTest("not a Debian system")
-        r = subprocess.run(["bash", path("deploy/docker/runtime-packages.sh"), os.path.join(BIN, "reyes")],
-                           capture_output=True, text=True, timeout=60)
+        # reyes, and the module through which it loads OpenImageIO.
+        r = subprocess.run(["bash", path("deploy/docker/runtime-packages.sh"), os.path.join(BIN, "reyes"),
+                            os.path.join(BIN, "libreyes_oiio.so")], capture_output=True, text=True, timeout=60)
         self.assertEqual(r.returncode, 0, r.stderr)
         packages = r.stdout.split()
         self.assertIn("libc6", packages)

@@ -1,0 +1,58 @@
+#pragma once
+// The OpenImageIO calls image output makes, behind an interface that the
+// module libreyes_oiio.so implements. OpenImageIO as Debian builds it pulls in
+// about 260 shared libraries, whose loading and relocation cost every process
+// that links it 0.2 s of CPU before main(). Loaded with dlopen on a thread of
+// its own instead (startLoadingOiioModule()), they load while the program
+// parses the scene and renders, on a core the render leaves free, and the
+// farm's dispatcher starts its servers at once.
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace reyes {
+
+// How a channel is stored in the file, and the type of the pixels handed over.
+enum class PixelStorage { UInt8, UInt16, UInt32, Int8, Int16, Int32, Half, Float };
+
+struct OiioImageSpec {
+  int width = 0, height = 0, x = 0, y = 0;  // data window
+  int fullWidth = 0, fullHeight = 0;        // display window, at the origin
+  std::vector<std::string> channelNames;
+  std::vector<PixelStorage> channelStorage;                     // one per channel
+  std::vector<std::pair<std::string, std::string>> attributes;  // "compression", "Software", ...
+  bool unassociatedAlpha = false;                               // PNG: colour is not premultiplied
+};
+
+class OiioWriter {
+ public:
+  virtual ~OiioWriter() = default;
+  // Rows [y0, y1) of interleaved channels, all of `type`. False on failure (see error()).
+  virtual bool writeScanlines(int y0, int y1, PixelStorage type, const void* data) = 0;
+  virtual bool close() = 0;
+  virtual std::string error() const = 0;
+};
+
+class OiioModule {
+ public:
+  virtual ~OiioModule() = default;
+  // OpenImageIO's "exr_threads".
+  virtual void setEncodeThreads(int threads) = 0;
+  // A writer of `formatName` ("openexr", "tiff", ...) with the file at `path`
+  // open; null, with `error` set, when either fails.
+  virtual std::unique_ptr<OiioWriter> open(const std::string& formatName, const std::string& path,
+                                           const OiioImageSpec& spec, std::string* error) = 0;
+};
+
+// Starts loading the module on a background thread (later calls do nothing).
+void startLoadingOiioModule();
+// The module, loaded on first use if startLoadingOiioModule() was not called
+// (waiting for it if it is loading). Throws std::runtime_error naming the
+// file when it cannot be loaded.
+OiioModule& oiioModule();
+
+}  // namespace reyes
+
+// The module's one exported symbol.
+extern "C" reyes::OiioModule* reyesOiioModule();
