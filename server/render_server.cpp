@@ -246,9 +246,11 @@ void RenderServer::sendFinished() {
   // Every finished slot is free again before the credit is stated.
   std::vector<wire::Envelope> batches(1);
   size_t batchBytes = 0;
+  bool freed = false;
   for (auto& out : ready) {
     if (out.generation != generation_) continue;  // held_ was reset with the generation
     --held_;
+    freed = true;
     if (out.tile) {
       const size_t bytes = out.tile->ByteSizeLong();
       if (batchBytes > 0 && batchBytes + bytes > kMaxTilesMessageBytes) {
@@ -264,7 +266,16 @@ void RenderServer::sendFinished() {
       send(e);
     }  // else cancelled: nothing to send
   }
-  if (batchBytes == 0) return;
+  if (batchBytes == 0) {
+    // Only cancelled buckets (or errors): the credit they free goes out now,
+    // not with the next heartbeat.
+    if (freed) {
+      wire::Envelope e;
+      fillStatus(e.mutable_heartbeat()->mutable_credit(), e.mutable_heartbeat()->mutable_counters());
+      send(e);
+    }
+    return;
+  }
   for (auto& batch : batches) {
     fillStatus(batch.mutable_tiles()->mutable_credit(), batch.mutable_tiles()->mutable_counters());
     send(batch);
