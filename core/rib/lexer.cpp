@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/rib/short_decimal.h"
+
 namespace reyes {
 
 namespace {
@@ -212,6 +214,14 @@ void Lexer::lexString(Token& t) {
 
 void Lexer::lexNumber(Token& t) {
   t.kind = Token::Kind::Number;
+  // Most numbers are short decimals: the same value for a fraction of the work.
+  double value;
+  size_t shortLength = readShortDecimal(text_.substr(pos_), value);
+  if (shortLength && isDelimiter(peek(shortLength))) {
+    t.number = value;
+    pos_ += shortLength;
+    return;
+  }
   size_t start = pos_;
   if (peek() == '+' || peek() == '-') ++pos_;
   size_t mantissaDigits = 0;
@@ -263,7 +273,9 @@ void Lexer::lexIdentifier(Token& t) {
   }
   t.text.assign(text_.substr(start, pos_ - start));
   // Some writers print non-finite floats as words; they are values, not requests.
-  for (std::string_view word : {"nan", "inf", "infinity"})
+  // string_view constants: their lengths are known without strlen on every identifier.
+  static constexpr std::string_view kNonFiniteWords[] = {"nan", "inf", "infinity"};
+  for (std::string_view word : kNonFiniteWords)
     if (equalsIgnoringCase(t.text, word)) {
       t.kind = Token::Kind::Number;
       t.problem = "number " + t.text + " is not finite";
