@@ -87,6 +87,15 @@ FileLoc Lexer::locHere() const {
   return loc;
 }
 
+void Lexer::setLocHere(FileLoc& loc) const {
+  // Assigning a shared_ptr costs an atomic increment and decrement even when
+  // it points where it already did, as it does for nearly every token.
+  if (loc.file != file_) loc.file = file_;
+  if (loc.includedFrom != includedFrom_) loc.includedFrom = includedFrom_;
+  loc.line = line_;
+  loc.column = int(pos_ - lineStart_) + 1;
+}
+
 void Lexer::advance() {
   if (text_[pos_] == '\n') {
     ++line_;
@@ -119,40 +128,34 @@ Token Lexer::error(FileLoc loc, std::string message) {
 
 Token Lexer::next() {
   Token t;
-  if (failed_) {
-    fail(t, locHere(), "the text cannot be read past an earlier error");
-    return t;
-  }
-  skipSpaceAndComments();
-  t.loc = locHere();
+  next(t);
+  return t;
+}
+
+void Lexer::next(Token& t) {
+  t.number = 0;
+  t.text.clear();
+  t.problem.clear();
+  if (!failed_) skipSpaceAndComments();
+  setLocHere(t.loc);
+  if (failed_) return fail(t, t.loc, "the text cannot be read past an earlier error");
   if (atEnd()) {
     t.kind = Token::Kind::End;
-    return t;
+    return;
   }
   char c = peek();
-  if (c == '"') {
-    lexString(t);
-    return t;
-  }
+  if (c == '"') return lexString(t);
   if (c == '[' || c == ']') {
     t.kind = c == '[' ? Token::Kind::ArrayBegin : Token::Kind::ArrayEnd;
     advance();
-    return t;
+    return;
   }
-  if (isDigit(c) || c == '.' || c == '+' || c == '-') {
-    lexNumber(t);
-    return t;
-  }
-  if (isIdentifierStart(c)) {
-    lexIdentifier(t);
-    return t;
-  }
-  // Every path returns `t` itself, so it is constructed in place (no copy).
+  if (isDigit(c) || c == '.' || c == '+' || c == '-') return lexNumber(t);
+  if (isIdentifierStart(c)) return lexIdentifier(t);
   if (static_cast<unsigned char>(c) >= 0x80)
     fail(t, t.loc, "binary RIB is not supported (" + describeByte(c) + " where a token should start)");
   else
     fail(t, t.loc, "unexpected character " + describeByte(c));
-  return t;
 }
 
 void Lexer::lexString(Token& t) {

@@ -20,9 +20,14 @@ class Lexer {
   // The next token; Kind::End at the end of the text (and forever after), or
   // Kind::Error when the text cannot be tokenized further.
   Token next();
+  // The same, written over `t`: a parser reading into one Token keeps its
+  // strings' buffers and file names instead of building a Token per token.
+  void next(Token& t);
 
  private:
   FileLoc locHere() const;
+  // Sets `loc` to here; its file names are only assigned when they differ.
+  void setLocHere(FileLoc& loc) const;
   bool atEnd() const { return pos_ >= text_.size(); }
   char peek(size_t ahead = 0) const { return pos_ + ahead < text_.size() ? text_[pos_ + ahead] : '\0'; }
   void advance();  // one byte, counting lines

@@ -25,8 +25,8 @@ class RibParser {
     std::string message;
   };
 
-  bool readArray(Lexer& lexer, const Token& open, Request& request, size_t& valueCount,
-                 std::optional<Refusal>& refusal);
+  // Reads from the '[' in `token` to its ']', reading into `token`.
+  bool readArray(Lexer& lexer, Token& token, Request& request, size_t& valueCount, std::optional<Refusal>& refusal);
   bool dispatch(const Request& request, int depth);
   bool readArchive(const Request& request, int depth);
   void syntaxError(const FileLoc& loc, const std::string& message) { sink_.error(loc, "", message); }
@@ -52,8 +52,9 @@ void RibParser::countValue(size_t& valueCount, const FileLoc& loc, std::optional
 bool RibParser::parseText(std::string_view text, const std::string& name, std::shared_ptr<const FileLoc> includedFrom,
                           int depth, FileLoc* endLoc) {
   Lexer lexer(text, std::make_shared<const std::string>(name), std::move(includedFrom), limits_.maxStringBytes);
-  Token token = lexer.next();
-  // One request object for all: its values keep their capacity from one request to the next.
+  // One token and one request object for all: they keep their buffers from one to the next.
+  Token token;
+  lexer.next(token);
   Request request;
   while (token.kind != Token::Kind::End) {
     if (token.kind == Token::Kind::Error) {
@@ -69,13 +70,13 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
       return false;
     }
 
-    request.name = std::move(token.text);
-    request.loc = std::move(token.loc);
+    request.name.swap(token.text);
+    request.loc = token.loc;  // copied, not moved: the token keeps its file names for the next one
     request.values.clear();
     std::optional<Refusal> refusal;
     size_t valueCount = 0;
     // A request's values run up to the next request name.
-    for (token = lexer.next(); isValueStart(token.kind); token = lexer.next()) {
+    for (lexer.next(token); isValueStart(token.kind); lexer.next(token)) {
       if (token.kind == Token::Kind::ArrayBegin) {
         if (!readArray(lexer, token, request, valueCount, refusal)) return false;
         continue;
@@ -84,7 +85,7 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
       countValue(valueCount, token.loc, refusal);
       if (refusal) continue;  // keep reading to stay in step, but store nothing more
       Value& value = request.values.emplace_back();
-      value.loc = std::move(token.loc);
+      value.loc = token.loc;
       if (token.kind == Token::Kind::Number) {
         value.kind = Value::Kind::Number;
         value.number = token.number;
@@ -112,15 +113,16 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
   return true;
 }
 
-bool RibParser::readArray(Lexer& lexer, const Token& open, Request& request, size_t& valueCount,
+bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& valueCount,
                           std::optional<Refusal>& refusal) {
+  const FileLoc open = token.loc;
   // Built in place; dropped again if the request is refused.
   Value& array = request.values.emplace_back();
   array.kind = Value::Kind::NumberArray;
-  array.loc = open.loc;
+  array.loc = open;
   bool sawNumber = false, sawString = false;
   size_t elements = 0;
-  for (Token token = lexer.next();; token = lexer.next()) {
+  for (lexer.next(token);; lexer.next(token)) {
     switch (token.kind) {
       case Token::Kind::ArrayEnd:
         if (refusal) request.values.pop_back();
@@ -132,11 +134,11 @@ bool RibParser::readArray(Lexer& lexer, const Token& open, Request& request, siz
         syntaxError(token.loc, "arrays cannot be nested");
         return false;
       case Token::Kind::Identifier:
-        syntaxError(open.loc, "unterminated array: '[' is not closed before \"" + token.text + "\" at " +
-                                  token.loc.toString());
+        syntaxError(open,
+                    "unterminated array: '[' is not closed before \"" + token.text + "\" at " + token.loc.toString());
         return false;
       case Token::Kind::End:
-        syntaxError(open.loc, "unterminated array: '[' is not closed at the end of the file");
+        syntaxError(open, "unterminated array: '[' is not closed at the end of the file");
         return false;
       case Token::Kind::Number:
       case Token::Kind::String: {
@@ -146,7 +148,7 @@ bool RibParser::readArray(Lexer& lexer, const Token& open, Request& request, siz
           refusal = Refusal{token.loc, "an array cannot mix numbers and strings"};
         if (!token.problem.empty() && !refusal) refusal = Refusal{token.loc, token.problem};
         if (++elements == limits_.maxArrayElements + 1 && !refusal)
-          refusal = Refusal{open.loc, "array longer than " + std::to_string(limits_.maxArrayElements) + " elements"};
+          refusal = Refusal{open, "array longer than " + std::to_string(limits_.maxArrayElements) + " elements"};
         countValue(valueCount, token.loc, refusal);
         if (refusal) break;  // read on to the ']' without storing
         if (isNumber) {
