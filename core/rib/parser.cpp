@@ -37,6 +37,9 @@ class RibParser {
   FileSystem& files_;
   ParseLimits limits_;
   size_t archiveReads_ = 0;
+  // Number arrays' buffers from earlier requests, so that reading an array
+  // seldom allocates ("Color [r g b]" would grow one three times).
+  std::vector<std::vector<double>> spareNumbers_;
 };
 
 bool isValueStart(Token::Kind kind) {
@@ -72,6 +75,8 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
 
     request.name.swap(token.text);
     request.loc = token.loc;  // copied, not moved: the token keeps its file names for the next one
+    for (Value& value : request.values)
+      if (value.numbers.capacity()) spareNumbers_.push_back(std::move(value.numbers));
     request.values.clear();
     std::optional<Refusal> refusal;
     size_t valueCount = 0;
@@ -120,6 +125,11 @@ bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& 
   Value& array = request.values.emplace_back();
   array.kind = Value::Kind::NumberArray;
   array.loc = open;
+  if (!spareNumbers_.empty()) {
+    array.numbers = std::move(spareNumbers_.back());
+    array.numbers.clear();
+    spareNumbers_.pop_back();
+  }
   bool sawNumber = false, sawString = false;
   size_t elements = 0;
   for (lexer.next(token);; lexer.next(token)) {
