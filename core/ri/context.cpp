@@ -9,10 +9,25 @@
 
 namespace reyes {
 
+namespace {
+
+// Request names differ in length and in their first, middle and last letters
+// well enough for a table of a hundred; std::hash, which reads every byte,
+// cost more than the rest of the look-up.
+struct RequestNameHash {
+  size_t operator()(const std::string& name) const noexcept {
+    if (name.empty()) return 0;
+    const auto byte = [&](size_t i) { return size_t(static_cast<unsigned char>(name[i])); };
+    return name.size() * 0x9e3779b1u ^ byte(0) << 8 ^ byte(name.size() / 2) << 16 ^ byte(name.size() - 1) << 24;
+  }
+};
+
+}  // namespace
+
 const RiContext::RequestEntry* RiContext::findRequest(const std::string& name) {
   using K = Kind;
   // Every RIB request this renderer knows, with its handler.
-  static const std::unordered_map<std::string, RequestEntry> table = {
+  static const std::unordered_map<std::string, RequestEntry, RequestNameHash> table = {
       {"version", {&RiContext::version, K::Other}},
       // Blocks.
       {"FrameBegin", {&RiContext::frameBegin, K::Structure}},
