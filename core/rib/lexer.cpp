@@ -177,9 +177,13 @@ void Lexer::lexString(Token& t) {
     }
     if (c != '\\') {
       // The characters up to the next quote or backslash stand for themselves.
-      size_t end = std::min(text_.find_first_of("\"\\", pos_), text_.size());
+      // One plain loop finds them and counts lines (find_first_of costs a
+      // memchr per character).
+      size_t end = pos_;
+      for (; end < text_.size() && text_[end] != '"' && text_[end] != '\\'; ++end)
+        if (text_[end] == '\n') ++line_, lineStart_ = end + 1;
       std::string_view run = text_.substr(pos_, end - pos_);
-      while (pos_ < end) advance();
+      pos_ = end;
       size_t room = maxStringBytes_ - std::min(out.size(), maxStringBytes_);
       out.append(run.substr(0, room));
       if (run.size() > room) append(run[room]);  // reports the overflow
