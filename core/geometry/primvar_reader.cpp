@@ -154,9 +154,10 @@ CameraTransform checkedTransform(const PrimitiveSetup& setup) {
 }
 
 PrimitiveData readPrimitiveData(const PrimitiveSetup& setup, const ParamList& params, const PrimvarCounts& counts,
-                                Positions positions, const HeightFieldLayout* heightField) {
+                                Positions positions, const HeightFieldLayout* heightField,
+                                const CameraTransform* transform) {
   PrimitiveData out;
-  out.transform = checkedTransform(setup);
+  out.transform = transform ? *transform : checkedTransform(setup);
   const CameraTransform& xf = out.transform;
 
   // Positions: "P", else "Pw", else (patches) "Pz".

@@ -57,8 +57,11 @@ enum class Positions {
 
 // Reads and checks everything; throws RibError naming the variable, the count
 // expected and the count given. `heightField` enables "Pz" (patches only).
+// `transform`, when given, is checkedTransform(setup) already made by the
+// caller (it is not cheap).
 PrimitiveData readPrimitiveData(const PrimitiveSetup& setup, const ParamList& params, const PrimvarCounts& counts,
-                                Positions positions, const HeightFieldLayout* heightField = nullptr);
+                                Positions positions, const HeightFieldLayout* heightField = nullptr,
+                                const CameraTransform* transform = nullptr);
 
 // Throws unless cameraFromObject is finite.
 CameraTransform checkedTransform(const PrimitiveSetup& setup);

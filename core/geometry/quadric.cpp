@@ -242,7 +242,9 @@ void addQuadric(const PrimitiveSetup& setup, const ParamList& params, std::uniqu
   PrimvarCounts counts;
   counts.uniform = 1;
   counts.varying = counts.vertex = counts.faceVarying = 4;
-  const PrimitiveData data = readPrimitiveData(setup, params, counts, Positions::None);
+  // A quadric holds the checked transform already (buildQuadric).
+  const PrimitiveData data =
+      readPrimitiveData(setup, params, counts, Positions::None, nullptr, q ? &q->transform() : nullptr);
   PrimvarSelection sel;
   for (size_t k = 0; k < 4; ++k) sel.varying[k] = sel.faceVarying[k] = sel.vertex[k] = k;
   if (!q) return;  // a quadric with no area: checked, nothing to render
