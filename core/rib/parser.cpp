@@ -73,8 +73,10 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
       return false;
     }
 
-    request.name.swap(token.text);
-    request.loc = token.loc;  // copied, not moved: the token keeps its file names for the next one
+    // Copies: into the name's own buffer (cheaper than swapping two short
+    // strings), and leaving the token its file names for the next one.
+    request.name = token.text;
+    request.loc = token.loc;
     for (Value& value : request.values)
       if (value.numbers.capacity()) spareNumbers_.push_back(std::move(value.numbers));
     request.values.clear();
@@ -174,7 +176,7 @@ bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& 
 }
 
 bool RibParser::dispatch(const Request& request, int depth) {
-  if (request.name == "ReadArchive") return readArchive(request, depth);
+  if (request.name == std::string_view("ReadArchive")) return readArchive(request, depth);  // lengths first
   try {
     handler_.handle(request);
   } catch (const RibError& e) {
