@@ -30,7 +30,12 @@ class RibParser {
   bool dispatch(const Request& request, int depth);
   bool readArchive(const Request& request, int depth);
   void syntaxError(const FileLoc& loc, const std::string& message) { sink_.error(loc, "", message); }
-  void countValue(size_t& valueCount, const FileLoc& loc, std::optional<Refusal>& refusal) const;
+  // Counts one more value of the request; the one past the limit refuses it.
+  // Small enough to inline: the message is built out of line.
+  void countValue(size_t& valueCount, const FileLoc& loc, std::optional<Refusal>& refusal) const {
+    if (++valueCount == limits_.maxRequestValues + 1 && !refusal) refusal = tooManyValues(loc);
+  }
+  Refusal tooManyValues(const FileLoc& loc) const;
 
   RequestHandler& handler_;
   DiagnosticSink& sink_;
@@ -46,10 +51,8 @@ bool isValueStart(Token::Kind kind) {
   return kind == Token::Kind::Number || kind == Token::Kind::String || kind == Token::Kind::ArrayBegin;
 }
 
-void RibParser::countValue(size_t& valueCount, const FileLoc& loc, std::optional<Refusal>& refusal) const {
-  ++valueCount;
-  if (valueCount == limits_.maxRequestValues + 1 && !refusal)
-    refusal = Refusal{loc, "more than " + std::to_string(limits_.maxRequestValues) + " values in one request"};
+RibParser::Refusal RibParser::tooManyValues(const FileLoc& loc) const {
+  return Refusal{loc, "more than " + std::to_string(limits_.maxRequestValues) + " values in one request"};
 }
 
 bool RibParser::parseText(std::string_view text, const std::string& name, std::shared_ptr<const FileLoc> includedFrom,
