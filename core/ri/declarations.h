@@ -2,8 +2,8 @@
 // The Declare table: parameter names and their types. Starts with the names
 // the RenderMan Interface predeclares (P, N, Cs, Kd, intensity, fov, ...);
 // RiDeclare adds or redefines names for the rest of the session.
-#include <map>
 #include <string>
+#include <unordered_map>
 
 #include "core/ri/params.h"
 
@@ -21,7 +21,8 @@ class DeclarationTable {
   void declare(const std::string& name, const Declaration& declaration);
 
  private:
-  std::map<std::string, Declaration> declarations_;
+  // Hashed: every parameter of every request is looked up here.
+  std::unordered_map<std::string, Declaration> declarations_;
 };
 
 // "uniform float[2]" for messages.
