@@ -249,7 +249,8 @@ void addQuadric(const PrimitiveSetup& setup, const ParamList& params, std::uniqu
   for (size_t k = 0; k < 4; ++k) sel.varying[k] = sel.faceVarying[k] = sel.vertex[k] = k;
   if (!q) return;  // a quadric with no area: checked, nothing to render
   q->finishSetup();
-  selectPrimvars(data, sel, Basis::bezier(), Basis::bezier(), q->primvars());
+  static const Basis bezier = Basis::bezier();  // Basis::bezier() returns a copy (a string and 16 doubles)
+  selectPrimvars(data, sel, bezier, bezier, q->primvars());
   out.push_back(std::move(q));
 }
 
