@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/rib/short_decimal.h"
+
 namespace reyes {
 
 namespace {
@@ -85,6 +87,15 @@ FileLoc Lexer::locHere() const {
   return loc;
 }
 
+void Lexer::setLocHere(FileLoc& loc) const {
+  // Assigning a shared_ptr costs an atomic increment and decrement even when
+  // it points where it already did, as it does for nearly every token.
+  if (loc.file != file_) loc.file = file_;
+  if (loc.includedFrom != includedFrom_) loc.includedFrom = includedFrom_;
+  loc.line = line_;
+  loc.column = int(pos_ - lineStart_) + 1;
+}
+
 void Lexer::advance() {
   if (text_[pos_] == '\n') {
     ++line_;
@@ -117,40 +128,34 @@ Token Lexer::error(FileLoc loc, std::string message) {
 
 Token Lexer::next() {
   Token t;
-  if (failed_) {
-    fail(t, locHere(), "the text cannot be read past an earlier error");
-    return t;
-  }
-  skipSpaceAndComments();
-  t.loc = locHere();
+  next(t);
+  return t;
+}
+
+void Lexer::next(Token& t) {
+  t.number = 0;
+  t.text.clear();
+  t.problem.clear();
+  if (!failed_) skipSpaceAndComments();
+  setLocHere(t.loc);
+  if (failed_) return fail(t, t.loc, "the text cannot be read past an earlier error");
   if (atEnd()) {
     t.kind = Token::Kind::End;
-    return t;
+    return;
   }
   char c = peek();
-  if (c == '"') {
-    lexString(t);
-    return t;
-  }
+  if (c == '"') return lexString(t);
   if (c == '[' || c == ']') {
     t.kind = c == '[' ? Token::Kind::ArrayBegin : Token::Kind::ArrayEnd;
     advance();
-    return t;
+    return;
   }
-  if (isDigit(c) || c == '.' || c == '+' || c == '-') {
-    lexNumber(t);
-    return t;
-  }
-  if (isIdentifierStart(c)) {
-    lexIdentifier(t);
-    return t;
-  }
-  // Every path returns `t` itself, so it is constructed in place (no copy).
+  if (isDigit(c) || c == '.' || c == '+' || c == '-') return lexNumber(t);
+  if (isIdentifierStart(c)) return lexIdentifier(t);
   if (static_cast<unsigned char>(c) >= 0x80)
     fail(t, t.loc, "binary RIB is not supported (" + describeByte(c) + " where a token should start)");
   else
     fail(t, t.loc, "unexpected character " + describeByte(c));
-  return t;
 }
 
 void Lexer::lexString(Token& t) {
@@ -172,9 +177,13 @@ void Lexer::lexString(Token& t) {
     }
     if (c != '\\') {
       // The characters up to the next quote or backslash stand for themselves.
-      size_t end = std::min(text_.find_first_of("\"\\", pos_), text_.size());
+      // One plain loop finds them and counts lines (find_first_of costs a
+      // memchr per character).
+      size_t end = pos_;
+      for (; end < text_.size() && text_[end] != '"' && text_[end] != '\\'; ++end)
+        if (text_[end] == '\n') ++line_, lineStart_ = end + 1;
       std::string_view run = text_.substr(pos_, end - pos_);
-      while (pos_ < end) advance();
+      pos_ = end;
       size_t room = maxStringBytes_ - std::min(out.size(), maxStringBytes_);
       out.append(run.substr(0, room));
       if (run.size() > room) append(run[room]);  // reports the overflow
@@ -212,6 +221,14 @@ void Lexer::lexString(Token& t) {
 
 void Lexer::lexNumber(Token& t) {
   t.kind = Token::Kind::Number;
+  // Most numbers are short decimals: the same value for a fraction of the work.
+  double value;
+  size_t shortLength = readShortDecimal(text_.substr(pos_), value);
+  if (shortLength && isDelimiter(peek(shortLength))) {
+    t.number = value;
+    pos_ += shortLength;
+    return;
+  }
   size_t start = pos_;
   if (peek() == '+' || peek() == '-') ++pos_;
   size_t mantissaDigits = 0;
@@ -263,7 +280,9 @@ void Lexer::lexIdentifier(Token& t) {
   }
   t.text.assign(text_.substr(start, pos_ - start));
   // Some writers print non-finite floats as words; they are values, not requests.
-  for (std::string_view word : {"nan", "inf", "infinity"})
+  // string_view constants: their lengths are known without strlen on every identifier.
+  static constexpr std::string_view kNonFiniteWords[] = {"nan", "inf", "infinity"};
+  for (std::string_view word : kNonFiniteWords)
     if (equalsIgnoringCase(t.text, word)) {
       t.kind = Token::Kind::Number;
       t.problem = "number " + t.text + " is not finite";

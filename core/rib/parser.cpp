@@ -25,35 +25,42 @@ class RibParser {
     std::string message;
   };
 
-  bool readArray(Lexer& lexer, const Token& open, Request& request, size_t& valueCount,
-                 std::optional<Refusal>& refusal);
+  // Reads from the '[' in `token` to its ']', reading into `token`.
+  bool readArray(Lexer& lexer, Token& token, Request& request, size_t& valueCount, std::optional<Refusal>& refusal);
   bool dispatch(const Request& request, int depth);
   bool readArchive(const Request& request, int depth);
   void syntaxError(const FileLoc& loc, const std::string& message) { sink_.error(loc, "", message); }
-  void countValue(size_t& valueCount, const FileLoc& loc, std::optional<Refusal>& refusal) const;
+  // Counts one more value of the request; the one past the limit refuses it.
+  // Small enough to inline: the message is built out of line.
+  void countValue(size_t& valueCount, const FileLoc& loc, std::optional<Refusal>& refusal) const {
+    if (++valueCount == limits_.maxRequestValues + 1 && !refusal) refusal = tooManyValues(loc);
+  }
+  Refusal tooManyValues(const FileLoc& loc) const;
 
   RequestHandler& handler_;
   DiagnosticSink& sink_;
   FileSystem& files_;
   ParseLimits limits_;
   size_t archiveReads_ = 0;
+  // Number arrays' buffers from earlier requests, so that reading an array
+  // seldom allocates ("Color [r g b]" would grow one three times).
+  std::vector<std::vector<double>> spareNumbers_;
 };
 
 bool isValueStart(Token::Kind kind) {
   return kind == Token::Kind::Number || kind == Token::Kind::String || kind == Token::Kind::ArrayBegin;
 }
 
-void RibParser::countValue(size_t& valueCount, const FileLoc& loc, std::optional<Refusal>& refusal) const {
-  ++valueCount;
-  if (valueCount == limits_.maxRequestValues + 1 && !refusal)
-    refusal = Refusal{loc, "more than " + std::to_string(limits_.maxRequestValues) + " values in one request"};
+RibParser::Refusal RibParser::tooManyValues(const FileLoc& loc) const {
+  return Refusal{loc, "more than " + std::to_string(limits_.maxRequestValues) + " values in one request"};
 }
 
 bool RibParser::parseText(std::string_view text, const std::string& name, std::shared_ptr<const FileLoc> includedFrom,
                           int depth, FileLoc* endLoc) {
   Lexer lexer(text, std::make_shared<const std::string>(name), std::move(includedFrom), limits_.maxStringBytes);
-  Token token = lexer.next();
-  // One request object for all: its values keep their capacity from one request to the next.
+  // One token and one request object for all: they keep their buffers from one to the next.
+  Token token;
+  lexer.next(token);
   Request request;
   while (token.kind != Token::Kind::End) {
     if (token.kind == Token::Kind::Error) {
@@ -69,13 +76,17 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
       return false;
     }
 
-    request.name = std::move(token.text);
-    request.loc = std::move(token.loc);
+    // Copies: into the name's own buffer (cheaper than swapping two short
+    // strings), and leaving the token its file names for the next one.
+    request.name = token.text;
+    request.loc = token.loc;
+    for (Value& value : request.values)
+      if (value.numbers.capacity()) spareNumbers_.push_back(std::move(value.numbers));
     request.values.clear();
     std::optional<Refusal> refusal;
     size_t valueCount = 0;
     // A request's values run up to the next request name.
-    for (token = lexer.next(); isValueStart(token.kind); token = lexer.next()) {
+    for (lexer.next(token); isValueStart(token.kind); lexer.next(token)) {
       if (token.kind == Token::Kind::ArrayBegin) {
         if (!readArray(lexer, token, request, valueCount, refusal)) return false;
         continue;
@@ -84,7 +95,7 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
       countValue(valueCount, token.loc, refusal);
       if (refusal) continue;  // keep reading to stay in step, but store nothing more
       Value& value = request.values.emplace_back();
-      value.loc = std::move(token.loc);
+      value.loc = token.loc;
       if (token.kind == Token::Kind::Number) {
         value.kind = Value::Kind::Number;
         value.number = token.number;
@@ -112,15 +123,21 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
   return true;
 }
 
-bool RibParser::readArray(Lexer& lexer, const Token& open, Request& request, size_t& valueCount,
+bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& valueCount,
                           std::optional<Refusal>& refusal) {
+  const FileLoc open = token.loc;
   // Built in place; dropped again if the request is refused.
   Value& array = request.values.emplace_back();
   array.kind = Value::Kind::NumberArray;
-  array.loc = open.loc;
+  array.loc = open;
+  if (!spareNumbers_.empty()) {
+    array.numbers = std::move(spareNumbers_.back());
+    array.numbers.clear();
+    spareNumbers_.pop_back();
+  }
   bool sawNumber = false, sawString = false;
   size_t elements = 0;
-  for (Token token = lexer.next();; token = lexer.next()) {
+  for (lexer.next(token);; lexer.next(token)) {
     switch (token.kind) {
       case Token::Kind::ArrayEnd:
         if (refusal) request.values.pop_back();
@@ -132,11 +149,11 @@ bool RibParser::readArray(Lexer& lexer, const Token& open, Request& request, siz
         syntaxError(token.loc, "arrays cannot be nested");
         return false;
       case Token::Kind::Identifier:
-        syntaxError(open.loc, "unterminated array: '[' is not closed before \"" + token.text + "\" at " +
-                                  token.loc.toString());
+        syntaxError(open,
+                    "unterminated array: '[' is not closed before \"" + token.text + "\" at " + token.loc.toString());
         return false;
       case Token::Kind::End:
-        syntaxError(open.loc, "unterminated array: '[' is not closed at the end of the file");
+        syntaxError(open, "unterminated array: '[' is not closed at the end of the file");
         return false;
       case Token::Kind::Number:
       case Token::Kind::String: {
@@ -146,7 +163,7 @@ bool RibParser::readArray(Lexer& lexer, const Token& open, Request& request, siz
           refusal = Refusal{token.loc, "an array cannot mix numbers and strings"};
         if (!token.problem.empty() && !refusal) refusal = Refusal{token.loc, token.problem};
         if (++elements == limits_.maxArrayElements + 1 && !refusal)
-          refusal = Refusal{open.loc, "array longer than " + std::to_string(limits_.maxArrayElements) + " elements"};
+          refusal = Refusal{open, "array longer than " + std::to_string(limits_.maxArrayElements) + " elements"};
         countValue(valueCount, token.loc, refusal);
         if (refusal) break;  // read on to the ']' without storing
         if (isNumber) {
@@ -162,7 +179,7 @@ bool RibParser::readArray(Lexer& lexer, const Token& open, Request& request, siz
 }
 
 bool RibParser::dispatch(const Request& request, int depth) {
-  if (request.name == "ReadArchive") return readArchive(request, depth);
+  if (request.name == std::string_view("ReadArchive")) return readArchive(request, depth);  // lengths first
   try {
     handler_.handle(request);
   } catch (const RibError& e) {
