@@ -46,9 +46,9 @@ reyes_layer(reyes_render scene render film)
 # render_rib.cpp drives the RenderMan interface (RiContext), hence reyes_ri.
 target_link_libraries(reyes_render PUBLIC reyes_shading reyes_ri PRIVATE TBB::tbb Threads::Threads)
 # Image output: the images a Display asks for. OpenImageIO itself is behind
-# the module libreyes_oiio.so, loaded with dlopen on a thread of its own
-# (core/io/oiio_module.h), so no program pays for its couple of hundred
-# libraries before main().
+# the module libreyes_oiio.so, loaded with dlopen when the first rows are
+# written (core/io/oiio_module.h), so no program pays for its couple of
+# hundred libraries before main().
 reyes_layer(reyes_output io)
 target_link_libraries(reyes_output PUBLIC reyes_render PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
 add_library(reyes_oiio MODULE io/oiio_module.cpp)

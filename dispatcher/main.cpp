@@ -3,7 +3,6 @@
 // command would write, bit for bit.
 #include <CLI/CLI.hpp>
 
-#include "core/io/oiio_module.h"
 #include "dispatcher/farm_dispatcher.h"
 
 int main(int argc, char** argv) {
@@ -35,8 +34,6 @@ int main(int argc, char** argv) {
   app.add_option("--stats", o.statsPath, "write farm statistics to this JSON file");
   app.add_flag("-q,--quiet", o.quiet, "print errors only");
   CLI11_PARSE(app, argc, argv);
-  // OpenImageIO loads on a thread of its own while the servers start and render.
-  reyes::startLoadingOiioModule();
   if (o.localServers == 0 && o.listen.empty()) o.listen = "tcp://*:7700";
   o.serverThreads = serverThreads > 0 ? serverThreads : 1;
   o.minServers = minServers > 0 ? minServers : std::max(1, o.localServers);

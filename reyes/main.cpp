@@ -11,7 +11,6 @@
 #include <thread>
 
 #include "core/io/display_output.h"
-#include "core/io/oiio_module.h"
 #include "core/io/image_writer.h"
 #include "core/util/json_string.h"
 #include "core/util/process_time.h"
@@ -73,8 +72,6 @@ int main(int argc, char** argv) {
   app.add_option("--stats", statsPath, "write render statistics to this JSON file");
   app.add_flag("-q,--quiet", quiet, "print errors only");
   CLI11_PARSE(app, argc, argv);
-  // OpenImageIO loads on a thread of its own while the scene is read and rendered.
-  reyes::startLoadingOiioModule();
 
   const auto wallStart = Clock::now();
   if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));

@@ -1,8 +1,7 @@
 #pragma once
 // Image output through OpenImageIO: OpenEXR, TIFF, PNG (and JPEG), quantized
 // per channel as RiQuantize says, written atomically (see atomic_file.h).
-// OpenImageIO is reached through a module loaded on first use, or earlier
-// with startLoadingOiioModule() (oiio_module.h).
+// OpenImageIO is reached through a module loaded on first use (oiio_module.h).
 //
 // Storage per channel, from its QuantizeSpec:
 //   one == 0          floats: OpenEXR float (half with ImageWriteOptions::halfFloat),

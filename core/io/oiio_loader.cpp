@@ -2,8 +2,6 @@
 #include <dlfcn.h>
 
 #include <filesystem>
-#include <future>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,26 +37,11 @@ OiioModule* load() {
   throw std::runtime_error("cannot load the image output module " + std::string(kModuleName) + ": " + tried);
 }
 
-struct Loader {
-  std::once_flag started;
-  std::shared_future<OiioModule*> module;
-};
-
-Loader& loader() {
-  static Loader instance;
-  return instance;
-}
-
 }  // namespace
 
-void startLoadingOiioModule() {
-  Loader& l = loader();
-  std::call_once(l.started, [&] { l.module = std::async(std::launch::async, load).share(); });
-}
-
 OiioModule& oiioModule() {
-  startLoadingOiioModule();
-  return *loader().module.get();  // rethrows what load() threw
+  static OiioModule* const module = load();  // a throw leaves it for the next call
+  return *module;
 }
 
 }  // namespace reyes

@@ -2,10 +2,14 @@
 // The OpenImageIO calls image output makes, behind an interface that the
 // module libreyes_oiio.so implements. OpenImageIO as Debian builds it pulls in
 // about 260 shared libraries, whose loading and relocation cost every process
-// that links it 0.2 s of CPU before main(). Loaded with dlopen on a thread of
-// its own instead (startLoadingOiioModule()), they load while the program
-// parses the scene and renders, on a core the render leaves free, and the
-// farm's dispatcher starts its servers at once.
+// that links it 0.2 s of CPU before main(). Loaded with dlopen on first use
+// instead, by the thread that writes an image's first rows, they load while
+// the render goes on (on a core it leaves free), and the farm's dispatcher
+// starts its servers at once.
+//
+// Not earlier, on a thread of its own: while dlopen runs it holds the
+// dynamic loader's locks, and every thread the program creates meanwhile
+// waits for them (tried: reyes waited 0.2 s to start its image writer).
 #include <memory>
 #include <string>
 #include <utility>
@@ -45,11 +49,8 @@ class OiioModule {
                                            const OiioImageSpec& spec, std::string* error) = 0;
 };
 
-// Starts loading the module on a background thread (later calls do nothing).
-void startLoadingOiioModule();
-// The module, loaded on first use if startLoadingOiioModule() was not called
-// (waiting for it if it is loading). Throws std::runtime_error naming the
-// file when it cannot be loaded.
+// The module, loaded on first use. Throws std::runtime_error naming the
+// files tried when it cannot be loaded (and tries again on the next call).
 OiioModule& oiioModule();
 
 }  // namespace reyes
