@@ -25,7 +25,8 @@ std::vector<std::filesystem::path> modulePaths() {
 OiioModule* load() {
   std::string tried;
   for (const auto& path : modulePaths()) {
-    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    // Lazy: binding every symbol of ~260 libraries up front cost 75 M more instructions.
+    void* handle = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
     if (!handle) {
       tried += std::string(tried.empty() ? "" : "; ") + dlerror();
       continue;
