@@ -244,30 +244,37 @@ def process_start_cpu(binary, runs=5):
 
 
 def bench_scene(bins, scene, args, work):
+    """Rounds of reyes and every farm size in turn, so that a change in the
+    machine's load (a shared host drifts over minutes) touches all of them
+    alike instead of whichever ran at the time; medians over the rounds."""
     name = os.path.splitext(os.path.basename(scene))[0]
     result = {"scene": os.path.relpath(scene, ROOT), "farm": [], "errors": []}
-    print(f"farm_efficiency: {result['scene']}: reyes --threads 1 x{args.runs}", file=sys.stderr)
-    try:
-        single = median_of([reyes_run(bins, scene, work, f"{name}-reyes-{k}", args.timeout) for k in range(args.runs)])
-    except RunFailed as e:
-        result["errors"].append(f"reyes: {e}")
-        return result
-    # Later runs overwrite the image; keep the reference apart.
+    print(f"farm_efficiency: {result['scene']}: {args.runs} round(s) of reyes --threads 1 and the farm at "
+          f"{', '.join(map(str, args.servers))} server(s)", file=sys.stderr)
+    singles, farms = [], {n: [] for n in args.servers}
     reference = []
-    for k, img in enumerate(single["images"]):
-        keep = os.path.join(work, f"{name}-reference-{k}{os.path.splitext(img)[1]}")
-        shutil.copyfile(img, keep)
-        reference.append(keep)
+    for k in range(args.runs):
+        try:
+            singles.append(reyes_run(bins, scene, work, f"{name}-reyes-{k}", args.timeout))
+        except RunFailed as e:
+            result["errors"].append(f"reyes: {e}")
+            return result
+        if k == 0:
+            # Later runs overwrite the image; keep the reference apart.
+            for i, img in enumerate(singles[0]["images"]):
+                keep = os.path.join(work, f"{name}-reference-{i}{os.path.splitext(img)[1]}")
+                shutil.copyfile(img, keep)
+                reference.append(keep)
+        for n in list(farms):
+            try:
+                farms[n].append(farm_run(bins, scene, n, work, f"{name}-farm{n}-{k}", args.timeout, reference))
+            except RunFailed as e:
+                result["errors"].append(f"farm with {n} servers: {e}")
+                del farms[n]
+    single = median_of(singles)
     result["single"] = single
     one_server_load_sort = None
-    for n in args.servers:
-        print(f"farm_efficiency: {result['scene']}: farm, {n} local server(s) x{args.runs}", file=sys.stderr)
-        try:
-            runs = [farm_run(bins, scene, n, work, f"{name}-farm{n}-{k}", args.timeout, reference)
-                    for k in range(args.runs)]
-        except RunFailed as e:
-            result["errors"].append(f"farm with {n} servers: {e}")
-            continue
+    for n, runs in farms.items():
         farm = median_of(runs)
         if n == 1:
             one_server_load_sort = farm["load_sort_seconds"]
@@ -354,7 +361,7 @@ def markdown(report):
     lines += [
         "Notes:",
         "",
-        f"- Median of {report['runs']} run(s) each. Wall time is measured around the whole command (process start,"
+        f"- Median of {report['runs']} run(s) each, taken in rounds (reyes, then each farm size, then again). Wall time is measured around the whole command (process start,"
         " scene load, render, image write, server shutdown); CPU is the single process's own, and for the farm"
         " the sum over all servers plus the dispatcher's.",
         f"- Parallel efficiency T1/(N·TN) is meaningful only up to N = {cores} on this {cores}-core machine;"
