@@ -242,6 +242,11 @@ ImageStream::ImageStream(const std::string& path, ImageFormat format, const Imag
   }
 
   st.layout = plan(format, image, quantize, options, path);
+  try {
+    checkOiioModuleFound();
+  } catch (const std::exception& e) {
+    st.fail(e.what());
+  }
   const Layout& layout = st.layout;
   OiioImageSpec& spec = st.spec;
   spec.width = image.width;

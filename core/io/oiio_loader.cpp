@@ -1,5 +1,6 @@
 // Finds and loads libreyes_oiio.so (see oiio_module.h).
 #include <dlfcn.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <stdexcept>
@@ -38,7 +39,20 @@ OiioModule* load() {
   throw std::runtime_error("cannot load the image output module " + std::string(kModuleName) + ": " + tried);
 }
 
+std::string notFound(const std::vector<std::filesystem::path>& paths) {
+  std::string list;
+  for (const auto& path : paths) list += (list.empty() ? "" : ", ") + path.string();
+  return "cannot load the image output module " + std::string(kModuleName) + ": none of " + list + " exists";
+}
+
 }  // namespace
+
+void checkOiioModuleFound() {
+  const auto paths = modulePaths();
+  for (const auto& path : paths)
+    if (access(path.c_str(), R_OK) == 0) return;
+  throw std::runtime_error(notFound(paths));
+}
 
 OiioModule& oiioModule() {
   static OiioModule* const module = load();  // a throw leaves it for the next call

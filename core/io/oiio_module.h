@@ -52,6 +52,9 @@ class OiioModule {
 // The module, loaded on first use. Throws std::runtime_error naming the
 // files tried when it cannot be loaded (and tries again on the next call).
 OiioModule& oiioModule();
+// Throws what oiioModule() would if the module's file is not there at all:
+// a cheap check (no dlopen) so a frame is not rendered for nothing.
+void checkOiioModuleFound();
 
 }  // namespace reyes
 

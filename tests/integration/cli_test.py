@@ -6,8 +6,8 @@ Usage: cli_test.py BUILD_BIN_DIR SOURCE_DIR
 import json
 import os
 import subprocess
-import sys
 import shutil
+import sys
 import tempfile
 import unittest
 
@@ -146,6 +146,8 @@ class Cli(unittest.TestCase):
         r = subprocess.run([program, rib], capture_output=True, text=True, timeout=300)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("cannot load the image output module libreyes_oiio.so", r.stderr)
+        self.assertIn("failed after", r.stderr)
+        self.assertIn("(0 micropolygons)", r.stderr)  # found out before rendering, not after
         self.assertFalse(os.path.exists(out))
         self.assertEqual([f for f in os.listdir(self.tmp) if "tmp" in f], [], "no temporary file left")
         shutil.copy(os.path.join(BIN, "libreyes_oiio.so"), os.path.join(prefix, "lib", "netreyes"))
