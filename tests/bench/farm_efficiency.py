@@ -7,7 +7,9 @@ and with the farm at 1, 2, 4 and 8 single-threaded local servers
 and reports for every farm size:
 
 - wall time and speedup T1/TN against the single process;
-- parallel efficiency T1/(N*TN): only meaningful while N <= the cores of this
+- parallel efficiency T1/(N*TN), and the same against reyes confined to one
+  core (taskset), whose wall time is a one-processor time (reyes --threads 1
+  compresses its image on a second core): only meaningful while N <= the cores of this
   machine (more servers than cores just take turns on the same cores);
 - work efficiency: the single process's CPU time / (CPU time of all servers +
   the dispatcher's), meaningful for every N because it counts work, not time;
@@ -158,9 +160,15 @@ def farm_command(bins, scene, out, stats, servers):
             "--stats", stats]
 
 
-def reyes_run(bins, scene, work, tag, timeout):
+def one_core_prefix():
+    """taskset confining a command to one of the CPUs this process may use."""
+    return ["taskset", "-c", str(min(os.sched_getaffinity(0)))]
+
+
+def reyes_run(bins, scene, work, tag, timeout, one_core=False):
     out, stats, log = (os.path.join(work, tag + ext) for ext in (".exr", ".json", ".log"))
-    wall, measured_cpu = run_timed(reyes_command(bins, scene, out, stats), log, timeout)
+    cmd = reyes_command(bins, scene, out, stats)
+    wall, measured_cpu = run_timed(one_core_prefix() + cmd if one_core else cmd, log, timeout)
     s = load_json(stats, "reyes")
     require(s, ("wall_seconds", "cpu_seconds", "totals"), f"reyes stats {stats}")
     require(s["totals"], ("diced",), f"reyes stats {stats} totals")
@@ -216,11 +224,15 @@ def median_of(runs):
     return out
 
 
-def derive(single, farm, servers, one_server_load_sort):
+def derive(single, one_core, farm, servers, one_server_load_sort):
     t1, tn = single["wall_seconds"], farm["wall_seconds"]
     farm["servers"] = servers
     farm["speedup"] = t1 / tn
     farm["parallel_efficiency"] = t1 / (servers * tn)
+    # Against reyes confined to one core: `reyes --threads 1` compresses its
+    # image (and loads OpenImageIO) on a second core while it renders, so its
+    # wall time is not a one-processor time.
+    farm["parallel_efficiency_one_core"] = one_core["wall_seconds"] / (servers * tn)
     farm["parallel_efficiency_meaningful"] = servers <= (os.cpu_count() or 1)
     farm["work_efficiency"] = single["cpu_seconds"] / farm["cpu_seconds"]
     farm["extra_grids_diced"] = farm["grids_diced"] - single["grids_diced"]
@@ -251,11 +263,12 @@ def bench_scene(bins, scene, args, work):
     result = {"scene": os.path.relpath(scene, ROOT), "farm": [], "errors": []}
     print(f"farm_efficiency: {result['scene']}: {args.runs} round(s) of reyes --threads 1 and the farm at "
           f"{', '.join(map(str, args.servers))} server(s)", file=sys.stderr)
-    singles, farms = [], {n: [] for n in args.servers}
+    singles, one_cores, farms = [], [], {n: [] for n in args.servers}
     reference = []
     for k in range(args.runs):
         try:
             singles.append(reyes_run(bins, scene, work, f"{name}-reyes-{k}", args.timeout))
+            one_cores.append(reyes_run(bins, scene, work, f"{name}-reyes1core-{k}", args.timeout, one_core=True))
         except RunFailed as e:
             result["errors"].append(f"reyes: {e}")
             return result
@@ -273,12 +286,13 @@ def bench_scene(bins, scene, args, work):
                 del farms[n]
     single = median_of(singles)
     result["single"] = single
+    result["single_one_core"] = one_core = median_of(one_cores)
     one_server_load_sort = None
     for n, runs in farms.items():
         farm = median_of(runs)
         if n == 1:
             one_server_load_sort = farm["load_sort_seconds"]
-        result["farm"].append(derive(single, farm, n, one_server_load_sort))
+        result["farm"].append(derive(single, one_core, farm, n, one_server_load_sort))
     return result
 
 
@@ -339,17 +353,22 @@ def markdown(report):
         lines += [f"## {r['scene']}", ""]
         if "single" in r:
             s = r["single"]
-            lines += ["| run | wall (s) | speedup T1/TN | parallel eff. | CPU (s) | work eff. | load+sort Σ (s) "
-                      "| extra load+sort (s) | extra process start (s) | extra grids diced | MiB moved | duplicate tiles | image |",
-                      "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
-                      f"| reyes --threads 1 | {s['wall_seconds']:.2f} | 1.00 | | {s['cpu_seconds']:.2f} | | | | | "
-                      f"({s['grids_diced']:.0f} grids) | | | reference |"]
+            c = r["single_one_core"]
+            lines += ["| run | wall (s) | speedup T1/TN | parallel eff. | parallel eff. vs one core | CPU (s) "
+                      "| work eff. | load+sort Σ (s) | extra load+sort (s) | extra process start (s) "
+                      "| extra grids diced | MiB moved | duplicate tiles | image |",
+                      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+                      f"| reyes --threads 1 | {s['wall_seconds']:.2f} | 1.00 | | | {s['cpu_seconds']:.2f} | | | | | "
+                      f"({s['grids_diced']:.0f} grids) | | | reference |",
+                      f"| reyes --threads 1, on one core | {c['wall_seconds']:.2f} | | | | {c['cpu_seconds']:.2f} "
+                      "| | | | | | | | |"]
             for f in r["farm"]:
                 par = percent(f["parallel_efficiency"]) + ("" if f["parallel_efficiency_meaningful"] else " *")
                 extra_ls = f"{f['extra_load_sort_seconds']:.2f}" if "extra_load_sort_seconds" in f else ""
                 lines.append(
                     f"| farm, {f['servers']} server{'s' if f['servers'] > 1 else ''} | {f['wall_seconds']:.2f} "
-                    f"| {f['speedup']:.2f} | {par} | {f['cpu_seconds']:.2f} | {percent(f['work_efficiency'])} "
+                    f"| {f['speedup']:.2f} | {par} | {percent(f['parallel_efficiency_one_core'])} "
+                    f"| {f['cpu_seconds']:.2f} | {percent(f['work_efficiency'])} "
                     f"| {f['load_sort_seconds']:.2f} | {extra_ls} | {f['extra_process_start_cpu_seconds']:.2f} "
                     f"| {f['extra_grids_diced']:.0f} "
                     f"| {f['bytes_moved'] / 2**20:.1f} | {f['duplicate_tiles']:.0f} "
@@ -364,6 +383,9 @@ def markdown(report):
         f"- Median of {report['runs']} run(s) each, taken in rounds (reyes, then each farm size, then again). Wall time is measured around the whole command (process start,"
         " scene load, render, image write, server shutdown); CPU is the single process's own, and for the farm"
         " the sum over all servers plus the dispatcher's.",
+        "- Parallel efficiency vs one core uses for T1 the wall time of reyes confined to one core (taskset):"
+        " `reyes --threads 1` compresses its image on a second core while it renders, so its own wall time"
+        " is not a one-processor time.",
         f"- Parallel efficiency T1/(N·TN) is meaningful only up to N = {cores} on this {cores}-core machine;"
         " the values marked * run more servers than cores, so they share cores and say nothing about scaling.",
         "- Work efficiency = single-process CPU / (all servers' CPU + dispatcher CPU): meaningful for every N,"
@@ -451,6 +473,8 @@ def main():
     absent = [s for s in scenes if not os.path.isfile(s)]
     problems = [f"missing binary {p} (build it: cmake --build {args.build} --target reyes reyes-server reyes-dispatch)"
                 for p in missing] + [f"missing scene {s}" for s in absent]
+    if shutil.which("taskset") is None:
+        problems.append("taskset not found (util-linux)")
     if shutil.which("idiff") is None:
         problems.append("idiff not found (openimageio-tools; bash deploy/install-deps.sh)")
     if args.instructions and shutil.which("valgrind") is None:
