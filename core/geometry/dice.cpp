@@ -107,7 +107,7 @@ void Surface::dice(const UvRect& r, int nuVerts, int nvVerts, ShadingGrid& g) co
   // otherwise the cross product, and where that vanishes (poles, apexes,
   // collapsed edges) the limit approached from the inside of the surface's
   // parameter square.
-  const float flip = attributes_ && attributes_->orientationRightHanded ? -1.0f : 1.0f;
+  const float flip = rightHanded() ? -1.0f : 1.0f;
   S.bad.clear();
   for (size_t k = 0; k < n; ++k) {
     glm::vec3 c;

@@ -61,12 +61,12 @@ TEST(Polygon, ClockwiseOnScreenFacesTheCamera) {
     EXPECT_NEAR(g.Ng[k].z, -1.0f, 1e-6f);
     EXPECT_EQ(g.N[k], g.Ng[k]);
   }
-  // Counter-clockwise faces away; Orientation "rh" flips that.
+  // Counter-clockwise faces away; Orientation "rh" ("inside" in camera space) flips that.
   out = polygon({cw[0], cw[2], cw[1]});
   g = dice(*out[0], UvRect{}, 4, 4);
   EXPECT_NEAR(g.Ng[5].z, 1.0f, 1e-6f);
   auto rh = defaultAttributes();
-  rh->orientationRightHanded = true;
+  rh->orientationInside = true;
   out = polygon({cw[0], cw[2], cw[1]}, glm::dmat4(1.0), rh);
   g = dice(*out[0], UvRect{}, 4, 4);
   EXPECT_NEAR(g.Ng[5].z, -1.0f, 1e-6f);

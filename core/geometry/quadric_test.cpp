@@ -358,9 +358,9 @@ TEST(Quadric, FarFromTheOriginDicesTheSameCameraSpacePoints) {
   }
 }
 
-TEST(Quadric, RightHandedOrientationFlipsBothNormals) {
+TEST(Quadric, InsideOrientationFlipsBothNormals) {
   auto rh = defaultAttributes();
-  rh->orientationRightHanded = true;
+  rh->orientationInside = true;
   for (const QuadricCase& qc : cases()) {
     SCOPED_TRACE(qc.name);
     auto a = makeOne(qc, makeSetup("Quadric"));
@@ -374,20 +374,21 @@ TEST(Quadric, RightHandedOrientationFlipsBothNormals) {
   }
 }
 
-TEST(Quadric, MirroringTransformKeepsAnalyticAndGeometricNormalsTogether) {
+TEST(Quadric, MirroringTransformKeepsTheOutsideOutside) {
   // Scale 1 1 -1 mirrors: the camera-space cross(dPdu, dPdv) of a sphere points
-  // inward, so ri marks "outside" as right-handed there, which flips it back.
+  // inward, and the object's space is right-handed, where "outside" flips it
+  // back. "inside" points the normals inward.
   const glm::dmat4 M = glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, 5)), glm::dvec3(1, 1, -1));
-  auto rh = defaultAttributes();
-  rh->orientationRightHanded = true;
-  for (bool right : {false, true}) {
+  auto insideOut = defaultAttributes();
+  insideOut->orientationInside = true;
+  for (bool inside : {false, true}) {
     SurfaceList out;
-    makeSphere(makeSetup("Sphere", M, right ? rh : nullptr), 1, -1, 1, 360,
+    makeSphere(makeSetup("Sphere", M, inside ? insideOut : nullptr), 1, -1, 1, 360,
                params({param("vertex normal nn", std::vector<double>(12, 0.0))}), out);
     const ShadingGrid g = dice(*out[0], UvRect{}, 9, 9);
     for (size_t k = 0; k < g.size(); ++k) {
       const glm::vec3 outward = g.P[k] - glm::vec3(0, 0, 5);
-      EXPECT_EQ(glm::dot(g.Ng[k], outward) > 0, right) << k;
+      EXPECT_EQ(glm::dot(g.Ng[k], outward) > 0, !inside) << k;
       EXPECT_GT(glm::dot(g.N[k], g.Ng[k]), 0.9999f) << k;
     }
   }

@@ -18,7 +18,10 @@ void SurfaceSamples::resize(size_t n, bool withNormal) {
 
 Surface::Surface(std::shared_ptr<const Attributes> attributes, FileLoc loc, std::string request)
     : attributes_(std::move(attributes)), loc_(std::move(loc)), request_(std::move(request)) {
-  if (attributes_) displacementPad_ = std::max(0.0f, attributes_->displacementBound);
+  if (attributes_) {
+    displacementPad_ = std::max(0.0f, attributes_->displacementBound);
+    rightHanded_ = attributes_->orientationInside;
+  }
 }
 
 void Surface::evaluatePositions(const float* u, const float* v, size_t n, glm::vec3* P) const {
@@ -70,6 +73,8 @@ float Surface::latticeValue(float a, float b, int i, int n) {
 
 void Surface::setCameraFromObject(const glm::dmat4& cameraFromObject) {
   if (!attributes_) return;
+  const bool mirrors = glm::determinant(glm::dmat3(cameraFromObject)) < 0;
+  rightHanded_ = attributes_->orientationInside != mirrors;
   const double d = std::max(0.0f, attributes_->displacementBound);
   if (d == 0) {
     displacementPad_ = 0;

@@ -102,9 +102,17 @@ class Surface {
   const ParameterMap& parameterMap() const { return parameterMap_; }
   void setParameterMap(const ParameterMap& m) { parameterMap_ = m; }
 
-  // Takes the object-space displacement bound to camera space with the
-  // cameraFromObject the primitive was made with. Factories call it.
+  // Takes the object-space displacement bound to camera space, and the
+  // orientation to an absolute handedness, with the cameraFromObject the
+  // primitive was made with. Factories call it.
   void setCameraFromObject(const glm::dmat4& cameraFromObject);
+
+  // True when the outside is along -cross(dPdu, dPdv) in camera space: the
+  // orientation ("outside" or "inside", Attributes::orientationInside) taken
+  // in the object's coordinate system, which is right-handed exactly when
+  // cameraFromObject mirrors (camera space is left-handed). dice() flips Ng
+  // and analytic normals by it, the hider tells front from back by it.
+  bool rightHanded() const { return rightHanded_; }
 
  protected:
   // s and t where the primitive gives neither "s", "t" nor "st". Default: the
@@ -118,6 +126,7 @@ class Surface {
   Primvars primvars_;
   ParameterMap parameterMap_;
   float displacementPad_ = 0;
+  bool rightHanded_ = false;
 };
 
 using SurfaceList = std::vector<std::unique_ptr<Surface>>;

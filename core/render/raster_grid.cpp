@@ -98,7 +98,7 @@ std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const U
   out->cullBackFaces = attrs.sides == 1;
   // With outward normals (no orientation flip) a front-facing micropolygon
   // winds positively in raster space (y down); the flip reverses that.
-  out->frontSign = attrs.orientationRightHanded ? -1.0f : 1.0f;
+  out->frontSign = surface.rightHanded() ? -1.0f : 1.0f;
 
   // Project; vertices in front of the near plane or behind the far plane clip
   // their micropolygons.

@@ -70,22 +70,24 @@ void RiContext::sides(RequestArgs& args) {
   editAttributes().sides = sides;
 }
 
-// Orientation "outside"|"inside"|"lh"|"rh". Stored as an absolute handedness:
-// "outside" is the handedness of the current coordinate system, which is
-// left-handed (as camera space is) unless the current transformation mirrors.
+// Orientation "outside"|"inside"|"lh"|"rh". Stored relative to the current
+// coordinate system (Attributes::orientationInside): "lh" and "rh" compare the
+// handedness asked for with the current one, which is left-handed (as camera
+// space is) unless the current transformation mirrors.
 void RiContext::orientation(RequestArgs& args) {
   std::string o = args.choice("orientation", {"outside", "inside", "lh", "rh"});
   args.expectEnd();
-  bool currentIsRightHanded = handedness(ctm_) < 0;
-  bool rightHanded = o == "rh" || (o == "outside" && currentIsRightHanded) || (o == "inside" && !currentIsRightHanded);
-  editAttributes().orientationRightHanded = rightHanded;
+  const bool currentIsRightHanded = handedness(ctm_) < 0;
+  bool inside = o == "inside";
+  if (o == "lh" || o == "rh") inside = (o == "rh") != currentIsRightHanded;
+  editAttributes().orientationInside = inside;
 }
 
 // ReverseOrientation
 void RiContext::reverseOrientation(RequestArgs& args) {
   args.expectEnd();
   Attributes& a = editAttributes();
-  a.orientationRightHanded = !a.orientationRightHanded;
+  a.orientationInside = !a.orientationInside;
 }
 
 // Basis "name"|[16 numbers] ustep "name"|[16 numbers] vstep

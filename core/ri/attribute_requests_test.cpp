@@ -16,7 +16,7 @@ TEST(AttributeRequests, Defaults) {
   ASSERT_TRUE(a.surface);
   EXPECT_EQ(a.surface->name(), "defaultsurface");
   EXPECT_EQ(a.sides, 2);
-  EXPECT_FALSE(a.orientationRightHanded);
+  EXPECT_FALSE(a.orientationInside);
   EXPECT_EQ(a.uBasis.name, "bezier");
 }
 
@@ -72,24 +72,24 @@ TEST(AttributeRequests, PrimitivesKeepTheAttributesTheyWereMadeWith) {
   EXPECT_NE(s[0]->attributesPtr(), s[1]->attributesPtr());
 }
 
-TEST(AttributeRequests, OrientationIsStoredAsAnAbsoluteHandedness) {
-  RiRun rh("Orientation \"rh\"\n");
-  EXPECT_TRUE(rh.ri().attributes().orientationRightHanded);
-  RiRun lh("Orientation \"rh\"\nOrientation \"lh\"\n");
-  EXPECT_FALSE(lh.ri().attributes().orientationRightHanded);
-  RiRun outside("Orientation \"outside\"\n");
-  EXPECT_FALSE(outside.ri().attributes().orientationRightHanded);
-  RiRun inside("Orientation \"inside\"\n");
-  EXPECT_TRUE(inside.ri().attributes().orientationRightHanded);
+TEST(AttributeRequests, OrientationIsStoredRelativeToTheCurrentCoordinateSystem) {
+  auto inside = [](const char* rib) { return RiRun(rib).ri().attributes().orientationInside; };
+  EXPECT_FALSE(inside(""));
+  EXPECT_FALSE(inside("Orientation \"outside\"\n"));
+  EXPECT_TRUE(inside("Orientation \"inside\"\n"));
+  // Camera space is left-handed: "lh" is "outside" there, "rh" is "inside".
+  EXPECT_TRUE(inside("Orientation \"rh\"\n"));
+  EXPECT_FALSE(inside("Orientation \"rh\"\nOrientation \"lh\"\n"));
   // A mirroring transformation makes the current space right-handed.
-  RiRun mirrored("Scale 1 1 -1\nOrientation \"outside\"\n");
-  EXPECT_TRUE(mirrored.ri().attributes().orientationRightHanded);
-  RiRun mirroredInside("Scale 1 1 -1\nOrientation \"inside\"\n");
-  EXPECT_FALSE(mirroredInside.ri().attributes().orientationRightHanded);
-  RiRun reversed("Orientation \"lh\"\nReverseOrientation\n");
-  EXPECT_TRUE(reversed.ri().attributes().orientationRightHanded);
-  RiRun twice("ReverseOrientation\nReverseOrientation\n");
-  EXPECT_FALSE(twice.ri().attributes().orientationRightHanded);
+  EXPECT_FALSE(inside("Scale 1 1 -1\nOrientation \"rh\"\n"));
+  EXPECT_TRUE(inside("Scale 1 1 -1\nOrientation \"lh\"\n"));
+  EXPECT_FALSE(inside("Scale 1 1 -1\nOrientation \"outside\"\n"));
+  EXPECT_TRUE(inside("Scale 1 1 -1\nOrientation \"inside\"\n"));
+  // A mirror after the request leaves it as it was: it mirrors the geometry
+  // and its orientation together (Surface::rightHanded()).
+  EXPECT_FALSE(inside("Orientation \"outside\"\nScale -1 1 1\n"));
+  EXPECT_TRUE(inside("Orientation \"lh\"\nReverseOrientation\n"));
+  EXPECT_FALSE(inside("ReverseOrientation\nReverseOrientation\n"));
   RiRun bad("Orientation \"up\"\n");
   EXPECT_EQ(bad.firstError(),
             "t.rib:1:13: error: Orientation: unknown orientation \"up\" (expected \"outside\", \"inside\", \"lh\", "

@@ -23,11 +23,16 @@ struct Attributes {
   bool smoothShading = false;   // ShadingInterpolation "smooth"
   bool matte = false;
   int sides = 2;
-  // The current orientation as an absolute handedness: true for "rh". ri turns
-  // "outside"/"inside" into lh/rh using the handedness of the current transform
-  // at the time of the call; ReverseOrientation toggles it. The geometry flips
-  // the camera-space cross(dPdu, dPdv) exactly when this is true.
-  bool orientationRightHanded = false;
+  // The current orientation relative to the handedness of the current
+  // coordinate system: false for "outside" (the default), true for "inside".
+  // "lh" and "rh" are turned into one of these with the handedness of the
+  // current transform at the time of the call, and ReverseOrientation toggles
+  // it. So a mirroring transform applied later mirrors the orientation with
+  // the geometry (as in PRMan, Aqsis and openRender): a surface's outside stays
+  // its outside, and a normal the user supplies agrees with Ng whatever mix of
+  // mirrors, Orientation and ReverseOrientation produced the transform.
+  // Surface::rightHanded() combines it with the primitive's transform.
+  bool orientationInside = false;
   Basis uBasis = Basis::bezier();
   Basis vBasis = Basis::bezier();
   int uStep = 3;

@@ -28,7 +28,7 @@ void Dv(const ShadingGrid& grid, std::span<const glm::vec3> x, std::span<glm::ve
         const std::vector<uint8_t>& runFlags = {});
 
 // N = Du(P) x Dv(P), negated when flip is set (the grid's orientation rule:
-// Attributes::orientationRightHanded). Not normalised.
+// Surface::rightHanded()). Not normalised.
 void calculatenormal(const ShadingGrid& grid, std::span<const glm::vec3> P, bool flip, std::span<glm::vec3> out,
                      const std::vector<uint8_t>& runFlags = {});
 
