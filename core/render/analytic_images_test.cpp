@@ -132,6 +132,64 @@ TEST(AnalyticImage, MatteSphereUnderAHeadOnDistantLightIsLambertian) {
   EXPECT_LT(worst, 0.03);
 }
 
+// The silhouette of a matte sphere lit head-on, orthographic, 8x8 samples:
+// the exact pixel is the mean over its area of coverage x sqrt(1 - r^2). Near
+// the rim that shade falls steeply, so a vertex shaded for one surface point
+// and drawn at another shows at once. Split seams used to place vertices on
+// chords of the surface that were short in raster space but bent far from it
+// (seam.h): the rim came out 1-3% too dark, and the silhouette's RGB error
+// twice what its coverage error alone gives. The colour given our own
+// coverage (alpha x the exact mean shade of the covered area) is the floor
+// that error measures against.
+TEST(AnalyticImage, MatteSphereSilhouetteIsShadedForItsOwnPoints) {
+  const int w = 100, h = 100;
+  const double radius = 40;
+  for (const char* interpolation : {"constant", "smooth"}) {
+    SCOPED_TRACE(interpolation);
+    const std::string rib = pixelCamera(w, h, "8 8", "\"box\" 1 1") +
+                            "WorldBegin\n"
+                            "LightSource \"distantlight\" 1 \"from\" [0 0 -1] \"to\" [0 0 0]\n"
+                            "Surface \"matte\" \"Ka\" [0] \"Kd\" [1]\n"
+                            "ShadingInterpolation \"" +
+                            std::string(interpolation) + "\"\nTranslate 0 0 100\nSphere 40 -40 40 360\nWorldEnd\n";
+    DiagnosticSink sink;
+    const FilmImage image = onlyFrame(renderRibText(rib, sink));
+    ASSERT_EQ(sink.errorCount(), 0);
+    double rgbSquared = 0, floorSquared = 0, bias = 0;
+    int count = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const double cx = x + 0.5 - w / 2, cy = y + 0.5 - h / 2;
+        const double r = std::sqrt(cx * cx + cy * cy);
+        if (r < radius - 1 || r > radius + 1) continue;  // near the rim
+        constexpr int n = 48;
+        double shade = 0, covered = 0;
+        for (int j = 0; j < n; ++j)
+          for (int i = 0; i < n; ++i) {
+            const double sx = x + (i + 0.5) / n - w / 2, sy = y + (j + 0.5) / n - h / 2;
+            const double q = (sx * sx + sy * sy) / (radius * radius);
+            if (q >= 1) continue;
+            shade += std::sqrt(1 - q);
+            covered += 1;
+          }
+        if (covered == 0 || covered == n * n) continue;  // the pixels the rim runs through
+        const double truth = shade / (n * n), meanShade = shade / covered;
+        const double red = image.rgba[size_t(y * w + x) * 4], alpha = image.rgba[size_t(y * w + x) * 4 + 3];
+        rgbSquared += (red - truth) * (red - truth);
+        floorSquared += (alpha * meanShade - truth) * (alpha * meanShade - truth);
+        if (alpha > 0.05) bias += red / alpha - meanShade;
+        ++count;
+      }
+    ASSERT_GT(count, 200);
+    const double rgb = std::sqrt(rgbSquared / count), floor = std::sqrt(floorSquared / count);
+    // Measured: 0.92 (constant) and 1.32 (smooth) times the floor, mean colour
+    // errors +0.00003 and -0.0022; with vertices on the chords 2.3 and 2.7
+    // times, -0.0013 and -0.0035.
+    EXPECT_LT(rgb, 1.4 * floor) << "RGB " << rgb << ", coverage floor " << floor;
+    EXPECT_LT(std::abs(bias / count), 0.0025) << "mean colour error of covered samples";
+  }
+}
+
 TEST(AnalyticImage, HalfTransparentLayersCompositeExactly) {
   const int w = 16, h = 16;
   // Three full-frame layers in front of an opaque blue one.

@@ -25,6 +25,20 @@ float rasterLength(const Camera& camera, const glm::vec3& a, const glm::vec3& m,
   return glm::length(rm - ra) + glm::length(rb - rm);
 }
 
+// How far, in pixels, the surface's midpoint m lies from the midpoint of the
+// straight segment a - b, the position a vertex there gets when the segment is
+// not bisected. Where the surface turns away from the eye (towards a
+// silhouette) a segment can be short in raster space and still bend far from
+// its chord; a vertex placed on the chord is then shaded for the surface
+// point it no longer sits on.
+float rasterSag(const Camera& camera, const glm::vec3& a, const glm::vec3& m, const glm::vec3& b) {
+  const glm::vec2 rm(camera.rasterFromCamera(m)), rc(camera.rasterFromCamera(0.5f * (a + b)));
+  return glm::length(rm - rc);
+}
+
+// The largest sag left unbisected, as a fraction of the micropolygon edge.
+constexpr float kMaxSag = 1.0f / 16;
+
 }  // namespace
 
 void Seam::ofSurface(const Surface& surface, std::shared_ptr<const Seam> out[4]) {
@@ -43,8 +57,12 @@ void Seam::expand(const SeamMetric& metric, int node, float a, float b, const gl
   const glm::vec3 pm = surfacePoint(metric.surface, alongU, fixed, 0.5f * (a + b));
   nodes_[size_t(node)].mid = pm;
   // Twice the micropolygon edge: grids along the seam are diced with a
-  // vertex at every bisection point, and about one edge apart.
-  if (depth >= kMaxDepth || !(rasterLength(metric.camera, pa, pm, pb) > 2 * metric.edge)) {
+  // vertex at every bisection point, and about one edge apart. Then also
+  // while the chord strays from the surface (rasterSag).
+  const float length = rasterLength(metric.camera, pa, pm, pb);
+  const bool bisect = length > 2 * metric.edge || (std::isfinite(length) &&
+                                                   rasterSag(metric.camera, pa, pm, pb) > kMaxSag * metric.edge);
+  if (depth >= kMaxDepth || !bisect) {
     nodes_[size_t(node)].child = kLeaf;
     return;
   }

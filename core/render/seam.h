@@ -6,8 +6,12 @@
 // So every grid places its boundary vertices by one rule that belongs to the
 // seam, not to the grid: the seam is bisected (true surface points at the
 // midpoints) while a segment is longer than twice a micropolygon edge in
-// raster space, and a point between the bisection points lies on the straight
-// line joining them. The bisection is computed once, cached in the seam and
+// raster space or its surface midpoint lies more than 1/16 of an edge (in
+// raster space) from the straight segment, and a point between the bisection
+// points lies on the straight line joining them. (A vertex there is shaded
+// for the surface point of its parameters but drawn on the line: the sag
+// bound keeps the two together where the surface turns away from the eye
+// towards a silhouette, short in raster space but far from straight.) The bisection is computed once, cached in the seam and
 // shared by every grid on either side, and a grid along the seam is diced
 // finely enough to have a vertex at every bisection point (segmentsNeeded), so
 // both sides' boundaries are the same polyline, bit for bit.
