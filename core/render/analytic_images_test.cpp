@@ -182,12 +182,80 @@ TEST(AnalyticImage, MatteSphereSilhouetteIsShadedForItsOwnPoints) {
       }
     ASSERT_GT(count, 200);
     const double rgb = std::sqrt(rgbSquared / count), floor = std::sqrt(floorSquared / count);
-    // Measured: 0.92 (constant) and 1.32 (smooth) times the floor, mean colour
-    // errors +0.00003 and -0.0022; with vertices on the chords 2.3 and 2.7
+    // Measured: 0.81 (constant) and 1.11 (smooth) times the floor, mean colour
+    // errors +0.0004 and -0.0018; with vertices on the chords 2.3 and 2.7
     // times, -0.0013 and -0.0035.
-    EXPECT_LT(rgb, 1.4 * floor) << "RGB " << rgb << ", coverage floor " << floor;
+    EXPECT_LT(rgb, 1.25 * floor) << "RGB " << rgb << ", coverage floor " << floor;
     EXPECT_LT(std::abs(bias / count), 0.0025) << "mean colour error of covered samples";
   }
+}
+
+// Overlapping constant disks at distinct depths: where one disk's rim crosses
+// another, the pixel mixes their colours by exact areas. Split pieces' seams
+// used to follow the rim by chords up to two pixels long, a coverage error
+// that more samples never reduce: the RGB error at the rims stopped falling
+// from 8x8 to 16x16 samples (0.0097, 0.0086). It falls now as sampling
+// error does (0.0052, 0.0033).
+TEST(AnalyticImage, OverlappingDiskRimsConvergeWithTheSamples) {
+  const int w = 96, h = 96, disks = 120;
+  struct Disk {
+    double x, y, r, z;
+    float colour[3];
+  };
+  std::vector<Disk> d;
+  uint32_t state = 12345;
+  auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return double(state >> 8) / double(1 << 24);
+  };
+  std::string world = "WorldBegin\nSurface \"constant\"\n";
+  for (int k = 0; k < disks; ++k) {
+    Disk c{next() * w, next() * h, 3 + 9 * next(), 10 + 90 * next(), {float(next()), float(next()), float(next())}};
+    d.push_back(c);
+    world += "AttributeBegin\nColor [" + std::to_string(c.colour[0]) + " " + std::to_string(c.colour[1]) + " " +
+             std::to_string(c.colour[2]) + "]\nTranslate " + std::to_string(c.x - w / 2) + " " +
+             std::to_string(h / 2 - c.y) + " " + std::to_string(c.z) + "\nDisk 0 " + std::to_string(c.r) +
+             " 360\nAttributeEnd\n";
+  }
+  world += "WorldEnd\n";
+  // Pixels a rim runs through, and their exact colour (red) by 64x64 points.
+  std::vector<std::pair<int, int>> rim;
+  std::vector<double> truth;
+  for (int y = 0; y < h; y += 1)
+    for (int x = 0; x < w; x += 1) {
+      bool crossed = false;
+      for (const Disk& c : d)
+        crossed |= std::abs(std::hypot(x + 0.5 - c.x, y + 0.5 - c.y) - c.r) < 0.7;
+      if (!crossed || (x * 7 + y * 3) % 4 != 0) continue;  // a quarter of them
+      constexpr int n = 64;
+      double red = 0;
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const double sx = x + (i + 0.5) / n, sy = y + (j + 0.5) / n;
+          double nearest = INFINITY;
+          float colour = 0;
+          for (const Disk& c : d)
+            if (c.z < nearest && (sx - c.x) * (sx - c.x) + (sy - c.y) * (sy - c.y) < c.r * c.r)
+              nearest = c.z, colour = c.colour[0];
+          red += colour;
+        }
+      rim.push_back({x, y});
+      truth.push_back(red / (n * n));
+    }
+  ASSERT_GT(rim.size(), 300u);
+  auto rimError = [&](const char* samples) {
+    DiagnosticSink sink;
+    const FilmImage image = onlyFrame(renderRibText(pixelCamera(w, h, samples, "\"box\" 1 1") + world, sink));
+    double sum = 0;
+    for (size_t k = 0; k < rim.size(); ++k) {
+      const double e = image.rgba[size_t(rim[k].second * w + rim[k].first) * 4] - truth[k];
+      sum += e * e;
+    }
+    return std::sqrt(sum / double(rim.size()));
+  };
+  const double at8 = rimError("8 8"), at16 = rimError("16 16");
+  EXPECT_LT(at16, 0.7 * at8) << "8x8 " << at8 << ", 16x16 " << at16;
+  EXPECT_LT(at16, 0.004);
 }
 
 TEST(AnalyticImage, HalfTransparentLayersCompositeExactly) {

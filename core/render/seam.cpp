@@ -37,7 +37,7 @@ float rasterSag(const Camera& camera, const glm::vec3& a, const glm::vec3& m, co
 }
 
 // The largest sag left unbisected, as a fraction of the micropolygon edge.
-constexpr float kMaxSag = 1.0f / 16;
+constexpr float kMaxSag = 1.0f / 32;
 
 }  // namespace
 

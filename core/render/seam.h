@@ -6,7 +6,7 @@
 // So every grid places its boundary vertices by one rule that belongs to the
 // seam, not to the grid: the seam is bisected (true surface points at the
 // midpoints) while a segment is longer than twice a micropolygon edge in
-// raster space or its surface midpoint lies more than 1/16 of an edge (in
+// raster space or its surface midpoint lies more than 1/32 of an edge (in
 // raster space) from the straight segment, and a point between the bisection
 // points lies on the straight line joining them. (A vertex there is shaded
 // for the surface point of its parameters but drawn on the line: the sag
