@@ -12,8 +12,8 @@ function(reyes_layer name)
     endif()
   endforeach()
   list(FILTER sources EXCLUDE REGEX "_test\\.cpp$")
-  # io/oiio_module.cpp is the module libreyes_oiio.so, below.
-  list(FILTER sources EXCLUDE REGEX "/io/oiio_module\\.cpp$")
+  # io/<name>_writer.cpp are the image file modules libreyes_<name>.so, below.
+  list(FILTER sources EXCLUDE REGEX "/io/(exr|tiff|png|oiio)_writer\\.cpp$")
   # ri/params.cpp belongs to reyes_base, not reyes_ri.
   if(NOT name STREQUAL "reyes_base")
     list(FILTER sources EXCLUDE REGEX "/ri/params\\.cpp$")
@@ -45,19 +45,33 @@ target_link_libraries(reyes_ri PUBLIC reyes_rib reyes_geometry reyes_shading)
 reyes_layer(reyes_render scene render film)
 # render_rib.cpp drives the RenderMan interface (RiContext), hence reyes_ri.
 target_link_libraries(reyes_render PUBLIC reyes_shading reyes_ri PRIVATE TBB::tbb Threads::Threads)
-# Image output: the images a Display asks for. OpenImageIO itself is behind
-# the module libreyes_oiio.so, loaded with dlopen when the first rows are
-# written (core/io/oiio_module.h), so no program pays for its couple of
-# hundred libraries before main().
+# Image output: the images a Display asks for. Each file format is written by
+# a module of its own, libreyes_<name>.so from io/<name>_writer.cpp, loaded
+# with dlopen when a frame first writes that format (core/io/image_file_module.h):
+# no program loads an image library before main(), and a frame loads only
+# the one it writes with.
 reyes_layer(reyes_output io)
 target_link_libraries(reyes_output PUBLIC reyes_render PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
-add_library(reyes_oiio MODULE io/oiio_module.cpp)
-target_include_directories(reyes_oiio PRIVATE ${PROJECT_SOURCE_DIR})
+function(reyes_image_file_module name)
+  add_library(reyes_${name} MODULE io/${name}_writer.cpp ${ARGN})
+  target_include_directories(reyes_${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  # Beside the programs, where the loader looks first.
+  set_target_properties(reyes_${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin PREFIX "lib"
+                                                 OUTPUT_NAME reyes_${name} CXX_VISIBILITY_PRESET hidden)
+  add_dependencies(reyes_output reyes_${name})
+endfunction()
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(TIFF REQUIRED)
+find_package(PNG REQUIRED)
+reyes_image_file_module(exr)
+target_link_libraries(reyes_exr PRIVATE OpenEXR::OpenEXR)
+reyes_image_file_module(tiff)
+target_link_libraries(reyes_tiff PRIVATE TIFF::TIFF)
+reyes_image_file_module(png)
+target_link_libraries(reyes_png PRIVATE PNG::PNG)
+# JPEG, and what the others leave to OpenImageIO (about 260 libraries).
+reyes_image_file_module(oiio io/image_format.cpp)
 target_link_libraries(reyes_oiio PRIVATE PkgConfig::OIIO)
-# Beside the programs, where the loader looks first.
-set_target_properties(reyes_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin PREFIX "lib"
-                                            OUTPUT_NAME reyes_oiio CXX_VISIBILITY_PRESET hidden)
-add_dependencies(reyes_output reyes_oiio)
 
 add_library(reyes_core INTERFACE)
 target_link_libraries(reyes_core INTERFACE reyes_ri reyes_render reyes_output)

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cstring>
 #include <stdexcept>
 
 #include "core/io/atomic_file.h"
-#include "core/io/oiio_module.h"
+#include "core/io/image_file_module.h"
 #include "core/io/quantize.h"
 #include "core/util/diagnostics.h"
 
@@ -55,7 +56,7 @@ void storeAs(SampleType t, unsigned char* dst, double v) {
   }
 }
 
-// The pixels to hand to OpenImageIO: interleaved file channels, all of `type`.
+// The pixels to hand to the file's writer: interleaved file channels, all of `type`.
 struct Encoded {
   SampleType type = SampleType::Float;
   std::vector<unsigned char> data;
@@ -154,7 +155,12 @@ Encoded encode(ImageFormat format, const ImageBuffer& image, const std::vector<Q
 namespace {
 // Applied when a stream opens its file: setting it must not wait for the
 // module to load.
-std::atomic<int> encodeThreads{0};  // 0: OpenImageIO's default
+std::atomic<int> encodeThreads{0};  // 0: one per core
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
 }  // namespace
 
 void setImageEncodeThreads(int threads) { encodeThreads = std::max(1, threads); }
@@ -185,28 +191,29 @@ struct ImageStream::State {
   std::vector<QuantizeSpec> quantize;
   ImageWriteOptions options;
   Layout layout;
-  OiioImageSpec spec;
-  std::unique_ptr<OiioWriter> out;  // made by the first write or commit
+  ImageFileSpec spec;
+  const char* module = nullptr;          // the file of the module that writes it
+  std::unique_ptr<ImageFileWriter> out;  // made by the first write or commit
   std::unique_ptr<AtomicFile> file;
   int nextRow = 0;
   bool open = false;
 
   [[noreturn]] void fail(const std::string& why) const { throw std::runtime_error("cannot write " + path + ": " + why); }
-  [[noreturn]] void failOiio(std::string why) const {
-    fail(why.empty() ? std::string("OpenImageIO failed without saying why") : why);
+  [[noreturn]] void failWriter(std::string why) const {
+    fail(why.empty() ? std::string(module) + " failed without saying why" : why);
   }
-  // Opens the temporary file through OpenImageIO. Done on first use, on the
-  // thread that writes: the constructor runs before the render, and must not
-  // wait for the OpenImageIO module to load.
-  OiioWriter& writer() {
+  // Opens the temporary file through the format's module. Done on first use,
+  // on the thread that writes: the constructor runs before the render, and
+  // must not wait for the module to load.
+  ImageFileWriter& writer() {
     if (out) return *out;
-    OiioModule& oiio = oiioModule();
-    if (const int threads = encodeThreads; threads > 0) oiio.setEncodeThreads(threads);
+    ImageFileModule& writers = imageFileModule(module);
+    if (const int threads = encodeThreads; threads > 0) writers.setEncodeThreads(threads);
     std::string error;
-    out = oiio.open(formatName(format), file->tempPath(), spec, &error);
+    out = writers.open(format, file->tempPath(), spec, &error);
     if (!out) {
       open = false;
-      failOiio(error);
+      failWriter(error);
     }
     return *out;
   }
@@ -242,13 +249,8 @@ ImageStream::ImageStream(const std::string& path, ImageFormat format, const Imag
   }
 
   st.layout = plan(format, image, quantize, options, path);
-  try {
-    checkOiioModuleFound();
-  } catch (const std::exception& e) {
-    st.fail(e.what());
-  }
   const Layout& layout = st.layout;
-  OiioImageSpec& spec = st.spec;
+  ImageFileSpec& spec = st.spec;
   spec.width = image.width;
   spec.height = image.height;
   spec.x = image.x;
@@ -257,18 +259,26 @@ ImageStream::ImageStream(const std::string& path, ImageFormat format, const Imag
   spec.fullHeight = image.displayHeight();
   for (int c : layout.source) spec.channelNames.push_back(image.channels[size_t(c)]);
   spec.channelStorage = layout.fileFormats;
-  spec.attributes.push_back({"Software", "NetReyes"});
+  spec.software = "NetReyes";
   if (!options.compression.empty())
-    spec.attributes.push_back({"compression", options.compression});
+    spec.compression = lower(options.compression);
   else if (format == ImageFormat::OpenEXR)
     // Lossless zip at level 1: rendered float pixels are noisy and barely
     // compress, so higher levels cost 3x the time for about 2% smaller files.
-    spec.attributes.push_back({"compression", "zip:1"});
+    spec.compression = "zip:1";
   else if (format == ImageFormat::TIFF)
-    spec.attributes.push_back({"compression", "zip"});
+    spec.compression = "zip";
   else if (format == ImageFormat::JPEG)
-    spec.attributes.push_back({"compression", "jpeg:98"});
+    spec.compression = "jpeg:98";
   spec.unassociatedAlpha = format == ImageFormat::PNG;  // divided in encode()
+  // Only the module this image needs must be there (OpenImageIO's only for
+  // JPEG and the like); found missing now, not after the render.
+  st.module = options.writerModule ? options.writerModule : imageFileModuleFor(format, spec.compression);
+  try {
+    checkImageFileModuleFound(st.module);
+  } catch (const std::exception& e) {
+    st.fail(e.what());
+  }
 
   st.file = std::make_unique<AtomicFile>(path);
   st.open = true;
@@ -293,7 +303,7 @@ void ImageStream::write(const ImageBuffer& rows) {
     const std::string why = st.out->error();
     st.out->close();
     st.open = false;
-    st.failOiio(why);
+    st.failWriter(why);
   }
   st.nextRow = rows.y + rows.height;
 }
@@ -304,9 +314,9 @@ void ImageStream::commit() {
   if (st.nextRow != st.header.y + st.header.height)
     st.fail("only rows up to " + std::to_string(st.nextRow) + " of " +
             std::to_string(st.header.y + st.header.height) + " were written");
-  OiioWriter& writer = st.writer();
+  ImageFileWriter& writer = st.writer();
   st.open = false;
-  if (!writer.close()) st.failOiio(writer.error());
+  if (!writer.close()) st.failWriter(writer.error());
   st.out.reset();
   if (st.options.beforeCommit) st.options.beforeCommit(st.file->tempPath());
   st.file->commit();

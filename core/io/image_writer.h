@@ -1,7 +1,8 @@
 #pragma once
-// Image output through OpenImageIO: OpenEXR, TIFF, PNG (and JPEG), quantized
-// per channel as RiQuantize says, written atomically (see atomic_file.h).
-// OpenImageIO is reached through a module loaded on first use (oiio_module.h).
+// Image output: OpenEXR, TIFF, PNG (and JPEG), quantized per channel as
+// RiQuantize says, written atomically (see atomic_file.h). Each format is
+// written by a module loaded on first use (image_file_module.h): OpenEXR,
+// libtiff and libpng directly, JPEG through OpenImageIO.
 //
 // Storage per channel, from its QuantizeSpec:
 //   one == 0          floats: OpenEXR float (half with ImageWriteOptions::halfFloat),
@@ -37,13 +38,16 @@ struct ImageWriteOptions {
   // Called when the temporary file is complete, before it is renamed over the
   // target; throwing abandons the write (the temporary is removed).
   std::function<void(const std::string& tempPath)> beforeCommit;
+  // The module that writes the file (image_file_module.h); null: the
+  // format's own. Tests write through OpenImageIO with it, to compare.
+  const char* writerModule = nullptr;
 };
 
 // Display parameters this layer understands: "exrpixeltype" ("half" or
 // "float") and "compression". Throws RibError at a parameter of the wrong type.
 ImageWriteOptions imageWriteOptionsFrom(const ParamList& displayParams);
 
-// Threads OpenEXR may compress with (OpenImageIO's "exr_threads"; its default
+// Threads OpenEXR may compress with (its global thread count; the default
 // is one per core), applied to the streams opened after it. Images are
 // written while the frame renders, so a process should give the encoder the
 // cores its render threads leave free (at least one), not make it compete
@@ -54,8 +58,8 @@ void setImageEncodeThreads(int threads);
 // finishes them, to a temporary file that commit() renames over the target
 // (destroyed without commit(), nothing is left behind). The constructor checks
 // everything it can before touching the file system, then reserves the
-// temporary file; OpenImageIO opens it on the first write (which may wait
-// for the module to load). Every error throws std::runtime_error with the
+// temporary file; the format's writer opens it on the first write (which
+// may wait for its module to load). Every error throws std::runtime_error with the
 // file name and the reason.
 class ImageStream {
  public:

@@ -11,10 +11,11 @@ RUN bash deploy/install-deps.sh && rm -rf /var/lib/apt/lists/*
 COPY . .
 ARG JOBS=2
 RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DNETREYES_BUILD_TESTS=OFF \
- && cmake --build /build -j "$JOBS" --target reyes reyes-server reyes-dispatch reyes_oiio \
+ && cmake --build /build -j "$JOBS" --target reyes reyes-server reyes-dispatch reyes_exr reyes_tiff reyes_png reyes_oiio \
  && mkdir -p /out/bin /out/lib/netreyes \
  && install -m 0755 /build/bin/reyes /build/bin/reyes-server /build/bin/reyes-dispatch /out/bin/ \
- && install -m 0644 /build/bin/libreyes_oiio.so /out/lib/netreyes/ \
+ && install -m 0644 /build/bin/libreyes_exr.so /build/bin/libreyes_tiff.so /build/bin/libreyes_png.so \
+      /build/bin/libreyes_oiio.so /out/lib/netreyes/ \
  && bash deploy/docker/runtime-packages.sh /out/bin/* /out/lib/netreyes/* > /out/runtime-packages.txt
 
 FROM debian:12-slim
@@ -27,7 +28,9 @@ RUN apt-get update -qq \
  && rm -rf /var/lib/apt/lists/* /tmp/runtime-packages.txt \
  && useradd --system --uid 10001 --user-group --home-dir /data --no-create-home netreyes
 # reyes-dispatch --local starts the reyes-server beside it: keep them together.
-# The programs load OpenImageIO through ../lib/netreyes/libreyes_oiio.so.
+# The programs write images through the modules in ../lib/netreyes/:
+# libreyes_exr.so, libreyes_tiff.so, libreyes_png.so, and libreyes_oiio.so
+# (OpenImageIO, for JPEG).
 COPY --from=build /out/bin/ /usr/local/bin/
 COPY --from=build /out/lib/ /usr/local/lib/
 COPY scenes/ /usr/local/share/netreyes/scenes/

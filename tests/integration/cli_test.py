@@ -133,25 +133,42 @@ class Cli(unittest.TestCase):
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("forbidden", r.stderr)
 
-    def test_image_output_module_beside_or_under_lib(self):
-        # reyes loads OpenImageIO through libreyes_oiio.so: beside the
-        # program, or in ../lib/netreyes/ (an install under a prefix).
+    def test_image_output_modules_beside_or_under_lib(self):
+        # reyes writes each format through a module loaded when needed
+        # (libreyes_exr.so, ...; OpenImageIO's libreyes_oiio.so for JPEG):
+        # beside the program, or in ../lib/netreyes/ (an install under a prefix).
         prefix = os.path.join(self.tmp, "prefix")
         os.makedirs(os.path.join(prefix, "bin"))
-        os.makedirs(os.path.join(prefix, "lib", "netreyes"))
+        lib = os.path.join(prefix, "lib", "netreyes")
+        os.makedirs(lib)
         program = os.path.join(prefix, "bin", "reyes")
         shutil.copy(os.path.join(BIN, "reyes"), program)
-        out = os.path.join(self.tmp, "m.exr")
-        rib = self.write("s.rib", SMALL.format(name=out, mode="rgba"))
-        r = subprocess.run([program, rib], capture_output=True, text=True, timeout=300)
-        self.assertNotEqual(r.returncode, 0)
-        self.assertIn("cannot load the image output module libreyes_oiio.so", r.stderr)
-        self.assertIn("failed after", r.stderr)
-        self.assertIn("(0 micropolygons)", r.stderr)  # found out before rendering, not after
-        self.assertFalse(os.path.exists(out))
-        self.assertEqual([f for f in os.listdir(self.tmp) if "tmp" in f], [], "no temporary file left")
-        shutil.copy(os.path.join(BIN, "libreyes_oiio.so"), os.path.join(prefix, "lib", "netreyes"))
-        r = subprocess.run([program, rib], capture_output=True, text=True, timeout=300)
+
+        def render(ext):
+            out = os.path.join(self.tmp, "m." + ext)
+            rib = self.write("s.rib", SMALL.format(name=out, mode="rgb" if ext == "jpg" else "rgba"))
+            return subprocess.run([program, rib], capture_output=True, text=True, timeout=300), out
+
+        def refused(ext, module):
+            r, out = render(ext)
+            self.assertNotEqual(r.returncode, 0)
+            self.assertIn("cannot load the image output module " + module, r.stderr)
+            self.assertIn("failed after", r.stderr)
+            self.assertIn("(0 micropolygons)", r.stderr)  # found out before rendering, not after
+            self.assertFalse(os.path.exists(out))
+            self.assertEqual([f for f in os.listdir(self.tmp) if "tmp" in f], [], "no temporary file left")
+
+        refused("exr", "libreyes_exr.so")
+        for module in ("libreyes_exr.so", "libreyes_tiff.so", "libreyes_png.so"):
+            shutil.copy(os.path.join(BIN, module), lib)
+        # Without OpenImageIO's module: only a JPEG needs it.
+        for ext in ("exr", "tif", "png"):
+            r, out = render(ext)
+            self.assertEqual(r.returncode, 0, ext + ": " + r.stderr)
+            self.assertTrue(os.path.getsize(out) > 0)
+        refused("jpg", "libreyes_oiio.so")
+        shutil.copy(os.path.join(BIN, "libreyes_oiio.so"), lib)
+        r, out = render("jpg")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertTrue(os.path.getsize(out) > 0)
 

@@ -20,6 +20,8 @@ import yaml
 BIN = ""
 SRC = ""
 FARM_BINARIES = ("reyes-server", "reyes-dispatch")
+# The image file modules the programs load (core/io/image_file_module.h).
+IMAGE_MODULES = ("libreyes_exr.so", "libreyes_tiff.so", "libreyes_png.so", "libreyes_oiio.so")
 
 
 def path(*parts):
@@ -155,13 +157,14 @@ class Shell(unittest.TestCase):
     def test_runtime_packages_lists_the_libraries_reyes_links(self):
         if not shutil.which("dpkg-query"):
             self.skipTest("not a Debian system")
-        # reyes, and the module through which it loads OpenImageIO.
-        r = subprocess.run(["bash", path("deploy/docker/runtime-packages.sh"), os.path.join(BIN, "reyes"),
-                            os.path.join(BIN, "libreyes_oiio.so")], capture_output=True, text=True, timeout=60)
+        # reyes, and the modules through which it writes images.
+        r = subprocess.run(["bash", path("deploy/docker/runtime-packages.sh"), os.path.join(BIN, "reyes")] +
+                           [os.path.join(BIN, m) for m in IMAGE_MODULES], capture_output=True, text=True, timeout=60)
         self.assertEqual(r.returncode, 0, r.stderr)
         packages = r.stdout.split()
         self.assertIn("libc6", packages)
-        self.assertTrue(any(p.startswith("libopenimageio") for p in packages), packages)
+        for library in ("libopenimageio", "libopenexr", "libtiff", "libpng"):
+            self.assertTrue(any(p.startswith(library) for p in packages), (library, packages))
 
 
 FAKE_DISPATCH = """#!/bin/bash
@@ -316,6 +319,9 @@ class Binaries(unittest.TestCase):
         for name in ("reyes",) + FARM_BINARIES:
             self.assertIn(f"/build/bin/{name}", text)
             self.assertRegex(text, rf"--target [\w -]*\b{name}\b")
+        for module in IMAGE_MODULES:  # libreyes_exr.so is built by the target reyes_exr
+            self.assertIn(f"/build/bin/{module}", text)
+            self.assertRegex(text, rf"--target [\w -]*\b{module[3:-3]}\b")
 
     def test_names_are_the_executables_the_project_builds(self):
         built = executables_built()

@@ -12,6 +12,7 @@ import os
 import random
 import re
 import signal
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -273,6 +274,31 @@ class Images(FarmCase):
         again = self.server(endpoint2)
         self.assertEqual(d2.wait(), 0, d2.text())
         self.assertEqual(again.text().count("received scene"), 1)
+
+
+    def test_only_a_jpeg_needs_openimageio(self):
+        # Installed without OpenImageIO's module: EXR, TIFF and PNG are
+        # written by their own modules; a JPEG is refused before any bucket.
+        prefix = os.path.join(self.tmp, "prefix")
+        lib = os.path.join(prefix, "lib", "netreyes")
+        os.makedirs(os.path.join(prefix, "bin"))
+        os.makedirs(lib)
+        for program in ("reyes-dispatch", "reyes-server"):
+            shutil.copy(tool(program), os.path.join(prefix, "bin"))
+        for module in ("libreyes_exr.so", "libreyes_tiff.so", "libreyes_png.so"):
+            shutil.copy(tool(module), lib)
+        rib = self.write("wide.rib", WIDE.replace('"rgbaz"', '"rgb"'))  # a mode every format stores
+        for ext in ("exr", "tif", "png", "jpg"):
+            out = os.path.join(self.tmp, "m." + ext)
+            r = subprocess.run([os.path.join(prefix, "bin", "reyes-dispatch"), rib, "-o", out, "--local", "1", "-q"],
+                               capture_output=True, text=True, timeout=120)
+            if ext != "jpg":
+                self.assertEqual(r.returncode, 0, ext + ": " + r.stderr)
+                self.assertTrue(os.path.getsize(out) > 0)
+            else:
+                self.assertNotEqual(r.returncode, 0)
+                self.assertIn("cannot load the image output module libreyes_oiio.so", r.stderr)
+                self.assertFalse(os.path.exists(out))
 
 
 class Faults(FarmCase):

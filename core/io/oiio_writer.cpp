@@ -1,10 +1,11 @@
-// libreyes_oiio.so: the OiioModule over OpenImageIO (see oiio_module.h). The
-// only code that includes OpenImageIO's writer headers.
-#include "core/io/oiio_module.h"
-
+// libreyes_oiio.so: image files through OpenImageIO (see image_file_module.h),
+// for the formats and compressions the direct writers leave to it. The only
+// code that includes OpenImageIO's writer headers.
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+
+#include "core/io/image_file_module.h"
 
 namespace reyes {
 namespace {
@@ -31,7 +32,7 @@ OIIO::TypeDesc typeOf(PixelStorage s) {
   return OIIO::TypeDesc::FLOAT;
 }
 
-class Writer final : public OiioWriter {
+class Writer final : public ImageFileWriter {
  public:
   explicit Writer(std::unique_ptr<OIIO::ImageOutput> out) : out_(std::move(out)) {}
   bool writeScanlines(int y0, int y1, PixelStorage type, const void* data) override {
@@ -44,12 +45,13 @@ class Writer final : public OiioWriter {
   std::unique_ptr<OIIO::ImageOutput> out_;
 };
 
-class Module final : public OiioModule {
+class Module final : public ImageFileModule {
  public:
-  void setEncodeThreads(int threads) override { OIIO::attribute("exr_threads", std::max(1, threads)); }
+  void setEncodeThreads(int threads) override { OIIO::attribute("exr_threads", std::max(0, threads)); }
 
-  std::unique_ptr<OiioWriter> open(const std::string& formatName, const std::string& path, const OiioImageSpec& s,
-                                   std::string* error) override {
+  std::unique_ptr<ImageFileWriter> open(ImageFormat format, const std::string& path, const ImageFileSpec& s,
+                                        std::string* error) override {
+    const std::string formatName = reyes::formatName(format);
     auto out = OIIO::ImageOutput::create(formatName);
     if (!out) {
       *error = "OpenImageIO has no " + formatName + " writer: " + OIIO::geterror();
@@ -74,7 +76,8 @@ class Module final : public OiioModule {
     spec.full_y = 0;
     spec.full_width = s.fullWidth;
     spec.full_height = s.fullHeight;
-    for (const auto& [name, value] : s.attributes) spec.attribute(name, value);
+    if (!s.software.empty()) spec.attribute("Software", s.software);
+    if (!s.compression.empty()) spec.attribute("compression", s.compression);
     if (s.unassociatedAlpha) spec.attribute("oiio:UnassociatedAlpha", 1);
     if (!out->open(path, spec)) {
       *error = out->geterror();
@@ -88,7 +91,7 @@ class Module final : public OiioModule {
 }  // namespace
 }  // namespace reyes
 
-extern "C" __attribute__((visibility("default"))) reyes::OiioModule* reyesOiioModule() {
+extern "C" __attribute__((visibility("default"))) reyes::ImageFileModule* reyesImageFileModule() {
   static reyes::Module module;
   return &module;
 }
