@@ -13,7 +13,7 @@
 
 #include "core/io/display_output.h"
 #include "core/io/image_writer.h"
-#include "core/render/frame_context.h"
+#include "core/render/frame_layout.h"
 #include "core/util/process_time.h"
 #include "dispatcher/bucket_scheduler.h"
 #include "dispatcher/farm_stats.h"
@@ -63,7 +63,7 @@ struct ServerTally {
 // The frame being rendered.
 struct ActiveFrame {
   const FramePlan* plan;
-  std::unique_ptr<FrameContext> context;
+  std::unique_ptr<FrameLayout> context;  // no sample pattern: the servers sample
   std::unique_ptr<DisplayStreams> displays;  // declared before the film that streams into it
   std::unique_ptr<Film> film;
   std::unique_ptr<BucketScheduler> scheduler;
@@ -402,7 +402,7 @@ void Dispatcher::waitForServers(size_t wanted, const std::string& why) {
 void Dispatcher::renderFrame(const FramePlan& plan) {
   ActiveFrame f;
   f.plan = &plan;
-  f.context = std::make_unique<FrameContext>(plan.options, plan.frameNumber, sink_);
+  f.context = std::make_unique<FrameLayout>(plan.options);
   const Camera& camera = f.context->camera;
   const int buckets = f.context->layout.count();
   // The images are written while tiles arrive: rows go out as they complete.
@@ -436,6 +436,7 @@ void Dispatcher::renderFrame(const FramePlan& plan) {
   const auto start = Clock::now();
   if (options_.progress) bar_ = std::make_unique<ProgressBar>("frame " + std::to_string(plan.frameNumber));
   std::optional<Clock::time_point> alone;
+  handOutBuckets();  // before the first wait: a short frame does not wait a poll timeout to start
   while (!frame_->scheduler->complete()) {
     if (links_.empty()) {
       if (!alone) {

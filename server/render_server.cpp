@@ -380,7 +380,12 @@ int RenderServer::run() {
   auto lastHello = Clock::now() - std::chrono::hours(1);
   lastHeard_ = lastSent_ = Clock::now();
   while (exitCode_ < 0) {
-    zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}, {nullptr, wake_[0], ZMQ_POLLIN, 0}};
+    // A due hello (the first one at once) waits for the socket to become
+    // writable, which with ZMQ_IMMEDIATE is the moment a dispatcher is
+    // connected: a short frame does not wait a poll timeout for its server.
+    const bool helloDue = !welcomed_ && secondsSince(lastHello) >= 1.0;
+    const short socketEvents = ZMQ_POLLIN | (helloDue ? ZMQ_POLLOUT : 0);
+    zmq::pollitem_t items[] = {{socket_.handle(), 0, socketEvents, 0}, {nullptr, wake_[0], ZMQ_POLLIN, 0}};
     zmq::poll(items, 2, std::chrono::milliseconds(50));
     if (items[0].revents & ZMQ_POLLIN) {
       zmq::message_t message;
@@ -396,7 +401,7 @@ int RenderServer::run() {
     }
     sendFinished();
     if (!welcomed_) {
-      if (secondsSince(lastHello) >= 1.0) {
+      if (helloDue && (items[0].revents & ZMQ_POLLOUT)) {
         sayHello();
         lastHello = Clock::now();
       }
