@@ -1,9 +1,9 @@
 # Thin wrapper: make demo | make test | make bench (every benchmark report:
-# bench-render, bench-farm, bench-error, bench-skip). Each installs what is
+# bench-startup, bench-render, bench-farm, bench-error, bench-skip). Each installs what is
 # missing (deploy/install-deps.sh, Debian packages) and builds with CMake.
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build test demo bench bench-render bench-farm bench-error bench-skip clean
+.PHONY: all deps configure build test demo bench bench-startup bench-render bench-farm bench-error bench-skip clean
 
 all: build
 
@@ -27,7 +27,11 @@ demo: build
 	build/bin/reyes-dispatch scenes/demo.rib --local 2 --progress --stats out/demo-stats.json
 	@python3 -c 'import json; one, two = (json.load(open(f))["wall_seconds"] for f in ("out/demo-stats-1server.json", "out/demo-stats.json")); print(f"demo: 1 server {one:.2f} s, 2 servers {two:.2f} s, speedup {one / two:.2f}x")'
 
-bench: bench-render bench-farm bench-error bench-skip
+bench: bench-startup bench-render bench-farm bench-error bench-skip
+
+# Small frames, whole process on one core: out/bench/startup_benchmark.md.
+bench-startup: build
+	python3 tests/bench/startup_benchmark.py
 
 bench-render: build
 	python3 tests/bench/render_benchmark.py

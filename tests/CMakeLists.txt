@@ -104,6 +104,12 @@ endif()
 add_test(NAME bench_reference_math
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bench/error_vs_time.py --self-test)
 set_tests_properties(bench_reference_math PROPERTIES TIMEOUT 60)
+# The start-up benchmark runs end to end, once per case (its numbers are
+# reported, not asserted: unit tests hold no timing).
+add_test(NAME bench_startup_runs
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bench/startup_benchmark.py --runs 1
+                 --build ${CMAKE_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/bench_startup)
+set_tests_properties(bench_startup_runs PROPERTIES TIMEOUT 120)
 
 # Scene loading as a render server does it, without rendering: run under
 # callgrind by bench/load_benchmark.py for instructions per phase.

@@ -3,9 +3,11 @@
 
 Renders every benchmark scene over a sweep of PixelSamples (1x1 .. 8x8) and
 ShadingRate (4 .. 0.25) with `reyes --threads 1 --stats`, and for every point
-records wall time, CPU time, peak memory and the error against a reference on
-linear float images (OpenEXR, read with OpenImageIO): RMSE, PSNR and the
-largest pixel error over the RGBA channels.
+records the time of the whole process on one pinned core (taskset: wall, with
+CPU beside it; start-up, parse, render and write all count: the user's time),
+peak memory and the error against a reference on linear float images
+(OpenEXR, read with OpenImageIO): RMSE, PSNR and the largest pixel error over
+the RGBA channels.
 
 References are truth, not the renderer's last output:
 - analytic scenes (written by this script): a disk and a convex polygon of
@@ -62,6 +64,7 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import process_timing  # noqa: E402
 import reference_images as ref  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -302,14 +305,11 @@ def all_scenes():
 class Renderer:
     def __init__(self, reyes, work, repeats=1):
         self.reyes, self.work, self.count, self.repeats = reyes, work, 0, repeats
-        self.overhead = 0.0
-        # The CPU time of a process that renders nothing (loading the libraries,
-        # OpenImageIO's plugins): the same for every point, so it is taken off.
-        empty = 'Format 1 1 1\nQuantize "rgba" 0 0 0 0\nWorldBegin\nWorldEnd\n'
-        self.overhead = min(self.render(empty)[1]["cpu_seconds"] for _ in range(5))
 
     def render(self, rib, threads=1):
-        """Render RIB text; returns (rgba float image H x W x 4, stats dict)."""
+        """Render RIB text; returns (rgba float image H x W x 4, stats dict). One
+        thread runs on one pinned core and adds the whole process's
+        "process_wall_seconds" and "process_cpu_seconds" to the stats."""
         import OpenImageIO as oiio
         self.count += 1
         tag = os.path.join(self.work, f"r{self.count}")
@@ -317,11 +317,13 @@ class Renderer:
             f.write(rib)
         cmd = [self.reyes, tag + ".rib", "-o", tag + ".exr", "--threads", str(threads), "--stats", tag + ".json",
                "--quiet"]
-        done = subprocess.run(cmd, capture_output=True, text=True)
+        timed = process_timing.run(cmd, pinned=threads == 1, check=False, capture_output=True, text=True)
+        done = timed.completed
         if done.returncode != 0:
             raise RuntimeError(f"{' '.join(cmd)} failed ({done.returncode}):\n{done.stderr}")
         with open(tag + ".json") as f:
             stats = json.load(f)
+        stats["process_wall_seconds"], stats["process_cpu_seconds"] = timed.wall, timed.cpu
         image = oiio.ImageInput.open(tag + ".exr")
         if image is None:
             raise RuntimeError("cannot read " + tag + ".exr: " + oiio.geterror())
@@ -377,15 +379,15 @@ class References:
 def measure(renderer, scene, s, truth, quick, extra_truths=()):
     rib = scene_rib(scene, s, quick)
     image, stats = renderer.render(rib)
-    wall, cpu = stats["wall_seconds"], stats["cpu_seconds"]
+    wall, cpu = stats["process_wall_seconds"], stats["process_cpu_seconds"]
     for _ in range(renderer.repeats - 1):  # the image is the same: only the times vary
         again = renderer.render(rib)[1]
-        wall, cpu = min(wall, again["wall_seconds"]), min(cpu, again["cpu_seconds"])
+        wall, cpu = min(wall, again["process_wall_seconds"]), min(cpu, again["process_cpu_seconds"])
     if image.shape != truth.shape:
         raise RuntimeError(f"{scene.name}: image {image.shape} but reference {truth.shape}")
     row = dict(scene=scene.name, pixel_samples=s.samples, shading_rate=s.rate, pattern=s.pattern or "default",
                filter=f"{s.filter[0]} {s.filter[1]}" if s.filter else "scene", seed=s.seed,
-               render_cpu_seconds=max(1e-3, cpu - renderer.overhead), wall_seconds=wall, cpu_seconds=cpu,
+               wall_seconds=wall, cpu_seconds=cpu, in_process_wall_seconds=stats["wall_seconds"],
                peak_memory_bytes=stats["peak_memory_bytes"],
                rmse=ref.rmse(image, truth), psnr=ref.psnr(image, truth), max_error=ref.max_abs(image, truth))
     for label, other in extra_truths:
@@ -466,14 +468,14 @@ def plot_sweep(rows, path):
     names = list(dict.fromkeys(r["scene"] for r in rows))
     cmap = plt.get_cmap("tab20")
     for k, name in enumerate(names):
-        pts = [(r["render_cpu_seconds"], r["rmse"], r) for r in rows if r["scene"] == name]
+        pts = [(r["wall_seconds"], r["rmse"], r) for r in rows if r["scene"] == name]
         colour = cmap(k % 20)
         ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=10, color=colour, alpha=0.35)
         front = [pts[i] for i in pareto([(p[0], p[1]) for p in pts])]
         ax.plot([p[0] for p in front], [p[1] for p in front], "-o", ms=4, color=colour, label=name)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlabel("CPU time, one thread, above an empty render (s)")
+    ax.set_xlabel("wall time of the whole process, one pinned core (s)")
     ax.set_ylabel("RMSE against the reference (linear RGBA)")
     ax.set_title("Error against time: PixelSamples 1..8 x ShadingRate 4..0.25\n"
                  "faint: every point; line: the Pareto front")
@@ -523,15 +525,15 @@ def plot_filters(rows, path):
         for filt in dict.fromkeys(r["filter"] for r in rows):
             sub = sorted((r for r in rows if r["scene"] == name and r["filter"] == filt),
                          key=lambda r: r["pixel_samples"])
-            ax0.plot([r["render_cpu_seconds"] for r in sub], [r["rmse"] for r in sub], "-o", ms=3, label=filt)
-            ax1.plot([r["render_cpu_seconds"] for r in sub], [r["rmse_vs_box"] for r in sub], "-o", ms=3, label=filt)
+            ax0.plot([r["wall_seconds"] for r in sub], [r["rmse"] for r in sub], "-o", ms=3, label=filt)
+            ax1.plot([r["wall_seconds"] for r in sub], [r["rmse_vs_box"] for r in sub], "-o", ms=3, label=filt)
         ax0.set_title(f"{name}: sampling error (vs truth through the same filter)", fontsize=9)
         ax1.set_title(f"{name}: error vs box-filtered truth (sampling + blur)", fontsize=9)
         for ax in (ax0, ax1):
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.grid(True, which="both", alpha=0.3)
-            ax.set_xlabel("render CPU time (s)", fontsize=8)
+            ax.set_xlabel("whole-process wall time, one core (s)", fontsize=8)
         ax0.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
@@ -551,7 +553,7 @@ def geo_mean(values):
     return math.exp(sum(math.log(v) for v in values) / len(values)) if values else float("nan")
 
 
-def write_report(path, rows, scenes, refs, args, seconds, ref_check, overhead):
+def write_report(path, rows, scenes, refs, args, seconds, ref_check):
     sweep = [r for r in rows if r["study"] == "sweep"]
     pats = [r for r in rows if r["study"] == "patterns"]
     filts = [r for r in rows if r["study"] == "filters"]
@@ -560,10 +562,9 @@ def write_report(path, rows, scenes, refs, args, seconds, ref_check, overhead):
     out.append(f"Generated by `tests/bench/error_vs_time.py{' --quick' if args.quick else ''}` in {seconds / 60:.1f} "
                f"min on {platform.node()} ({os.cpu_count()} cores, {platform.processor() or platform.machine()}), "
                f"build `{os.path.relpath(args.build, ROOT)}`. Every render: `reyes --threads 1 --stats`. Time is "
-               f"*render CPU seconds*: the process's CPU time, least of {args.repeats} run(s), minus that of a "
-               f"process rendering an empty 1x1 frame ({overhead:.3f} s: loading libraries and OpenImageIO "
-               "plugins); CPU time rather than wall time because the machine is shared (wall seconds are in "
-               "the CSV). Errors are over linear float RGBA (OpenEXR, Quantize off).")
+               f"the *wall time of the whole process on one pinned core* (`taskset`: start-up, parse, render and "
+               f"the image write, what the user waits for), least of {args.repeats} run(s); its CPU time is beside "
+               "it in the full table and the CSV. Errors are over linear float RGBA (OpenEXR, Quantize off).")
     out += ["", "![error against time](error_vs_time.png)", ""]
     out += ["## Scenes and references", "", "| scene | what | reference | reference error |", "|---|---|---|---|"]
     for s in scenes:
@@ -583,7 +584,7 @@ def write_report(path, rows, scenes, refs, args, seconds, ref_check, overhead):
                 + ", ".join(f"{k} RMSE {fmt(v, 3)}" for k, v in ref_check["rmse"].items()) + "."]
     # Headline: ShadingRate 1.
     samples = sorted({r["pixel_samples"] for r in sweep})
-    out += ["", "## Headline: ShadingRate 1", "", "RMSE and render CPU seconds at each PixelSamples (default pattern, "
+    out += ["", "## Headline: ShadingRate 1", "", "RMSE and whole-process wall seconds at each PixelSamples (default pattern, "
             "the scene's own filter; box 1x1 for the analytic scenes).", ""]
     out.append("| scene | " + " | ".join(f"{n}x{n} RMSE | {n}x{n} s" for n in samples) + " |")
     out.append("|---|" + "---|---|" * len(samples))
@@ -591,7 +592,7 @@ def write_report(path, rows, scenes, refs, args, seconds, ref_check, overhead):
         cells = []
         for n in samples:
             r = [x for x in sweep if x["scene"] == s.name and x["pixel_samples"] == n and x["shading_rate"] == 1]
-            cells += [fmt(r[0]["rmse"], 3), fmt(r[0]["render_cpu_seconds"], 3)] if r else ["", ""]
+            cells += [fmt(r[0]["rmse"], 3), fmt(r[0]["wall_seconds"], 3)] if r else ["", ""]
         out.append(f"| {s.name} | " + " | ".join(cells) + " |")
     # Pareto fronts.
     out += ["", "## Pareto fronts (cheapest settings for each error level)", ""]
@@ -599,9 +600,9 @@ def write_report(path, rows, scenes, refs, args, seconds, ref_check, overhead):
         pts = [r for r in sweep if r["scene"] == s.name]
         if not pts:
             continue
-        front = [pts[i] for i in pareto([(r["render_cpu_seconds"], r["rmse"]) for r in pts])]
+        front = [pts[i] for i in pareto([(r["wall_seconds"], r["rmse"]) for r in pts])]
         out.append(f"- **{s.name}**: " + ", ".join(
-            f"{r['pixel_samples']}x{r['pixel_samples']}/SR {r['shading_rate']} ({fmt(r['render_cpu_seconds'], 3)} s, "
+            f"{r['pixel_samples']}x{r['pixel_samples']}/SR {r['shading_rate']} ({fmt(r['wall_seconds'], 3)} s, "
             f"{fmt(r['rmse'], 3)})" for r in front))
     # Patterns.
     if pats:
@@ -609,7 +610,7 @@ def write_report(path, rows, scenes, refs, args, seconds, ref_check, overhead):
                 "RMSE at ShadingRate 1, mean over seeds; last column: geometric mean over scenes of the ratio to "
                 "cmj at the same PixelSamples (below 1 is better than cmj).", ""]
         samples = sorted({r["pixel_samples"] for r in pats})
-        out.append("| pattern | " + " | ".join(f"{n}x{n}" for n in samples) + " | mean render CPU s (all points) |")
+        out.append("| pattern | " + " | ".join(f"{n}x{n}" for n in samples) + " | mean wall s (all points) |")
         out.append("|---|" + "---|" * len(samples) + "---|")
         mean = {}
         for r in pats:
@@ -622,7 +623,7 @@ def write_report(path, rows, scenes, refs, args, seconds, ref_check, overhead):
                 ratios = [mean[(sc, p, n)] / mean[(sc, "cmj", n)] for sc in names
                           if (sc, p, n) in mean and mean[(sc, "cmj", n)] > 0]
                 cells.append(fmt(geo_mean(ratios), 3))
-            wall = np.mean([r["render_cpu_seconds"] for r in pats if r["pattern"] == p])
+            wall = np.mean([r["wall_seconds"] for r in pats if r["pattern"] == p])
             out.append(f"| {p} | " + " | ".join(cells) + f" | {fmt(float(wall), 3)} |")
         out += ["", "Per scene (RMSE):", "", "| scene | pattern | " + " | ".join(f"{n}x{n}" for n in samples) + " |",
                 "|---|---|" + "---|" * len(samples)]
@@ -653,18 +654,19 @@ def write_report(path, rows, scenes, refs, args, seconds, ref_check, overhead):
                 cells = []
                 for n in samples:
                     r = sub.get(n)
-                    cells += [fmt(r["rmse"], 3), fmt(r["rmse_vs_box"], 3), fmt(r["render_cpu_seconds"], 3)] if r else [""] * 3
+                    cells += [fmt(r["rmse"], 3), fmt(r["rmse_vs_box"], 3), fmt(r["wall_seconds"], 3)] if r else [""] * 3
                 out.append(f"| {filt} | {fmt(first['blur_rmse'], 3)} | {fmt(first['undershoot'], 3)} | "
                            f"{fmt(first['overshoot'], 3)} | " + " | ".join(cells) + " |")
             out.append("")
     out += ["", "## Full sweep", "", "Every point is in `error_vs_time.csv` (columns: study, scene, pattern, filter, "
-            "pixel_samples, shading_rate, seed, wall_seconds, cpu_seconds, peak_memory_bytes, rmse, psnr, "
+            "pixel_samples, shading_rate, seed, wall_seconds, cpu_seconds (whole process, one core), "
+            "in_process_wall_seconds, peak_memory_bytes, rmse, psnr, "
             "max_error, ...).", ""]
-    out.append("| scene | PixelSamples | ShadingRate | render CPU s | wall s | CPU s | peak MB | RMSE | PSNR dB | max error |")
+    out.append("| scene | PixelSamples | ShadingRate | wall s | CPU s | in-process wall s | peak MB | RMSE | PSNR dB | max error |")
     out.append("|---|---|---|---|---|---|---|---|---|---|")
     for r in sweep:
         out.append(f"| {r['scene']} | {r['pixel_samples']}x{r['pixel_samples']} | {r['shading_rate']} | "
-                   f"{fmt(r['render_cpu_seconds'], 3)} | {fmt(r['wall_seconds'], 3)} | {fmt(r['cpu_seconds'], 3)} | {r['peak_memory_bytes'] / 2**20:.0f} | "
+                   f"{fmt(r['wall_seconds'], 3)} | {fmt(r['cpu_seconds'], 3)} | {fmt(r['in_process_wall_seconds'], 3)} | {r['peak_memory_bytes'] / 2**20:.0f} | "
                    f"{fmt(r['rmse'], 3)} | {fmt(r['psnr'], 3)} | {fmt(r['max_error'], 3)} |")
     with open(path, "w") as f:
         f.write("\n".join(out) + "\n")
@@ -817,12 +819,11 @@ def main():
         done[0] += 1
         print(f"[{row['study']} {done[0]}] {row['scene']:>13} {row['pixel_samples']}x{row['pixel_samples']} "
               f"SR {row['shading_rate']:<4} {row['pattern']:>8} {row['filter']:>24}: RMSE {row['rmse']:.3g} "
-              f"in {row['render_cpu_seconds']:.3f} s  ({time.time() - start:.0f} s elapsed)", flush=True)
+              f"in {row['wall_seconds']:.3f} s  ({time.time() - start:.0f} s elapsed)", flush=True)
 
     with tempfile.TemporaryDirectory(prefix="evt-") as work:
         renderer = Renderer(reyes, work, args.repeats if args.repeats else (1 if args.quick else 2))
         args.repeats = renderer.repeats
-        overhead = renderer.overhead
         refs = References(renderer, args.quick)
         rows = run_sweep(renderer, refs, scenes, args.quick, log)
         if not args.no_studies:
@@ -857,8 +858,7 @@ def main():
         plot_patterns([r for r in rows if r["study"] == "patterns"], os.path.join(args.out, "error_vs_time_patterns.png"))
     if any(r["study"] == "filters" for r in rows):
         plot_filters([r for r in rows if r["study"] == "filters"], os.path.join(args.out, "error_vs_time_filters.png"))
-    write_report(os.path.join(args.out, "error_vs_time.md"), rows, scenes, refs, args, time.time() - start, ref_check,
-                 overhead)
+    write_report(os.path.join(args.out, "error_vs_time.md"), rows, scenes, refs, args, time.time() - start, ref_check)
     os.makedirs(os.path.join(ROOT, "docs", "images"), exist_ok=True)
     shutil.copy(os.path.join(args.out, "error_vs_time.png"), os.path.join(ROOT, "docs", "images", "error_vs_time.png"))
     print(f"error_vs_time: {len(rows)} renders in {(time.time() - start) / 60:.1f} min; wrote "

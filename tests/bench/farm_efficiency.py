@@ -6,13 +6,16 @@ and with the farm at 1, 2, 4 and 8 single-threaded local servers
 (`reyes-dispatch --local N --server-threads 1`), each `--runs` times (median),
 and reports for every farm size:
 
-- wall time and speedup T1/TN against the single process;
-- parallel efficiency T1/(N*TN), and the same against reyes confined to one
-  core (taskset), whose wall time is a one-processor time (reyes --threads 1
-  compresses its image on a second core): only meaningful while N <= the cores of this
+- wall time of the whole command and, beside it, the CPU time the kernel
+  counted for it and every process it waited for (the local servers);
+- speedup T1/TN, where T1 is the whole `reyes --threads 1` process confined
+  to one core (taskset), a one-processor time (unconfined, reyes compresses
+  its image on a second core; that run is shown too);
+- parallel efficiency T1/(N*TN): only meaningful while N <= the cores of this
   machine (more servers than cores just take turns on the same cores);
-- work efficiency: the single process's CPU time / (CPU time of all servers +
-  the dispatcher's), meaningful for every N because it counts work, not time;
+- work efficiency: the one-core reyes's CPU time / the farm's (all servers,
+  the dispatcher, their start-up included), meaningful for every N because
+  it counts work, not time;
 - the redundant work split out: scene load and sort in CPU seconds (every server loads and
   sorts the whole scene), grids diced more than once (a grid that straddles
   buckets rendered by different servers is diced by each), bytes moved;
@@ -42,6 +45,9 @@ import subprocess
 import sys
 import tempfile
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import process_timing  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DEFAULT_SCENES = ["scenes/bench/spheres4000.rib", "scenes/demo.rib"]
@@ -160,15 +166,10 @@ def farm_command(bins, scene, out, stats, servers):
             "--stats", stats]
 
 
-def one_core_prefix():
-    """taskset confining a command to one of the CPUs this process may use."""
-    return ["taskset", "-c", str(min(os.sched_getaffinity(0)))]
-
-
 def reyes_run(bins, scene, work, tag, timeout, one_core=False):
     out, stats, log = (os.path.join(work, tag + ext) for ext in (".exr", ".json", ".log"))
     cmd = reyes_command(bins, scene, out, stats)
-    wall, measured_cpu = run_timed(one_core_prefix() + cmd if one_core else cmd, log, timeout)
+    wall, measured_cpu = run_timed(process_timing.one_core() + cmd if one_core else cmd, log, timeout)
     s = load_json(stats, "reyes")
     require(s, ("wall_seconds", "cpu_seconds", "totals"), f"reyes stats {stats}")
     require(s["totals"], ("diced",), f"reyes stats {stats} totals")
@@ -225,16 +226,16 @@ def median_of(runs):
 
 
 def derive(single, one_core, farm, servers, one_server_load_sort):
-    t1, tn = single["wall_seconds"], farm["wall_seconds"]
+    # T1 is reyes confined to one core: `reyes --threads 1` alone compresses
+    # its image on a second core while it renders, so its wall time is not a
+    # one-processor time.
+    t1, tn = one_core["wall_seconds"], farm["wall_seconds"]
     farm["servers"] = servers
     farm["speedup"] = t1 / tn
     farm["parallel_efficiency"] = t1 / (servers * tn)
-    # Against reyes confined to one core: `reyes --threads 1` compresses its
-    # image (and loads OpenImageIO) on a second core while it renders, so its
-    # wall time is not a one-processor time.
-    farm["parallel_efficiency_one_core"] = one_core["wall_seconds"] / (servers * tn)
     farm["parallel_efficiency_meaningful"] = servers <= (os.cpu_count() or 1)
-    farm["work_efficiency"] = single["cpu_seconds"] / farm["cpu_seconds"]
+    # Whole processes as the kernel counts them: start-up is work too.
+    farm["work_efficiency"] = one_core["measured_cpu_seconds"] / farm["measured_cpu_seconds"]
     farm["extra_grids_diced"] = farm["grids_diced"] - single["grids_diced"]
     # N servers and a dispatcher start where the single process starts once.
     farm["extra_process_start_cpu_seconds"] = servers * PROCESS_START_CPU[0]
@@ -354,21 +355,21 @@ def markdown(report):
         if "single" in r:
             s = r["single"]
             c = r["single_one_core"]
-            lines += ["| run | wall (s) | speedup T1/TN | parallel eff. | parallel eff. vs one core | CPU (s) "
+            lines += ["| run | wall (s) | CPU (s) | speedup T1/TN | parallel eff. "
                       "| work eff. | load+sort Σ (s) | extra load+sort (s) | extra process start (s) "
                       "| extra grids diced | MiB moved | duplicate tiles | image |",
-                      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
-                      f"| reyes --threads 1 | {s['wall_seconds']:.2f} | 1.00 | | | {s['cpu_seconds']:.2f} | | | | | "
+                      "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+                      f"| reyes --threads 1, on one core (T1) | {c['wall_seconds']:.2f} | "
+                      f"{c['measured_cpu_seconds']:.2f} | 1.00 | | | | | | "
                       f"({s['grids_diced']:.0f} grids) | | | reference |",
-                      f"| reyes --threads 1, on one core | {c['wall_seconds']:.2f} | | | | {c['cpu_seconds']:.2f} "
-                      "| | | | | | | | |"]
+                      f"| reyes --threads 1, unconfined | {s['wall_seconds']:.2f} | {s['measured_cpu_seconds']:.2f} "
+                      "| | | | | | | | | | |"]
             for f in r["farm"]:
                 par = percent(f["parallel_efficiency"]) + ("" if f["parallel_efficiency_meaningful"] else " *")
                 extra_ls = f"{f['extra_load_sort_seconds']:.2f}" if "extra_load_sort_seconds" in f else ""
                 lines.append(
                     f"| farm, {f['servers']} server{'s' if f['servers'] > 1 else ''} | {f['wall_seconds']:.2f} "
-                    f"| {f['speedup']:.2f} | {par} | {percent(f['parallel_efficiency_one_core'])} "
-                    f"| {f['cpu_seconds']:.2f} | {percent(f['work_efficiency'])} "
+                    f"| {f['measured_cpu_seconds']:.2f} | {f['speedup']:.2f} | {par} | {percent(f['work_efficiency'])} "
                     f"| {f['load_sort_seconds']:.2f} | {extra_ls} | {f['extra_process_start_cpu_seconds']:.2f} "
                     f"| {f['extra_grids_diced']:.0f} "
                     f"| {f['bytes_moved'] / 2**20:.1f} | {f['duplicate_tiles']:.0f} "
@@ -381,15 +382,15 @@ def markdown(report):
         "Notes:",
         "",
         f"- Median of {report['runs']} run(s) each, taken in rounds (reyes, then each farm size, then again). Wall time is measured around the whole command (process start,"
-        " scene load, render, image write, server shutdown); CPU is the single process's own, and for the farm"
-        " the sum over all servers plus the dispatcher's.",
-        "- Parallel efficiency vs one core uses for T1 the wall time of reyes confined to one core (taskset):"
-        " `reyes --threads 1` compresses its image on a second core while it renders, so its own wall time"
+        " scene load, render, image write, server shutdown); CPU is what the kernel counted for the command and"
+        " the processes it waited for (for the farm: the dispatcher and all its local servers), start-up included.",
+        "- T1 is the wall time of the whole reyes process confined to one core (taskset):"
+        " `reyes --threads 1` alone compresses its image on a second core while it renders, so its own wall time"
         " is not a one-processor time.",
         f"- Parallel efficiency T1/(N·TN) is meaningful only up to N = {cores} on this {cores}-core machine;"
         " the values marked * run more servers than cores, so they share cores and say nothing about scaling.",
-        "- Work efficiency = single-process CPU / (all servers' CPU + dispatcher CPU): meaningful for every N,"
-        " since it counts work done, not time.",
+        "- Work efficiency = one-core reyes's CPU / the farm's CPU (all servers + dispatcher, whole processes):"
+        " meaningful for every N, since it counts work done, not time.",
         "- Redundant work: every server loads and sorts the whole scene (load+sort Σ, CPU seconds; 'extra' is Σ minus the one"
         " server's load+sort), a grid straddling buckets of different servers is diced by each"
         " ('extra grids diced' = Σ servers' grids − reyes's), and bytes moved = scene out + tiles back.",
@@ -412,9 +413,9 @@ def markdown(report):
     for r in report["scenes"]:
         for f in r["farm"]:
             if f["servers"] == cores and "single" in r:
-                ceiling = r["single"]["wall_seconds"] / f["cpu_seconds"]
-                lines.append(f"- {r['scene']}, {cores} servers: the farm used {f['cpu_seconds']:.2f} s of CPU, so"
-                             f" its wall time is at least {f['cpu_seconds'] / cores:.2f} s and its parallel"
+                ceiling = r["single_one_core"]["wall_seconds"] / f["measured_cpu_seconds"]
+                lines.append(f"- {r['scene']}, {cores} servers: the farm used {f['measured_cpu_seconds']:.2f} s of CPU, so"
+                             f" its wall time is at least {f['measured_cpu_seconds'] / cores:.2f} s and its parallel"
                              f" efficiency at most T1/CPU = {percent(ceiling)} (measured"
                              f" {percent(f['parallel_efficiency'])}).")
     if report["load_average_before"] > 0.5:

@@ -3,10 +3,13 @@
 
 Renders the sphere benchmark scene (scenes/bench/spheres4000.rib: 4000 matte
 and plastic spheres, 1280x720, PixelSamples 4 4, ShadingRate 1) with
-`reyes --threads 1`, several times, and reports the median wall time against
-the peers' figures on this kind of machine (openRender 3.7 s, Aqsis 6.3 s).
-It also renders the scene at 2x and 4x the pixel count to show that peak
-memory grows only by the image buffers, not by the work in flight.
+`reyes --threads 1`, several times, and reports the median wall time of the
+whole process on one pinned core (taskset: start-up, parse, render and the
+image write all count), with its CPU time beside it, against the peers'
+figures on this kind of machine (openRender 3.7 s, Aqsis 6.3 s). The
+in-process figures of --stats (phase times, the write's tail) are kept as
+detail. It also renders the scene at 4x and 16x the pixel count to show that
+peak memory grows only by the image buffers, not by the work in flight.
 
 Writes out/bench/render_benchmark.json and out/bench/render_benchmark.md.
 
@@ -19,7 +22,9 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import process_timing  # noqa: E402
 
 PEERS = {"openRender": 3.7, "Aqsis": 6.3}
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -31,13 +36,11 @@ def render(reyes, scene_text, threads, workdir, tag):
         f.write(scene_text)
     stats = os.path.join(workdir, tag + ".json")
     out = os.path.join(workdir, tag + ".exr")
-    start = time.monotonic()
-    subprocess.run([reyes, rib, "-o", out, "--threads", str(threads), "--stats", stats, "--quiet"], check=True)
-    command_seconds = time.monotonic() - start
+    t = process_timing.run([reyes, rib, "-o", out, "--threads", str(threads), "--stats", stats, "--quiet"])
     with open(stats) as f:
         report = json.load(f)
-    # The whole command, process start-up (loading the shared libraries) included.
-    report["command_seconds"] = command_seconds
+    # The whole process on one core: what the user waits for.
+    report["command_seconds"], report["command_cpu_seconds"] = t.wall, t.cpu
     return report
 
 
@@ -54,9 +57,10 @@ def main():
 
     with tempfile.TemporaryDirectory() as work:
         runs = [render(reyes, scene, 1, work, f"run{k}") for k in range(args.runs)]
-        walls = [r["wall_seconds"] for r in runs]
+        walls = [r["command_seconds"] for r in runs]
         median = statistics.median(walls)
-        command = statistics.median(r["command_seconds"] for r in runs)
+        cpu = statistics.median(r["command_cpu_seconds"] for r in runs)
+        in_process = statistics.median(r["wall_seconds"] for r in runs)
         # Without what is left of writing the EXR after the last bucket.
         render_only = statistics.median(r["wall_seconds"] - sum(f["write_seconds"] for f in r["frames"]) for r in runs)
         base = runs[0]
@@ -66,17 +70,18 @@ def main():
             # The film streams rows to the file: memory should follow the work in
             # flight (buckets, split trees), not the pixel count.
             sizes.append({"resolution": f"{w}x{h}", "pixels": w * h, "peak_memory_mib": s["peak_memory_bytes"] / 2**20,
-                          "wall_seconds": s["wall_seconds"]})
+                          "wall_seconds": s["command_seconds"], "cpu_seconds": s["command_cpu_seconds"]})
 
     t = base["totals"]
     report = {
         "scene": "scenes/bench/spheres4000.rib",
         "threads": 1,
-        "runs": walls,
+        "timing": "whole process on one pinned core (taskset), median",
+        "runs_wall_seconds": walls,
         "median_wall_seconds": median,
-        "median_command_seconds": command,
+        "median_cpu_seconds": cpu,
+        "median_in_process_wall_seconds": in_process,
         "median_render_seconds_without_output": render_only,
-        "cpu_seconds": base["cpu_seconds"],
         "peak_memory_mib": base["peak_memory_bytes"] / 2**20,
         "micropolygons": t["micropolygons"],
         "grids": t["grids"],
@@ -85,7 +90,6 @@ def main():
         "speedup_vs_peers": {k: v / median for k, v in PEERS.items()},
         "goal": "at most half of openRender's time: <= %.2f s" % (PEERS["openRender"] / 2),
         "goal_met": median <= PEERS["openRender"] / 2,
-        "goal_met_by_whole_command": command <= PEERS["openRender"] / 2,
         "memory_by_resolution": sizes,
     }
     with open(os.path.join(args.out, "render_benchmark.json"), "w") as f:
@@ -93,21 +97,25 @@ def main():
     lines = [
         "# Render benchmark: 4000 spheres, 1280x720, PixelSamples 4 4, ShadingRate 1, one thread",
         "",
-        "| renderer | wall time (s) | relative |",
-        "|---|---|---|",
-        f"| NetReyes (median of {len(walls)}, in-process wall_seconds) | {median:.2f} | 1.00 |",
-        f"| NetReyes, the whole command (process start-up included) | {command:.2f} | |",
-        f"| NetReyes, without the EXR's tail after the last bucket | {render_only:.2f} | |",
+        f"`reyes --threads 1`, the whole process on one core (`taskset`), median of {len(walls)} runs.",
+        "",
+        "| renderer | wall time (s) | CPU time (s) | relative |",
+        "|---|---|---|---|",
+        f"| NetReyes, whole process on one core | {median:.2f} | {cpu:.2f} | 1.00 |",
+        f"| NetReyes, in-process wall_seconds (detail) | {in_process:.2f} | | |",
+        f"| NetReyes, in-process, without the EXR's tail after the last bucket (detail) | {render_only:.2f} | | |",
     ]
     for name, secs in PEERS.items():
-        lines.append(f"| {name} (quoted) | {secs:.2f} | {secs / median:.2f}x slower |")
-    lines += ["", f"Goal: at most {PEERS['openRender'] / 2:.2f} s: {'met' if report['goal_met'] else 'NOT met'} "
-              f"in-process, {'met' if report['goal_met_by_whole_command'] else 'NOT met'} by the whole command.",
+        lines.append(f"| {name} (quoted) | {secs:.2f} | | {secs / median:.2f}x slower |")
+    lines += ["", f"Goal: at most {PEERS['openRender'] / 2:.2f} s for the whole process on one core: "
+              f"{'met' if report['goal_met'] else 'NOT met'}.",
               f"Micropolygons: {t['micropolygons']}, grids: {t['grids']}, peak memory {report['peak_memory_mib']:.0f} MiB.",
               "", "Phase times (s): " + ", ".join(f"{k} {v:.2f}" for k, v in t["phase_seconds"].items()),
-              "", "| resolution | pixels | peak memory (MiB) | wall (s) |", "|---|---|---|---|"]
+              "", "One run at each resolution, whole process on one core:", "",
+              "| resolution | pixels | peak memory (MiB) | wall (s) | CPU (s) |", "|---|---|---|---|---|"]
     for s in sizes:
-        lines.append(f"| {s['resolution']} | {s['pixels']} | {s['peak_memory_mib']:.0f} | {s['wall_seconds']:.2f} |")
+        lines.append(f"| {s['resolution']} | {s['pixels']} | {s['peak_memory_mib']:.0f} | {s['wall_seconds']:.2f} | "
+                     f"{s['cpu_seconds']:.2f} |")
     text = "\n".join(lines) + "\n"
     with open(os.path.join(args.out, "render_benchmark.md"), "w") as f:
         f.write(text)

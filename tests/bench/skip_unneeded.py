@@ -7,7 +7,10 @@ hidden behind the first, primitives outside the view, lights that reach
 nothing), or, where the feature is one a scene may ask for (depth output,
 transparency), the scene with and without it, to show what skipping it saves.
 Runs alternate between the two scenes and the median of each is compared, so
-load on the machine affects both alike.
+load on the machine affects both alike. Time is the whole process on one
+pinned core (taskset), wall with CPU beside it: parsing what the image does
+not need counts too. The in-process render time (parse and image write
+excluded) is kept as detail.
 
 Writes out/bench/skip_unneeded.json and out/bench/skip_unneeded.md.
 
@@ -21,7 +24,11 @@ import re
 import shutil
 import statistics
 import subprocess
+import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import process_timing  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
@@ -96,12 +103,13 @@ def render(reyes, text, work, tag):
     with open(rib, "w") as f:
         f.write(text)
     stats = os.path.join(work, tag + ".json")
-    subprocess.run([reyes, rib, "-o", os.path.join(work, tag + ".exr"), "--threads", "1", "--stats", stats,
-                    "--quiet"], check=True)
+    t = process_timing.run([reyes, rib, "-o", os.path.join(work, tag + ".exr"), "--threads", "1", "--stats", stats,
+                            "--quiet"])
     with open(stats) as f:
         s = json.load(f)
     render_seconds = sum(fr["seconds"] - fr["write_seconds"] for fr in s["frames"])
-    return {"wall": s["wall_seconds"], "render": render_seconds, "parse": s["parse_seconds"], "totals": s["totals"]}
+    return {"wall": t.wall, "cpu": t.cpu, "render": render_seconds, "parse": s["parse_seconds"],
+            "totals": s["totals"]}
 
 
 def instructions(reyes, text, work, tag):
@@ -134,6 +142,10 @@ def main():
             for k in range(args.runs):  # alternate, so load drifts hit both
                 a.append(render(reyes, without, work, "a"))
                 b.append(render(reyes, with_, work, "b"))
+            wa = statistics.median(r["wall"] for r in a)
+            wb = statistics.median(r["wall"] for r in b)
+            ca = statistics.median(r["cpu"] for r in a)
+            cb = statistics.median(r["cpu"] for r in b)
             ra = statistics.median(r["render"] for r in a)
             rb = statistics.median(r["render"] for r in b)
             pa = statistics.median(r["parse"] for r in a)
@@ -142,8 +154,9 @@ def main():
             ia = instructions(reyes, without, work, "ia") if count_instructions else None
             ib = instructions(reyes, with_, work, "ib") if count_instructions else None
             results.append({
-                "case": name, "skipped": what, "kind": kind, "render_seconds_without": ra,
-                "render_seconds_with": rb, "ratio": rb / ra, "parse_seconds_without": pa,
+                "case": name, "skipped": what, "kind": kind, "wall_seconds_without": wa, "wall_seconds_with": wb,
+                "ratio": wb / wa, "cpu_seconds_without": ca, "cpu_seconds_with": cb, "render_seconds_without": ra,
+                "render_seconds_with": rb, "render_ratio": rb / ra, "parse_seconds_without": pa,
                 "parse_seconds_with": pb, "micropolygons_without": ta["micropolygons"],
                 "micropolygons_with": tb["micropolygons"], "culled_with": tb["culled"],
                 "occlusion_culled_with": tb["occlusion_culled"], "grids_with": tb["grids"],
@@ -151,7 +164,7 @@ def main():
                 "instruction_ratio": ib / ia if ia and ib else None})
             r = results[-1]
             ir = f"{r['instruction_ratio']:.3f}" if r["instruction_ratio"] else "n/a"
-            print(f"{name:22s} {ra:7.3f} s -> {rb:7.3f} s  ratio {r['ratio']:.3f}  instructions {ir}  "
+            print(f"{name:22s} {wa:7.3f} s -> {wb:7.3f} s  ratio {r['ratio']:.3f}  instructions {ir}  "
                   f"micropolygons {r['micropolygons_without']} -> {r['micropolygons_with']}", flush=True)
 
     with open(os.path.join(args.out, "skip_unneeded.json"), "w") as f:
@@ -160,20 +173,22 @@ def main():
         "# What a scene doesn't need costs nothing",
         "",
         f"`python3 tests/bench/skip_unneeded.py --runs {args.runs}`: `reyes --threads 1`, 640x480, "
-        f"PixelSamples 4 4, ShadingRate 1; median render time (parse and image write excluded) of "
-        f"{args.runs} alternating runs. Load average at start: {load:.2f}.",
+        f"PixelSamples 4 4, ShadingRate 1; the whole process on one core (`taskset`), median of "
+        f"{args.runs} alternating runs: wall (CPU beside it). Load average at start: {load:.2f}.",
         "",
-        "| case | what is skipped | without (s) | with (s) | with / without | instructions with / without | "
-        "micropolygons without → with |",
-        "|---|---|---|---|---|---|---|",
+        "| case | what is skipped | without (s) | with (s) | with / without | CPU without / with (s) | "
+        "render only, with / without | instructions with / without | micropolygons without → with |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in results:
-        lines.append(f"| {r['case']} | {r['skipped']} | {r['render_seconds_without']:.3f} | "
-                     f"{r['render_seconds_with']:.3f} | {r['ratio']:.3f} | "
+        lines.append(f"| {r['case']} | {r['skipped']} | {r['wall_seconds_without']:.3f} | "
+                     f"{r['wall_seconds_with']:.3f} | {r['ratio']:.3f} | "
+                     f"{r['cpu_seconds_without']:.3f} / {r['cpu_seconds_with']:.3f} | {r['render_ratio']:.3f} | "
                      f"{(format(r['instruction_ratio'], '.3f') if r['instruction_ratio'] else 'n/a')} | "
                      f"{r['micropolygons_without']} → {r['micropolygons_with']} |")
     lines += [
         "",
+        "Render only: the in-process render time (parse and image write excluded), as detail. "
         "Instructions: the whole run (start-up, parse, render, write) under callgrind, once per "
         "scene; unlike wall time they do not move with the machine's load.",
         "",
