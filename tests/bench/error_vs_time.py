@@ -82,8 +82,9 @@ CELLS_PER_PIXEL = 16  # subpixel cells for filtered analytic truths
 # ================================================================ scenes
 
 class Settings:
-    def __init__(self, samples, rate, pattern=None, seed=0, filt=None):
+    def __init__(self, samples, rate, pattern=None, seed=0, filt=None, interpolation=None):
         self.samples, self.rate, self.pattern, self.seed, self.filter = samples, rate, pattern, seed, filt
+        self.interpolation = interpolation  # None: the renderer's default (or the scene's own)
 
     def options(self):
         """RIB options to place just before WorldBegin (they override the scene's)."""
@@ -95,6 +96,8 @@ class Settings:
             text += f' "integer seed" [{self.seed}]\n'
         if self.filter is not None:
             text += f'PixelFilter "{self.filter[0]}" {self.filter[1]} {self.filter[1]}\n'
+        if self.interpolation is not None:  # an attribute: it carries into the world
+            text += f'ShadingInterpolation "{self.interpolation}"\n'
         return text
 
 
@@ -107,7 +110,7 @@ class AnalyticScene:
     def camera(self, s):
         w, h = self.width, self.height
         if s.filter is None:  # the truth is the pixel-area integral
-            s = Settings(s.samples, s.rate, s.pattern, s.seed, ("box", 1))
+            s = Settings(s.samples, s.rate, s.pattern, s.seed, ("box", 1), s.interpolation)
         return (f"Format {w} {h} 1\nQuantize \"rgba\" 0 0 0 0\nExposure 1 1\nProjection \"orthographic\"\n"
                 f"ScreenWindow {-w / 2} {w / 2} {-h / 2} {h / 2}\n" + s.options())
 
@@ -190,7 +193,7 @@ class SphereScene(AnalyticScene):
 
     def world(self):
         return ('LightSource "distantlight" 1 "from" [0 0 0] "to" [0 0 1]\n'
-                'Surface "matte" "Ka" [0] "Kd" [1]\nShadingInterpolation "smooth"\n'
+                'Surface "matte" "Ka" [0] "Kd" [1]\n'
                 f"Translate {self.cx} {self.cy} 100\nSphere {self.r} {-self.r} {self.r} 360\n")
 
     def cell_means(self, s, margin):
@@ -386,6 +389,7 @@ def measure(renderer, scene, s, truth, quick, extra_truths=()):
     if image.shape != truth.shape:
         raise RuntimeError(f"{scene.name}: image {image.shape} but reference {truth.shape}")
     row = dict(scene=scene.name, pixel_samples=s.samples, shading_rate=s.rate, pattern=s.pattern or "default",
+               interpolation=s.interpolation or "default",
                filter=f"{s.filter[0]} {s.filter[1]}" if s.filter else "scene", seed=s.seed,
                wall_seconds=wall, cpu_seconds=cpu, in_process_wall_seconds=stats["wall_seconds"],
                peak_memory_bytes=stats["peak_memory_bytes"],
@@ -437,6 +441,84 @@ def run_patterns(renderer, refs, scenes, quick, log):
                     rows.append(row)
                     log(row, total)
     return rows
+
+
+INTERPOLATIONS = ["constant", "smooth"]
+
+
+def run_interpolation(renderer, refs, scenes, quick, log):
+    """ShadingInterpolation "constant" against "smooth" over PixelSamples x ShadingRate."""
+    samples = [2, 4] if quick else [1, 2, 4, 8]
+    rates = [2, 1] if quick else [4, 2, 1, 0.5]
+    rows, total = [], len(scenes) * len(samples) * len(rates) * len(INTERPOLATIONS)
+    for scene in scenes:
+        truth = refs.get(scene)
+        for n in samples:
+            for rate in rates:
+                for interpolation in INTERPOLATIONS:
+                    row = measure(renderer, scene, Settings(n, rate, interpolation=interpolation), truth, quick)
+                    row["study"] = "interpolation"
+                    rows.append(row)
+                    log(row, total)
+    return rows
+
+
+def interpolation_summary(rows):
+    """Per scene: geometric means over the points of smooth / constant RMSE and
+    wall time, and the error each reaches within the time budgets of the other
+    (the best RMSE among points no slower than a given point), compared as a
+    geometric mean over the constant points."""
+    out = {}
+    for name in dict.fromkeys(r["scene"] for r in rows):
+        pts = {i: [r for r in rows if r["scene"] == name and r["interpolation"] == i] for i in INTERPOLATIONS}
+        key = {i: {(r["pixel_samples"], r["shading_rate"]): r for r in pts[i]} for i in INTERPOLATIONS}
+        common = sorted(set(key["constant"]) & set(key["smooth"]))
+        if not common:
+            continue
+
+        def best_within(points, seconds):
+            fits = [p["rmse"] for p in points if p["wall_seconds"] <= seconds]
+            return min(fits) if fits else None
+
+        gains = []
+        for k in common:
+            budget = key["constant"][k]["wall_seconds"] * 1.02  # timing noise
+            a, b = best_within(pts["constant"], budget), best_within(pts["smooth"], budget)
+            if a and b:
+                gains.append(b / a)
+        out[name] = dict(
+            rmse_ratio=geo_mean([key["smooth"][k]["rmse"] / key["constant"][k]["rmse"] for k in common]),
+            time_ratio=geo_mean([key["smooth"][k]["wall_seconds"] / key["constant"][k]["wall_seconds"] for k in common]),
+            equal_time_ratio=geo_mean(gains) if gains else float("nan"), points=len(common))
+    return out
+
+
+def plot_interpolation(rows, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    names = list(dict.fromkeys(r["scene"] for r in rows))
+    cols = min(4, len(names))
+    fig, axes = plt.subplots((len(names) + cols - 1) // cols, cols, figsize=(4 * cols, 3.2 * ((len(names) + cols - 1) // cols)),
+                             squeeze=False)
+    for ax, name in zip(axes.flat, names):
+        for interpolation, style in zip(INTERPOLATIONS, ("-o", "-s")):
+            pts = [(r["wall_seconds"], r["rmse"]) for r in rows if r["scene"] == name and r["interpolation"] == interpolation]
+            ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=8, alpha=0.3)
+            front = sorted(pts[i] for i in pareto(pts))
+            ax.plot([p[0] for p in front], [p[1] for p in front], style, ms=3, label=interpolation)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(name, fontsize=9)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.set_xlabel("whole-process wall time, one core (s)", fontsize=8)
+        ax.legend(fontsize=7)
+    for ax in list(axes.flat)[len(names):]:
+        ax.axis("off")
+    fig.suptitle("ShadingInterpolation: Pareto fronts of RMSE against time", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
 
 
 def run_filters(renderer, refs, scenes, quick, log):
@@ -604,6 +686,18 @@ def write_report(path, rows, scenes, refs, args, seconds, ref_check):
         out.append(f"- **{s.name}**: " + ", ".join(
             f"{r['pixel_samples']}x{r['pixel_samples']}/SR {r['shading_rate']} ({fmt(r['wall_seconds'], 3)} s, "
             f"{fmt(r['rmse'], 3)})" for r in front))
+    # Shading interpolation.
+    interp = [r for r in rows if r["study"] == "interpolation"]
+    if interp:
+        out += ["", "## Shading interpolation", "", "![interpolation](error_vs_time_interpolation.png)", "",
+                "`ShadingInterpolation \"smooth\"` against `\"constant\"` at the same PixelSamples and "
+                "ShadingRate: geometric means over the points of the RMSE ratio and the time ratio (smooth / "
+                "constant), and at equal time: the best RMSE smooth reaches within each constant point's time, "
+                "over the best constant reaches (below 1: smooth is better for the time).", "",
+                "| scene | points | RMSE ratio | time ratio | RMSE ratio at equal time |", "|---|---|---|---|---|"]
+        for name, v in interpolation_summary(interp).items():
+            out.append(f"| {name} | {v['points']} | {fmt(v['rmse_ratio'], 3)} | {fmt(v['time_ratio'], 3)} | "
+                       f"{fmt(v['equal_time_ratio'], 3)} |")
     # Patterns.
     if pats:
         out += ["", "## Sample patterns", "", "![patterns](error_vs_time_patterns.png)", "",
@@ -794,6 +888,8 @@ def main():
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "bench"))
     parser.add_argument("--repeats", type=int, default=0, help="runs per point, least time kept (default 2, quick 1)")
     parser.add_argument("--no-studies", action="store_true", help="only the PixelSamples x ShadingRate sweep")
+    parser.add_argument("--interpolation", action="store_true",
+                        help="with --no-studies: the sweep and the shading-interpolation study")
     parser.add_argument("--self-test", action="store_true", help="check the reference math and exit")
     args = parser.parse_args()
     if args.self_test:
@@ -832,6 +928,11 @@ def main():
             rows += run_patterns(renderer, refs, pattern_scenes, args.quick, log)
             filter_scenes = [s for s in scenes if s.name in ("disk", "polygon")]
             rows += run_filters(renderer, refs, filter_scenes, args.quick, log)
+        if not args.no_studies or args.interpolation:
+            # Scenes whose shading varies across a grid (constant-colour ones cannot tell).
+            shaded = [s for s in scenes if s.name in ("sphere", "demo", "spheres4000", "quads", "colpervertex",
+                                                      "periodic", "detail")]
+            rows += run_interpolation(renderer, refs, shaded, args.quick, log)
         # How much the converged references still move with a finer shading rate.
         ref_check = None
         if not args.quick:
@@ -856,6 +957,9 @@ def main():
     plot_sweep([r for r in rows if r["study"] == "sweep"], os.path.join(args.out, "error_vs_time.png"))
     if any(r["study"] == "patterns" for r in rows):
         plot_patterns([r for r in rows if r["study"] == "patterns"], os.path.join(args.out, "error_vs_time_patterns.png"))
+    if any(r["study"] == "interpolation" for r in rows):
+        plot_interpolation([r for r in rows if r["study"] == "interpolation"],
+                           os.path.join(args.out, "error_vs_time_interpolation.png"))
     if any(r["study"] == "filters" for r in rows):
         plot_filters([r for r in rows if r["study"] == "filters"], os.path.join(args.out, "error_vs_time_filters.png"))
     write_report(os.path.join(args.out, "error_vs_time.md"), rows, scenes, refs, args, time.time() - start, ref_check)
