@@ -17,7 +17,9 @@ TEST(AttributeRequests, Defaults) {
   EXPECT_EQ(a.surface->name(), "defaultsurface");
   EXPECT_EQ(a.sides, 2);
   EXPECT_FALSE(a.orientationInside);
+  EXPECT_TRUE(a.smoothShading);  // smooth by default (README: shading interpolation)
   EXPECT_EQ(a.uBasis.name, "bezier");
+  EXPECT_FALSE(RiRun("ShadingInterpolation \"constant\"\n").ri().attributes().smoothShading);
 }
 
 TEST(AttributeRequests, ColorOpacityAndShading) {

@@ -20,7 +20,10 @@ struct Attributes {
   // Lights switched on for this primitive (LightSource / Illuminate).
   std::vector<std::shared_ptr<const LightShader>> lights;
   float shadingRate = 1.0f;     // micropolygon area in pixels
-  bool smoothShading = false;   // ShadingInterpolation "smooth"
+  // ShadingInterpolation: "smooth" unless a scene says "constant" (the RI
+  // spec names "constant"; tests/bench/error_vs_time.py measured smooth at
+  // 5-19% less error for 1-7% more time, see README).
+  bool smoothShading = true;
   bool matte = false;
   int sides = 2;
   // The current orientation relative to the handedness of the current
