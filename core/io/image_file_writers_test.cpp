@@ -2,6 +2,7 @@
 // wrote: read back through OpenImageIO, the same windows, channels, storage
 // types and pixel values, for every format and type image_writer_test.cpp
 // covers and more.
+#include <ImfThreading.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -179,6 +180,17 @@ TEST(DirectWriter, OpenImageIoWritesOnlyWhatHasNoDirectWriter) {
   EXPECT_STREQ(imageFileModuleFor(ImageFormat::JPEG, "jpeg:98"), "libreyes_oiio.so");
   EXPECT_STREQ(imageFileModuleFor(ImageFormat::TIFF, "jpeg:90"), "libreyes_oiio.so");
   EXPECT_STREQ(imageFileModuleFor(ImageFormat::TIFF, "ccittrle"), "libreyes_oiio.so");
+}
+
+TEST(DirectWriter, OpenExrCompressesOnTheEncodeThreads) {
+  // The module's OpenEXR is the one this test links: one library instance.
+  ScratchDir dir;
+  const Case c("threads.exr", kRGBA, kFloat);
+  for (int threads : {3, 1}) {
+    setImageEncodeThreads(threads);
+    write(dir / c.name, c, testImage(c), nullptr);
+    EXPECT_EQ(Imf::globalThreadCount(), threads);
+  }
 }
 
 TEST(DirectWriter, JpegCompressedTiffGoesThroughOpenImageIo) {
