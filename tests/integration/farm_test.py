@@ -230,7 +230,8 @@ class Images(FarmCase):
         rib = self.write("wide.rib", WIDE)
         stats = os.path.join(self.tmp, "s.json")
         r = subprocess.run([tool("reyes-dispatch"), rib, "-o", os.path.join(self.tmp, "o.exr"), "--local", "2",
-                            "--stats", stats, "--progress"], capture_output=True, text=True, timeout=120)
+                            "--min-servers", "2", "--stats", stats, "--progress"], capture_output=True, text=True,
+                           timeout=120)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("buckets", r.stderr)  # the progress bar
         s = self.stats(stats)
@@ -241,9 +242,15 @@ class Images(FarmCase):
                                                 "load_sort_seconds", "bytes_sent", "bytes_received", "grids_diced",
                                                 "micropolygons", "duplicate_tiles"})
         self.assertEqual(set(s["totals"]), {"server_cpu_seconds", "bytes_moved", "grids_diced", "buckets"})
+        self.assertEqual(len(s["servers"]), 2)
+        self.assertEqual(sum(v["buckets"] for v in s["servers"]), s["totals"]["buckets"])
+        # A frame this small can be done by one server before the other's
+        # first tiles are back (under load, or now that a server joins the
+        # moment it connects): only a server that rendered has work to count.
         for server in s["servers"]:
-            self.assertGreater(server["cpu_seconds"], 0)
-            self.assertGreater(server["bytes_received"], server["bytes_sent"])  # tiles outweigh requests
+            if server["buckets"] > 0:
+                self.assertGreater(server["cpu_seconds"], 0)
+                self.assertGreater(server["bytes_received"], server["bytes_sent"])  # tiles outweigh requests
         self.assertEqual(s["totals"]["grids_diced"], sum(v["grids_diced"] for v in s["servers"]))
 
     def test_multi_frame_rib_with_an_archive(self):
