@@ -38,6 +38,8 @@ struct Case {
   std::string exrPixelType, compression;
   bool crop;  // a data window inside a larger display window
 };
+// Names the case in test output.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 // Premultiplied colour under alpha in [0, 1] (some pixels transparent, some
 // opaque), values beyond [0, 1], beyond half's range and below its normal
