@@ -10,7 +10,10 @@ namespace reyes {
 namespace {
 
 // Rows are queued for the writer at most this many bands ahead: a slow disk
-// holds the renderer back instead of growing the queue.
+// holds the renderer back instead of growing the queue. Not before the
+// writer's first band is written: until then it is loading the image module
+// (a fraction of a second, more on a busy machine), a fixed cost the render
+// would otherwise stall behind, and the rows rendered meanwhile are few.
 constexpr size_t kMaxQueuedChunks = 8;
 
 // The display's channels over rows [y0, y1) of the crop.
@@ -84,7 +87,7 @@ void DisplayStreams::rows(int y0, int y1, const float* rgba, const float* depth)
   Chunk chunk{y0, y1, std::vector<float>(rgba, rgba + pixels * 4),
               depth ? std::vector<float>(depth, depth + pixels) : std::vector<float>()};
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() < kMaxQueuedChunks || error_; });
+  changed_.wait(lock, [&] { return !wroteBand_ || queue_.size() < kMaxQueuedChunks || error_; });
   if (error_) return;  // commit() reports it
   queue_.push_back(std::move(chunk));
   lock.unlock();
@@ -106,6 +109,8 @@ void DisplayStreams::writeLoop() {
       for (Display& d : displays_)
         d.stream->write(channelsFor(d.channels, crop_, xres_, yres_, chunk.y0, chunk.y1, chunk.rgba.data(),
                                     chunk.depth.empty() ? nullptr : chunk.depth.data()));
+      std::lock_guard lock(mutex_);
+      wroteBand_ = true;
     } catch (...) {
       std::lock_guard lock(mutex_);
       error_ = std::current_exception();

@@ -56,6 +56,7 @@ class DisplayStreams final : public FilmRows {
   std::deque<Chunk> queue_;
   bool finished_ = false;  // no more rows will come
   std::exception_ptr error_;
+  bool wroteBand_ = false;  // the writer has written a band: the image module is loaded
   std::thread writer_;
 };
 
