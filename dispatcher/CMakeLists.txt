@@ -1,5 +1,5 @@
 add_library(reyes_dispatch_lib STATIC
-  bucket_scheduler.cpp farm_dispatcher.cpp farm_stats.cpp local_servers.cpp scene_package.cpp tile_journal.cpp)
+  bucket_scheduler.cpp farm_dispatcher.cpp farm_stats.cpp farm_timeline.cpp local_servers.cpp scene_package.cpp tile_journal.cpp)
 find_package(ZLIB REQUIRED)  # the journal's CRC-32
 target_link_libraries(reyes_dispatch_lib PUBLIC reyes_farm reyes_output reyes_progress PRIVATE ZLIB::ZLIB)
 

@@ -17,6 +17,7 @@
 #include "core/util/process_time.h"
 #include "dispatcher/bucket_scheduler.h"
 #include "dispatcher/farm_stats.h"
+#include "dispatcher/farm_timeline.h"
 #include "dispatcher/local_servers.h"
 #include "dispatcher/scene_package.h"
 #include "dispatcher/tile_journal.h"
@@ -35,6 +36,19 @@ double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(
 
 bool operator==(const PixelRect& a, const PixelRect& b) {
   return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1;
+}
+
+// The timeline's name for what the image writer reports.
+const char* timelineKind(DisplayStreams::Event event) {
+  switch (event) {
+    case DisplayStreams::Event::LoadedModule:
+      return "load image module";
+    case DisplayStreams::Event::Wrote:
+      return "write";
+    case DisplayStreams::Event::WaitedForWriter:
+      break;
+  }
+  return "wait for writer";
 }
 
 // The farm gave up (a server cannot load the scene, no servers): exit non-zero.
@@ -82,7 +96,7 @@ class Dispatcher {
   void bindSockets();
   void send(const std::string& identity, wire::Envelope& envelope);
   void pump(int timeoutMs);
-  void receive(const std::string& identity, const zmq::message_t& payload);
+  void receive(const std::string& identity, const zmq::message_t& payload, Clock::time_point arrival);
   void handleHello(const std::string& identity, const wire::Hello& hello);
   void handleTile(Link& link, const wire::Tile& tile);
   void takeCounters(Link& link, const wire::Credit& credit, const wire::ServerCounters& counters);
@@ -97,6 +111,8 @@ class Dispatcher {
   FarmStats stats(double wall) const;
 
   DispatchOptions options_;
+  Clock::time_point started_ = Clock::now();
+  FarmTimeline timeline_{started_};
   LogLimiter dropLog_;
   DiagnosticSink sink_;
   ScenePackage package_;
@@ -154,6 +170,7 @@ void Dispatcher::bindSockets() {
 }
 
 void Dispatcher::send(const std::string& identity, wire::Envelope& envelope) {
+  FarmTimeline::Busy busy(timeline_, "send");
   const std::string bytes = encode(envelope);
   try {
     if (!router_.send(zmq::buffer(identity), zmq::send_flags::sndmore | zmq::send_flags::dontwait)) return;
@@ -179,10 +196,12 @@ void Dispatcher::pump(int timeoutMs) {
   zmq::poll(&item, 1, std::chrono::milliseconds(timeoutMs));
   for (int n = 0; n < 10000; ++n) {
     zmq::message_t identity, payload;
+    const auto arrival = Clock::now();
     if (!router_.recv(identity, zmq::recv_flags::dontwait)) break;
     bool more = identity.more();
     if (!more) continue;
     (void)router_.recv(payload, zmq::recv_flags::none);
+    timeline_.busy("receive", arrival, Clock::now());
     more = payload.more();
     if (more) {
       while (more) {
@@ -193,9 +212,12 @@ void Dispatcher::pump(int timeoutMs) {
       refuse(linkName(identity.to_string()), "multi-part message");
       continue;
     }
-    receive(identity.to_string(), payload);
+    receive(identity.to_string(), payload, arrival);
   }
-  if (journal_) journal_->flush();
+  if (journal_) {
+    FarmTimeline::Busy busy(timeline_, "journal");
+    journal_->flush();
+  }
   dropDeadServers();
   if (secondsSince(lastHeartbeat_) >= 1.0) {
     lastHeartbeat_ = Clock::now();
@@ -208,10 +230,12 @@ void Dispatcher::pump(int timeoutMs) {
   handOutBuckets();
 }
 
-void Dispatcher::receive(const std::string& identity, const zmq::message_t& payload) {
+void Dispatcher::receive(const std::string& identity, const zmq::message_t& payload, Clock::time_point arrival) {
   auto linkIt = links_.find(identity);
   if (linkIt != links_.end()) tallies_[linkIt->second.name].record.bytesReceived += payload.size();
+  const auto decodeStart = Clock::now();
   Decoded d = decode(payload.data(), payload.size(), size_t(kMaxDispatcherMessageBytes));
+  timeline_.busy("receive", decodeStart, Clock::now());
   if (d.versionMismatch) {
     const std::string who = d.envelope.has_hello() ? "server '" + d.envelope.hello().name() + "'" : linkName(identity);
     log("refused " + who + ": it speaks protocol version " + std::to_string(d.envelope.version()) +
@@ -241,13 +265,15 @@ void Dispatcher::receive(const std::string& identity, const zmq::message_t& payl
       break;
     case wire::Envelope::kTiles:
       takeCounters(link, e.tiles().credit(), e.tiles().counters());
+      timeline_.heardFrom(link.name, e.tiles().sent_at_seconds(), arrival);
       for (const wire::Tile& tile : e.tiles().tiles()) handleTile(link, tile);
       break;
-    case wire::Envelope::kSceneWanted:
+    case wire::Envelope::kSceneWanted: {
       if (e.scene_wanted().hash() != package_.scene.hash()) {
         refuse(link.name, "asks for unknown scene " + e.scene_wanted().hash());
         break;
       }
+      FarmTimeline::Busy busy(timeline_, "send");
       if (sceneBytes_.empty()) {
         wire::Envelope scene;
         *scene.mutable_scene() = package_.scene;
@@ -260,6 +286,7 @@ void Dispatcher::receive(const std::string& identity, const zmq::message_t& payl
       } catch (const zmq::error_t&) {
       }
       break;
+    }
     case wire::Envelope::kError:
       if (e.error().scene_hash() == package_.scene.hash() || e.error().fatal())
         throw FarmFailure("server " + link.name + " cannot render the scene: " + e.error().message());
@@ -310,12 +337,18 @@ void Dispatcher::takeCounters(Link& link, const wire::Credit& credit, const wire
 
 void Dispatcher::handleTile(Link& link, const wire::Tile& wireTile) {
   auto& tally = tallies_[link.name].record;
+  auto bar = [&](bool duplicate) {
+    const int frame = package_.frames[wireTile.frame()].frameNumber;
+    timeline_.bucket(link.name, frame, int(wireTile.bucket()), int(wireTile.thread()), wireTile.render_start_seconds(),
+                     wireTile.render_start_seconds() + wireTile.render_seconds(), duplicate);
+  };
+  std::optional<FarmTimeline::Busy> busy(std::in_place, timeline_, "check");
   if (wireTile.scene_hash() != package_.scene.hash())
     return refuse(link.name, "tile for another scene (" + wireTile.scene_hash() + ")");
   if (!frame_ || wireTile.frame() != frame_->plan->index) {
     if (wireTile.frame() < (frame_ ? frame_->plan->index : uint32_t(package_.frames.size()))) {
       ++tally.duplicateTiles;  // a late answer for a frame already written
-      return;
+      return bar(true);
     }
     return refuse(link.name, "tile for frame index " + std::to_string(wireTile.frame()) + ", not being rendered");
   }
@@ -329,11 +362,14 @@ void Dispatcher::handleTile(Link& link, const wire::Tile& wireTile) {
     return refuse(link.name, "tile " + std::to_string(b) + " with an impossible rectangle or channels");
   if (frame_->scheduler->isDone(b)) {
     ++tally.duplicateTiles;
-    return;
+    return bar(true);
   }
   if (!frame_->scheduler->isHeldBy(b, link.id))
     return refuse(link.name, "tile " + std::to_string(b) + " it was not asked for");
+  bar(false);
+  busy.emplace(timeline_, "journal");
   journal_->append(package_.scene.hash(), frame_->plan->index, wireTile);
+  busy.emplace(timeline_, "assemble");
   frame_->film->add(std::move(*tile));
   cancelDuplicates(b, link.id);
   frame_->scheduler->finish(b);
@@ -408,6 +444,9 @@ void Dispatcher::renderFrame(const FramePlan& plan) {
   // The images are written while tiles arrive: rows go out as they complete.
   f.displays = std::make_unique<DisplayStreams>(plan.options, plan.frameNumber, options_.output, camera.xResolution(),
                                                 camera.yResolution(), camera.cropRect(), sink_);
+  f.displays->observe([this](DisplayStreams::Event event, Clock::time_point s, Clock::time_point e) {
+    timeline_.busy(timelineKind(event), s, e);
+  });
   f.film = std::make_unique<Film>(camera.xResolution(), camera.yResolution(), f.context->layout, f.context->wantDepth,
                                   plan.options.exposureGain, plan.options.exposureGamma, *f.displays);
   // Tiles journaled by a killed run of this dispatcher.
@@ -460,8 +499,14 @@ void Dispatcher::renderFrame(const FramePlan& plan) {
     bar_.reset();
   }
   FrameRecord record{plan.frameNumber, 0, buckets, {}};
-  record.images = frame_->displays->commit();
+  {
+    // The writer finishes the last rows (and the files are renamed into place).
+    FarmTimeline::Busy busy(timeline_, "wait for writer");
+    record.images = frame_->displays->commit();
+  }
   journal_->frameWritten(package_.scene.hash(), plan.index, record.images);
+  const BucketLayout& layout = frame_->context->layout;
+  timeline_.frame(plan.frameNumber, layout.columns(), layout.rows(), start, Clock::now());
   frame_.reset();
   record.wallSeconds = secondsSince(start);
   if (!options_.quiet)
@@ -490,6 +535,7 @@ FarmStats Dispatcher::stats(double wall) const {
   s.wallSeconds = wall;
   s.dispatcherCpuSeconds = processCpuSeconds();
   s.frames = frames_;
+  s.timeline = timeline_.record();
   for (const auto& [name, tally] : tallies_) {
     ServerRecord r = tally.record;
     r.cpuSeconds = tally.last.cpu_seconds() - tally.first.cpu_seconds();
@@ -503,7 +549,6 @@ FarmStats Dispatcher::stats(double wall) const {
 }
 
 int Dispatcher::run() {
-  const auto start = Clock::now();
   int code = 0;
   try {
     // Local servers start first: they load their libraries and connect while
@@ -515,7 +560,10 @@ int Dispatcher::run() {
     if (options_.localServers > 0)
       localServers_ = std::make_unique<LocalServers>(options_.localServers, localEndpoint_, options_.serverThreads,
                                                      options_.curveKeysDir, options_.quiet);
-    package_ = packageScene(options_.input, sink_);
+    {
+      FarmTimeline::Busy busy(timeline_, "parse");
+      package_ = packageScene(options_.input, sink_);
+    }
     if (options_.resume) {
       for (auto& record : readJournal(journalPath_)) {
         if (record.scene_hash() != package_.scene.hash()) continue;
@@ -563,7 +611,7 @@ int Dispatcher::run() {
     std::cerr << "reyes-dispatch: " << e.what() << std::endl;
     code = 2;
   }
-  if (!options_.statsPath.empty() && !writeFarmStats(options_.statsPath, stats(secondsSince(start)))) {
+  if (!options_.statsPath.empty() && !writeFarmStats(options_.statsPath, stats(secondsSince(started_)))) {
     std::cerr << "reyes-dispatch: cannot write " << options_.statsPath << "\n";
     if (code == 0) code = 1;
   }

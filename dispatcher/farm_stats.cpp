@@ -8,6 +8,38 @@
 
 namespace reyes::farm {
 
+namespace {
+
+// One object a line: a frame of 8000 buckets is 8000 lines, still readable.
+void writeTimeline(std::ostream& out, const TimelineRecord& t) {
+  out << "  \"timeline\": {\n    \"frames\": [";
+  for (size_t i = 0; i < t.frames.size(); ++i) {
+    const auto& f = t.frames[i];
+    out << (i ? ",\n" : "\n") << "      {\"frame\": " << f.frame << ", \"columns\": " << f.columns
+        << ", \"rows\": " << f.rows << ", \"start\": " << f.start << ", \"end\": " << f.end << "}";
+  }
+  out << "\n    ],\n    \"buckets\": [";
+  for (size_t i = 0; i < t.buckets.size(); ++i) {
+    const auto& b = t.buckets[i];
+    out << (i ? ",\n" : "\n") << "      {\"frame\": " << b.frame << ", \"bucket\": " << b.bucket
+        << ", \"server\": " << jsonString(b.server) << ", \"thread\": " << b.thread << ", \"start\": " << b.start
+        << ", \"end\": " << b.end << ", \"duplicate\": " << (b.duplicate ? "true" : "false") << "}";
+  }
+  out << "\n    ],\n    \"dispatcher\": [";
+  for (size_t i = 0; i < t.dispatcher.size(); ++i) {
+    const auto& d = t.dispatcher[i];
+    out << (i ? ",\n" : "\n") << "      {\"what\": " << jsonString(d.what) << ", \"start\": " << d.start
+        << ", \"end\": " << d.end << "}";
+  }
+  out << "\n    ],\n    \"dispatcher_busy_seconds\": {";
+  size_t i = 0;
+  for (const auto& [what, seconds] : t.dispatcherBusySeconds)
+    out << (i++ ? ", " : "") << jsonString(what) << ": " << seconds;
+  out << "}\n  }";
+}
+
+}  // namespace
+
 std::string farmStatsJson(const FarmStats& s) {
   std::ostringstream out;
   out.precision(9);
@@ -38,7 +70,9 @@ std::string farmStatsJson(const FarmStats& s) {
     buckets += v.buckets;
   }
   out << "\n  ],\n  \"totals\": {\"server_cpu_seconds\": " << cpu << ", \"bytes_moved\": " << bytes
-      << ", \"grids_diced\": " << grids << ", \"buckets\": " << buckets << "}\n}\n";
+      << ", \"grids_diced\": " << grids << ", \"buckets\": " << buckets << "},\n";
+  writeTimeline(out, s.timeline);
+  out << "\n}\n";
   return out.str();
 }
 

@@ -2,6 +2,7 @@
 // What a farm render cost, written as --stats JSON (tmp + rename). The keys
 // are a contract: tests/bench parse them.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,11 +27,35 @@ struct ServerRecord {
   uint64_t duplicateTiles = 0;  // tiles that arrived after another server's
 };
 
+// The timeline: seconds since the dispatcher started, on its clock.
+struct BucketBar {
+  std::string server;  // its name, as in ServerRecord
+  int frame = 0, bucket = 0, thread = 0;
+  double start = 0, end = 0;
+  bool duplicate = false;  // another server's tile had come first
+};
+struct BusySpan {
+  std::string what;  // parse, receive, ..., write, send: docs/farm.md
+  double start = 0, end = 0;
+};
+struct FrameSpan {
+  int frame = 0;
+  int columns = 0, rows = 0;  // the bucket grid; bucket b is at (b % columns, b / columns)
+  double start = 0, end = 0;
+};
+struct TimelineRecord {
+  std::vector<FrameSpan> frames;
+  std::vector<BucketBar> buckets;
+  std::vector<BusySpan> dispatcher;
+  std::map<std::string, double> dispatcherBusySeconds;  // by what: the spans' total before merging
+};
+
 struct FarmStats {
   std::string input;
   double wallSeconds = 0, dispatcherCpuSeconds = 0;
   std::vector<FrameRecord> frames;
   std::vector<ServerRecord> servers;
+  TimelineRecord timeline;
 };
 
 std::string farmStatsJson(const FarmStats& stats);

@@ -5,6 +5,7 @@
 #include <tbb/task_arena.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <deque>
@@ -137,6 +138,22 @@ class RenderServer {
   std::mutex cancelledMutex_;
   std::set<std::tuple<std::string, uint32_t, uint32_t>> cancelled_;
   bool takeCancelled(const BucketJob& job);
+  // The lane of the dispatcher's timeline a rendering bucket takes: the
+  // lowest one free, so lanes are 0 .. threads - 1 (the arena runs at most
+  // that many jobs at once) and buckets in one lane never overlap in time.
+  // (TBB's thread and slot indices need not be either.)
+  struct Lane {
+    explicit Lane(RenderServer& server) : server(server), index(server.takeLane()) {}
+    ~Lane() { server.freeLane(index); }
+    Lane(const Lane&) = delete;
+    Lane& operator=(const Lane&) = delete;
+    RenderServer& server;
+    const int index;
+  };
+  int takeLane();
+  void freeLane(int lane);
+  std::mutex lanesMutex_;
+  std::vector<bool> laneBusy_;
 
   std::mutex countersMutex_;
   double loadSortSeconds_ = 0;
@@ -196,11 +213,17 @@ void RenderServer::startBucket(const BucketJob& job) {
             throw std::runtime_error("bucket " + std::to_string(job.bucket) + " is not in frame index " +
                                      std::to_string(job.frame));
           RenderStats stats;
+          const Lane lane(*this);
+          const auto begin = Clock::now();
           const Tile tile = renderBucket(*frame->prepared, int(job.bucket), stats);
           wire::Tile& t = out.tile.emplace();
           tileToWire(tile, &t);
           t.set_scene_hash(job.sceneHash);
           t.set_frame(job.frame);
+          // For the dispatcher's timeline: when, and in which lane.
+          t.set_render_start_seconds(std::chrono::duration<double>(begin - started_).count());
+          t.set_render_seconds(secondsSince(begin));
+          t.set_thread(uint32_t(lane.index));
           std::lock_guard lock(countersMutex_);
           loadSortSeconds_ += loadSort;
           ++buckets_;
@@ -227,6 +250,19 @@ void RenderServer::startBucket(const BucketJob& job) {
       (void)!write(wake_[1], &byte, 1);
     }
   });
+}
+
+int RenderServer::takeLane() {
+  std::lock_guard lock(lanesMutex_);
+  auto it = std::find(laneBusy_.begin(), laneBusy_.end(), false);
+  if (it == laneBusy_.end()) it = laneBusy_.insert(it, false);
+  *it = true;
+  return int(it - laneBusy_.begin());
+}
+
+void RenderServer::freeLane(int lane) {
+  std::lock_guard lock(lanesMutex_);
+  laneBusy_[size_t(lane)] = false;
 }
 
 bool RenderServer::takeCancelled(const BucketJob& job) {
@@ -278,6 +314,7 @@ void RenderServer::sendFinished() {
   }
   for (auto& batch : batches) {
     fillStatus(batch.mutable_tiles()->mutable_credit(), batch.mutable_tiles()->mutable_counters());
+    batch.mutable_tiles()->set_sent_at_seconds(secondsSince(started_));
     send(batch);
   }
 }

@@ -3,6 +3,7 @@
 #include "core/film/frame_name.h"
 #include "core/io/image_buffer.h"
 #include "core/io/image_format.h"
+#include "core/io/oiio_module.h"
 #include "core/io/quantize.h"
 
 namespace reyes {
@@ -87,7 +88,12 @@ void DisplayStreams::rows(int y0, int y1, const float* rgba, const float* depth)
   Chunk chunk{y0, y1, std::vector<float>(rgba, rgba + pixels * 4),
               depth ? std::vector<float>(depth, depth + pixels) : std::vector<float>()};
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return !wroteBand_ || queue_.size() < kMaxQueuedChunks || error_; });
+  auto room = [&] { return !wroteBand_ || queue_.size() < kMaxQueuedChunks || error_; };
+  if (!room()) {
+    const auto start = std::chrono::steady_clock::now();
+    changed_.wait(lock, room);
+    if (observer_) observer_(Event::WaitedForWriter, start, std::chrono::steady_clock::now());
+  }
   if (error_) return;  // commit() reports it
   queue_.push_back(std::move(chunk));
   lock.unlock();
@@ -105,10 +111,22 @@ void DisplayStreams::writeLoop() {
       queue_.pop_front();
     }
     changed_.notify_all();
+    if (!wroteBand_ && observer_) {
+      // Loaded here for the timeline's sake (the first write would load it);
+      // a failure is left for the write to report.
+      const auto start = std::chrono::steady_clock::now();
+      try {
+        (void)oiioModule();
+      } catch (const std::exception&) {
+      }
+      observer_(Event::LoadedModule, start, std::chrono::steady_clock::now());
+    }
     try {
+      const auto start = std::chrono::steady_clock::now();
       for (Display& d : displays_)
         d.stream->write(channelsFor(d.channels, crop_, xres_, yres_, chunk.y0, chunk.y1, chunk.rgba.data(),
                                     chunk.depth.empty() ? nullptr : chunk.depth.data()));
+      if (observer_) observer_(Event::Wrote, start, std::chrono::steady_clock::now());
       std::lock_guard lock(mutex_);
       wroteBand_ = true;
     } catch (...) {

@@ -1,9 +1,11 @@
 #pragma once
 // Writes a frame's Display requests: each display's channels (by its mode),
 // quantized as the Quantize options say, through core/io.
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -29,6 +31,15 @@ class DisplayStreams final : public FilmRows {
   DisplayStreams(const Options& options, int frame, const std::string& overridePath, int xResolution,
                  int yResolution, const PixelRect& crop, DiagnosticSink& sink);
   ~DisplayStreams() override;
+
+  // What the farm's timeline is told: the image module loaded and a band
+  // encoded and written (on the writer thread), or rows() waiting for a
+  // writer that is behind (on the caller's thread).
+  enum class Event { LoadedModule, Wrote, WaitedForWriter };
+  using Observer = std::function<void(Event, std::chrono::steady_clock::time_point start,
+                                      std::chrono::steady_clock::time_point end)>;
+  // Set it before the first rows().
+  void observe(Observer observer) { observer_ = std::move(observer); }
 
   void rows(int y0, int y1, const float* rgba, const float* depth) override;
   // After the last row: waits for the writer and returns the files written.
@@ -57,6 +68,7 @@ class DisplayStreams final : public FilmRows {
   bool finished_ = false;  // no more rows will come
   std::exception_ptr error_;
   bool wroteBand_ = false;  // the writer has written a band: the image module is loaded
+  Observer observer_;
   std::thread writer_;
 };
 

@@ -234,16 +234,66 @@ class Images(FarmCase):
         self.assertIn("buckets", r.stderr)  # the progress bar
         s = self.stats(stats)
         self.assertEqual(set(s), {"input", "wall_seconds", "dispatcher_cpu_seconds", "dispatcher_overhead_seconds",
-                                  "frames", "servers", "totals"})
+                                  "frames", "servers", "totals", "timeline"})
         self.assertEqual(set(s["frames"][0]), {"frame", "wall_seconds", "buckets", "images"})
         self.assertEqual(set(s["servers"][0]), {"name", "threads", "buckets", "cpu_seconds", "wall_seconds",
                                                 "load_sort_seconds", "bytes_sent", "bytes_received", "grids_diced",
                                                 "micropolygons", "duplicate_tiles"})
         self.assertEqual(set(s["totals"]), {"server_cpu_seconds", "bytes_moved", "grids_diced", "buckets"})
+        t = s["timeline"]
+        self.assertEqual(set(t), {"frames", "buckets", "dispatcher", "dispatcher_busy_seconds"})
+        self.assertEqual(set(t["frames"][0]), {"frame", "columns", "rows", "start", "end"})
+        self.assertEqual(set(t["buckets"][0]), {"frame", "bucket", "server", "thread", "start", "end", "duplicate"})
+        self.assertEqual(set(t["dispatcher"][0]), {"what", "start", "end"})
         for server in s["servers"]:
             self.assertGreater(server["cpu_seconds"], 0)
             self.assertGreater(server["bytes_received"], server["bytes_sent"])  # tiles outweigh requests
         self.assertEqual(s["totals"]["grids_diced"], sum(v["grids_diced"] for v in s["servers"]))
+
+    def test_timeline_has_a_bar_per_bucket_on_the_server_that_rendered_it(self):
+        rib = self.write("wide.rib", WIDE)
+        stats = os.path.join(self.tmp, "s.json")
+        r = subprocess.run([tool("reyes-dispatch"), rib, "-o", os.path.join(self.tmp, "o.exr"), "--local", "2",
+                            "--server-threads", "2", "--stats", stats, "-q"], capture_output=True, text=True,
+                           timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        s = self.stats(stats)
+        t = s["timeline"]
+        frame = s["frames"][0]
+        self.assertEqual([f["frame"] for f in t["frames"]], [frame["frame"]])
+        self.assertEqual(t["frames"][0]["columns"] * t["frames"][0]["rows"], frame["buckets"])
+        self.assertLessEqual(0, t["frames"][0]["start"])
+        self.assertLessEqual(t["frames"][0]["start"], t["frames"][0]["end"])
+        self.assertLessEqual(t["frames"][0]["end"], s["wall_seconds"])
+        kept = [b for b in t["buckets"] if not b["duplicate"]]
+        self.assertEqual(sorted(b["bucket"] for b in kept), list(range(frame["buckets"])), "one bar per bucket")
+        servers = {v["name"]: v for v in s["servers"]}
+        for name, server in servers.items():
+            self.assertEqual(sum(b["server"] == name for b in kept), server["buckets"], name)
+        lanes = {}
+        for b in t["buckets"]:
+            self.assertIn(b["server"], servers)
+            self.assertEqual(b["frame"], frame["frame"])
+            self.assertLess(b["thread"], servers[b["server"]]["threads"])
+            # On the dispatcher's clock: rendered after it started, before the frame was written.
+            self.assertLessEqual(0, b["start"])
+            self.assertLessEqual(b["start"], b["end"])
+            self.assertLessEqual(b["end"], t["frames"][0]["end"])
+            lanes.setdefault((b["server"], b["thread"]), []).append((b["start"], b["end"]))
+        for lane in lanes.values():  # a thread renders one bucket at a time
+            lane.sort()
+            for (_, end), (start, _) in zip(lane, lane[1:]):
+                self.assertLessEqual(end, start + 1e-6)
+        kinds = {d["what"] for d in t["dispatcher"]}
+        every_kind = {"parse", "receive", "check", "journal", "assemble", "wait for writer", "load image module",
+                      "write", "send"}
+        self.assertTrue(every_kind >= kinds, kinds)
+        self.assertTrue({"receive", "assemble", "load image module", "write", "wait for writer"} <= kinds, kinds)
+        for d in t["dispatcher"]:
+            self.assertLessEqual(0, d["start"])
+            self.assertLessEqual(d["start"], d["end"])
+            self.assertLessEqual(d["end"], s["wall_seconds"])
+        self.assertEqual(set(t["dispatcher_busy_seconds"]), kinds)
 
     def test_multi_frame_rib_with_an_archive(self):
         ref_dir = os.path.join(self.tmp, "ref")
