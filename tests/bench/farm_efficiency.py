@@ -18,8 +18,10 @@ and reports for every farm size:
   buckets rendered by different servers is diced by each), bytes moved;
 - whether the farm's image equals the single-process image bit for bit.
 
-Writes out/bench/farm_efficiency.json and out/bench/farm_efficiency.md and
-prints the table.
+Writes out/bench/farm_efficiency.json and out/bench/farm_efficiency.md,
+prints the table, and draws the timeline of each scene's run at every farm
+size (the run of median wall time; tests/bench/farm_timeline.py) into
+out/bench/farm_timeline_SCENE.png.
 
     python3 tests/bench/farm_efficiency.py [--runs R] [--servers 1 2 4 8]
         [--scenes scenes/bench/spheres4000.rib scenes/demo.rib]
@@ -43,6 +45,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import farm_timeline  # noqa: E402  (re-executes under Debian's python3 where matplotlib is)
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DEFAULT_SCENES = ["scenes/bench/spheres4000.rib", "scenes/demo.rib"]
 DEFAULT_SERVERS = [1, 2, 4, 8]
@@ -52,7 +57,8 @@ PARALLEL_GOAL, PARALLEL_GOAL_SERVERS = 0.95, 2
 PEERS = "NetRenderMan reported 70-80% parallel efficiency; openRender's multi-process mode reaches 84% here"
 
 # The dispatcher's --stats keys this script reads; a missing one is reported by name.
-DISPATCH_KEYS = ("wall_seconds", "dispatcher_cpu_seconds", "dispatcher_overhead_seconds", "frames", "servers", "totals")
+DISPATCH_KEYS = ("wall_seconds", "dispatcher_cpu_seconds", "dispatcher_overhead_seconds", "frames", "servers", "totals",
+                 "timeline")
 SERVER_KEYS = ("name", "threads", "buckets", "cpu_seconds", "wall_seconds", "load_sort_seconds", "bytes_sent",
                "bytes_received", "grids_diced", "micropolygons", "duplicate_tiles")
 TOTAL_KEYS = ("server_cpu_seconds", "bytes_moved", "grids_diced", "buckets")
@@ -193,6 +199,7 @@ def farm_run(bins, scene, servers, work, tag, timeout, reference_images):
     server_cpu = s["totals"]["server_cpu_seconds"]
     return {
         "wall_seconds": wall,
+        "stats_path": stats,
         "stats_wall_seconds": s["wall_seconds"],
         "server_cpu_seconds": server_cpu,
         "dispatcher_cpu_seconds": s["dispatcher_cpu_seconds"],
@@ -290,10 +297,27 @@ def bench_scene(bins, scene, args, work):
     one_server_load_sort = None
     for n, runs in farms.items():
         farm = median_of(runs)
+        farm.pop("stats_path")  # in the work directory, gone after the run
         if n == 1:
             one_server_load_sort = farm["load_sort_seconds"]
         result["farm"].append(derive(single, one_core, farm, n, one_server_load_sort))
+    if farms:
+        picture = os.path.join(args.out, f"farm_timeline_{name}.png")
+        try:
+            draw_timelines(farms, picture, result["scene"])
+            result["timeline"] = os.path.relpath(picture, ROOT)
+        except (OSError, ValueError) as e:
+            result["errors"].append(f"timeline: {e}")
     return result
+
+
+def draw_timelines(farms, picture, scene):
+    """One panel per farm size: the run of median wall time, whose stats are still in the work directory."""
+    panels = []
+    for n, runs in farms.items():
+        run = sorted(runs, key=lambda r: r["wall_seconds"])[len(runs) // 2]
+        panels.append((f"{n} server{'s' if n > 1 else ''}", farm_timeline.load(run["stats_path"])))
+    farm_timeline.draw(panels, picture, title=f"{scene}: the farm at each size")
 
 
 def instruction_count(cmd, work, tag, timeout):
@@ -373,6 +397,8 @@ def markdown(report):
                     f"| {f['extra_grids_diced']:.0f} "
                     f"| {f['bytes_moved'] / 2**20:.1f} | {f['duplicate_tiles']:.0f} "
                     f"| {'identical' if f['identical'] else 'DIFFERS'} |")
+        if r.get("timeline"):
+            lines.append(f"\nTimeline of each farm size: {r['timeline']}")
         for e in r["errors"]:
             lines.append(f"\nFAILED: {e}")
         lines.append("")
