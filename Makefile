@@ -19,13 +19,12 @@ build: configure
 test: build
 	ctest --preset release -j $(JOBS)
 
-# The demo renders through a local farm: once with 1 server, once with 2
-# (whose images and stats are kept), and prints the speedup.
+# The demo renders scenes/demo.rib through a local farm of 1 server
+# (out/demo-1server.exr) and of 2 (out/demo.png, out/demo.exr), checks the
+# two images are bit-identical, prints a report (out/demo-report.txt) and
+# draws the timeline of both runs (out/demo-timeline.png).
 demo: build
-	mkdir -p out
-	build/bin/reyes-dispatch scenes/demo.rib --local 1 --quiet --stats out/demo-stats-1server.json
-	build/bin/reyes-dispatch scenes/demo.rib --local 2 --progress --stats out/demo-stats.json
-	@python3 -c 'import json; one, two = (json.load(open(f))["wall_seconds"] for f in ("out/demo-stats-1server.json", "out/demo-stats.json")); print(f"demo: 1 server {one:.2f} s, 2 servers {two:.2f} s, speedup {one / two:.2f}x")'
+	python3 tests/bench/farm_demo.py --build build
 
 bench: bench-render bench-farm bench-error bench-skip
 

@@ -53,6 +53,12 @@ foreach(group Images Faults BadInput)
   set_tests_properties(farm_${group} PROPERTIES TIMEOUT 240)
 endforeach()
 
+# `make demo` (tests/bench/farm_demo.py): its report, images and timeline
+# picture, never its speedup.
+add_test(NAME demo COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.py
+         $<TARGET_FILE_DIR:reyes-dispatch> ${PROJECT_SOURCE_DIR})
+set_tests_properties(demo PROPERTIES TIMEOUT 300)
+
 # Farm unit tests: framing and validation, the journal, the scheduler.
 file(GLOB farm_unit_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/farm/*_test.cpp
      ${PROJECT_SOURCE_DIR}/dispatcher/*_test.cpp ${PROJECT_SOURCE_DIR}/server/*_test.cpp)

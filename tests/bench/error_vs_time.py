@@ -273,7 +273,7 @@ class FileScene:
 def all_scenes():
     scenes = [DiskScene(), PolygonScene(), SphereScene(), LayersScene()]
     scenes.append(FileScene("demo", os.path.join(ROOT, "scenes", "demo.rib"),
-                            "scenes/demo.rib, 800x600 rendered at 400x300", scale=2, quick_scale=4))
+                            "scenes/demo.rib, 1600x1200 rendered at 400x300", scale=4, quick_scale=8))
     scenes.append(FileScene("spheres4000", os.path.join(ROOT, "scenes", "bench", "spheres4000.rib"),
                             "scenes/bench/spheres4000.rib, 1280x720 rendered at 320x180", scale=4, quick_scale=8))
     shared = [
