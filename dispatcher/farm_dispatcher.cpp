@@ -41,8 +41,6 @@ bool operator==(const PixelRect& a, const PixelRect& b) {
 // The timeline's name for what the image writer reports.
 const char* timelineKind(DisplayStreams::Event event) {
   switch (event) {
-    case DisplayStreams::Event::LoadedModule:
-      return "load image module";
     case DisplayStreams::Event::Wrote:
       return "write";
     case DisplayStreams::Event::WaitedForWriter:

@@ -3,7 +3,6 @@
 #include "core/film/frame_name.h"
 #include "core/io/image_buffer.h"
 #include "core/io/image_format.h"
-#include "core/io/oiio_module.h"
 #include "core/io/quantize.h"
 
 namespace reyes {
@@ -12,8 +11,8 @@ namespace {
 
 // Rows are queued for the writer at most this many bands ahead: a slow disk
 // holds the renderer back instead of growing the queue. Not before the
-// writer's first band is written: until then it is loading the image module
-// (a fraction of a second, more on a busy machine), a fixed cost the render
+// writer's first band is written: until then it is loading the format's
+// writer library (milliseconds, more on a busy machine), a fixed cost the render
 // would otherwise stall behind, and the rows rendered meanwhile are few.
 constexpr size_t kMaxQueuedChunks = 8;
 
@@ -111,16 +110,6 @@ void DisplayStreams::writeLoop() {
       queue_.pop_front();
     }
     changed_.notify_all();
-    if (!wroteBand_ && observer_) {
-      // Loaded here for the timeline's sake (the first write would load it);
-      // a failure is left for the write to report.
-      const auto start = std::chrono::steady_clock::now();
-      try {
-        (void)oiioModule();
-      } catch (const std::exception&) {
-      }
-      observer_(Event::LoadedModule, start, std::chrono::steady_clock::now());
-    }
     try {
       const auto start = std::chrono::steady_clock::now();
       for (Display& d : displays_)

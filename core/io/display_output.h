@@ -32,10 +32,10 @@ class DisplayStreams final : public FilmRows {
                  int yResolution, const PixelRect& crop, DiagnosticSink& sink);
   ~DisplayStreams() override;
 
-  // What the farm's timeline is told: the image module loaded and a band
-  // encoded and written (on the writer thread), or rows() waiting for a
-  // writer that is behind (on the caller's thread).
-  enum class Event { LoadedModule, Wrote, WaitedForWriter };
+  // What the farm's timeline is told: a band encoded and written (on the
+  // writer thread; the first one loads the format's writer library), or
+  // rows() waiting for a writer that is behind (on the caller's thread).
+  enum class Event { Wrote, WaitedForWriter };
   using Observer = std::function<void(Event, std::chrono::steady_clock::time_point start,
                                       std::chrono::steady_clock::time_point end)>;
   // Set it before the first rows().

@@ -42,11 +42,10 @@ FRAME_KEYS = ("frame", "columns", "rows", "start", "end")
 BUCKET_KEYS = ("frame", "bucket", "server", "thread", "start", "end", "duplicate")
 SPAN_KEYS = ("what", "start", "end")
 # The dispatcher's kinds of work, in the order of its lanes.
-DISPATCHER_WORK = ("parse", "receive", "check", "journal", "assemble", "wait for writer", "load image module", "write",
-                   "send")
+DISPATCHER_WORK = ("parse", "receive", "check", "journal", "assemble", "wait for writer", "write", "send")
 SERVER_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#17becf")
 WORK_COLOURS = {"parse": "#7f7f7f", "receive": "#393b79", "check": "#637939", "journal": "#8c6d31",
-                "assemble": "#843c39", "wait for writer": "#d6616b", "load image module": "#ce6dbd",
+                "assemble": "#843c39", "wait for writer": "#d6616b",
                 "write": "#7b4173", "send": "#3182bd"}
 
 

@@ -293,10 +293,9 @@ class Images(FarmCase):
             for (_, end), (start, _) in zip(lane, lane[1:]):
                 self.assertLessEqual(end, start + 1e-6)
         kinds = {d["what"] for d in t["dispatcher"]}
-        every_kind = {"parse", "receive", "check", "journal", "assemble", "wait for writer", "load image module",
-                      "write", "send"}
+        every_kind = {"parse", "receive", "check", "journal", "assemble", "wait for writer", "write", "send"}
         self.assertTrue(every_kind >= kinds, kinds)
-        self.assertTrue({"receive", "assemble", "load image module", "write", "wait for writer"} <= kinds, kinds)
+        self.assertTrue({"receive", "assemble", "write", "wait for writer"} <= kinds, kinds)
         for d in t["dispatcher"]:
             self.assertLessEqual(0, d["start"])
             self.assertLessEqual(d["start"], d["end"])
