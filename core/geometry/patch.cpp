@@ -5,6 +5,7 @@
 #include "core/geometry/bilinear_patch.h"
 #include "core/geometry/primvar_reader.h"
 #include "core/util/diagnostics.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -12,7 +13,7 @@ void makePatch(const PrimitiveSetup& setup, const std::string& type, const Param
   const bool bicubic = type == "bicubic";
   if (!bicubic && type != "bilinear")
     throw RibError(setup.loc, setup.request,
-                   "unknown patch type \"" + type + "\" (expected \"bilinear\" or \"bicubic\")");
+                   "unknown patch type " + quote(type) + " (expected \"bilinear\" or \"bicubic\")");
   const Attributes* attrs = setup.attributes.get();
   const Basis ub = attrs ? attrs->uBasis : Basis::bezier();
   const Basis vb = attrs ? attrs->vBasis : Basis::bezier();

@@ -11,6 +11,7 @@
 #include "core/geometry/bilinear_patch.h"
 #include "core/geometry/primvar_reader.h"
 #include "core/util/diagnostics.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -20,7 +21,7 @@ bool periodicWrap(const PrimitiveSetup& setup, const std::string& wrap, const ch
   if (wrap == "periodic") return true;
   if (wrap == "nonperiodic") return false;
   throw RibError(setup.loc, setup.request,
-                 std::string(which) + " wrap \"" + wrap + "\": expected \"periodic\" or \"nonperiodic\"");
+                 std::string(which) + " wrap " + quote(wrap) + ": expected \"periodic\" or \"nonperiodic\"");
 }
 
 // Patches along one direction, or throws.
@@ -56,7 +57,7 @@ void makePatchMesh(const PrimitiveSetup& setup, const std::string& type, int nu,
   const bool bicubic = type == "bicubic";
   if (!bicubic && type != "bilinear")
     throw RibError(setup.loc, setup.request,
-                   "unknown patch type \"" + type + "\" (expected \"bilinear\" or \"bicubic\")");
+                   "unknown patch type " + quote(type) + " (expected \"bilinear\" or \"bicubic\")");
   const bool uPeriodic = periodicWrap(setup, uwrap, "u");
   const bool vPeriodic = periodicWrap(setup, vwrap, "v");
   const Attributes* attrs = setup.attributes.get();

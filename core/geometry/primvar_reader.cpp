@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "core/util/diagnostics.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -135,14 +136,14 @@ void checkCount(const PrimitiveSetup& setup, const Param& p, const Declaration& 
   std::string expected = std::to_string(elements) + " x " + std::to_string(comps);
   if (elements <= SIZE_MAX / comps) expected = std::to_string(elements * comps) + " numbers (" + expected + ")";
   throw RibError(where(setup, p), setup.request,
-                 "\"" + p.name + "\" (" + describe(d) + "): expected " + expected + ", got " + std::to_string(given));
+                 quote(p.name) + " (" + describe(d) + "): expected " + expected + ", got " + std::to_string(given));
 }
 
 void checkFinite(const PrimitiveSetup& setup, const Param& p) {
   for (size_t k = 0; k < p.numbers.size(); ++k)
     if (!std::isfinite(p.numbers[k]))
       throw RibError(where(setup, p), setup.request,
-                     "\"" + p.name + "\": value " + std::to_string(k) + " is not a finite number");
+                     quote(p.name) + ": value " + std::to_string(k) + " is not a finite number");
 }
 
 }  // namespace
@@ -196,7 +197,7 @@ PrimitiveData readPrimitiveData(const PrimitiveSetup& setup, const ParamList& pa
                          double(k / heightField->columns) * heightField->yStep, x[k], 1.0);
         if (h.w == 0.0)
           throw RibError(where(setup, *pos), setup.request,
-                         "\"" + pos->name + "\": point " + std::to_string(k) + " has w = 0");
+                         quote(pos->name) + ": point " + std::to_string(k) + " has w = 0");
         out.objectPw[k] = h;
         out.objectP[k] = glm::dvec3(h) / h.w;
         out.P[k] = xf.homogeneous(h);

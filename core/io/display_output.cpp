@@ -4,6 +4,7 @@
 #include "core/io/image_buffer.h"
 #include "core/io/image_format.h"
 #include "core/io/quantize.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -46,7 +47,7 @@ DisplayStreams::DisplayStreams(const Options& options, int frame, const std::str
     d.channels = channelNamesForMode(display.mode);
     if (display.type == "framebuffer")
       sink.warnOnce("framebuffer", {}, "Display",
-                    "no framebuffer device here: writing \"" + d.path + "\" as an image file instead");
+                    "no framebuffer device here: writing " + quote(d.path) + " as an image file instead");
     ImageBuffer header;
     header.width = crop.width();
     header.height = crop.height();

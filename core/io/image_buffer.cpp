@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "core/util/quote.h"
+
 namespace reyes {
 
 std::vector<std::string> channelNamesForMode(const std::string& mode) {
@@ -12,7 +14,7 @@ std::vector<std::string> channelNamesForMode(const std::string& mode) {
       for (const char* c = m; *c; ++c) names.push_back(std::string(1, char(*c - 'a' + 'A')));
       return names;
     }
-  throw std::runtime_error("unknown display mode \"" + mode + "\" (expected rgb, rgba, a, z, az, rgbz or rgbaz)");
+  throw std::runtime_error("unknown display mode " + quote(mode) + " (expected rgb, rgba, a, z, az, rgbz or rgbaz)");
 }
 
 }  // namespace reyes

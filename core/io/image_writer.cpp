@@ -9,6 +9,7 @@
 #include "core/io/oiio_module.h"
 #include "core/io/quantize.h"
 #include "core/util/diagnostics.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -167,7 +168,7 @@ ImageWriteOptions imageWriteOptionsFrom(const ParamList& displayParams) {
   } else if (pixelType != "float") {
     const Param* p = displayParams.find("exrpixeltype");
     throw RibError(p ? p->loc : FileLoc{}, "Display",
-                   "parameter \"exrpixeltype\" must be \"half\" or \"float\", got \"" + pixelType + "\"");
+                   "parameter \"exrpixeltype\" must be \"half\" or \"float\", got " + quote(pixelType));
   }
   o.compression = displayParams.getString("compression", "");
   return o;

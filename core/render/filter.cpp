@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/util/quote.h"
+
 namespace reyes {
 
 namespace {
@@ -17,7 +19,7 @@ Kind kindOf(const std::string& name) {
   if (name == "separable-catmull-rom") return Kind::SeparableCatmullRom;
   if (name == "sinc") return Kind::Sinc;
   if (name == "mitchell") return Kind::Mitchell;
-  throw std::invalid_argument("unknown pixel filter \"" + name + "\"");
+  throw std::invalid_argument("unknown pixel filter " + quote(name));
 }
 
 // One-dimensional profiles over t = |x| / radius in [0, 1].

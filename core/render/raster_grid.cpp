@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/shading/shader.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -184,7 +185,7 @@ std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const U
     stats.nonFiniteShading++;
     frame.diagnostics.warnOnce(
         "non-finite shading " + surface.loc().toString(), surface.loc(), surface.request(),
-        "shader \"" + attrs.surface->name() + "\" produced NaN or Inf; those values were replaced by 0");
+        "shader " + quote(attrs.surface->name()) + " produced NaN or Inf; those values were replaced by 0");
   }
   stats.shadeSeconds += secondsSince(shadeStart);
   return out;

@@ -5,6 +5,7 @@
 #include "core/ri/context.h"
 #include "core/ri/request_args.h"
 #include "core/ri/transforms.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -142,10 +143,10 @@ void RiContext::attribute(RequestArgs& args) {
     std::string identifier = params.getString("name", attributes_->name);
     editAttributes().name = identifier;
   } else {
-    sink_.warnOnce("Attribute " + name, args.loc(), args.name(), "unknown attribute \"" + name + "\"; ignored");
+    sink_.warnOnce("Attribute " + name, args.loc(), args.name(), "unknown attribute " + quote(name) + "; ignored");
     for (const Param& p : params.params()) p.used = true;
   }
-  warnUnusedParams(params, args.name(), "Attribute \"" + name + "\"", sink_);
+  warnUnusedParams(params, args.name(), "Attribute " + quote(name), sink_);
 }
 
 }  // namespace reyes

@@ -3,6 +3,7 @@
 #include "core/ri/context.h"
 #include "core/ri/request_args.h"
 #include "core/util/diagnostics.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -88,13 +89,12 @@ void RiContext::declare(RequestArgs& args) {
   if (text.kind != Value::Kind::String) args.fail(text.loc, "expected a declaration (a string), got " + text.describe());
   args.expectEnd();
   if (name.empty() || name.find_first_of(" \t[]") != std::string::npos)
-    args.fail("invalid parameter name \"" + name + "\"");
+    args.fail("invalid parameter name " + quote(name));
   std::string declaredName;
   std::optional<Declaration> declaration = parseDeclaration(text.string, &declaredName);
-  if (!declaration)
-    args.fail(text.loc, "\"" + text.string + "\" is not a declaration (expected e.g. \"uniform float\")");
+  if (!declaration) args.fail(text.loc, quote(text.string) + " is not a declaration (expected e.g. \"uniform float\")");
   if (!declaredName.empty() && declaredName != name)
-    args.fail(text.loc, "the declaration \"" + text.string + "\" names another parameter than \"" + name + "\"");
+    args.fail(text.loc, "the declaration " + quote(text.string) + " names another parameter than " + quote(name));
   declarations_.declare(name, *declaration);
 }
 

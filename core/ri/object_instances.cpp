@@ -3,6 +3,7 @@
 #include "core/ri/context.h"
 #include "core/ri/context_state.h"
 #include "core/ri/request_args.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -37,7 +38,7 @@ void RiContext::record(const Request& request, const RequestEntry& entry) {
       std::string key = args.handle("an object handle");
       args.expectEnd();
       auto it = objects_.find(key);
-      if (it == objects_.end()) args.fail(at, "no object has the handle " + key);
+      if (it == objects_.end()) args.fail(at, "no object has the handle " + clipped(key));
       step.instance = it->second;
       break;
     }
@@ -71,8 +72,9 @@ void RiContext::objectEnd(RequestArgs& args) {
   args.expectEnd();
   if (!recorded->open.empty()) {
     const auto& [name, loc] = recorded->open.back();
-    throw RibError(loc, name, "not closed before ObjectEnd at " + args.loc().toString() + "; the object " +
-                                  recorded->handle + " is discarded");
+    throw RibError(loc, name,
+                   "not closed before ObjectEnd at " + args.loc().toString() + "; the object " +
+                       clipped(recorded->handle) + " is discarded");
   }
   auto definition = std::make_shared<ObjectDefinition>();
   definition->handle = recorded->handle;
@@ -87,7 +89,7 @@ void RiContext::objectInstance(RequestArgs& args) {
   std::string key = args.handle("an object handle");
   args.expectEnd();
   auto it = objects_.find(key);
-  if (it == objects_.end()) args.fail(at, "no object has the handle " + key);
+  if (it == objects_.end()) args.fail(at, "no object has the handle " + clipped(key));
   instantiate(it->second, args.loc());
 }
 
@@ -137,7 +139,7 @@ void RiContext::instantiate(const std::shared_ptr<const ObjectDefinition>& objec
       Diagnostic d = e.diagnostic();
       if (!d.loc.file) d.loc = step.request.loc;
       if (d.request.empty()) d.request = step.request.name;
-      d.message += " (in ObjectInstance " + object->handle + " at " + loc.toString() + ")";
+      d.message += " (in ObjectInstance " + clipped(object->handle) + " at " + loc.toString() + ")";
       sink_.report(std::move(d));
     }
   }

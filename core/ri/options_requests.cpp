@@ -6,6 +6,7 @@
 #include "core/ri/context.h"
 #include "core/ri/number_format.h"
 #include "core/ri/request_args.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -71,7 +72,7 @@ void RiContext::projection(RequestArgs& args) {
     fov = params.getFloat("fov", 90);
     if (!(fov > 0 && fov < 180)) args.fail("fov must be between 0 and 180 degrees, got " + formatNumber(fov));
   }
-  warnUnusedParams(params, args.name(), "Projection \"" + name + "\"", sink_);
+  warnUnusedParams(params, args.name(), "Projection " + quote(name), sink_);
   options_.projection = name;
   options_.fov = float(fov);
   // The RI specification: what was current becomes part of the screen
@@ -252,7 +253,7 @@ void RiContext::option(RequestArgs& args) {
         std::string known;
         for (auto& [n, k] : sampleKindNames()) known += std::string(known.empty() ? "" : ", ") + "\"" + std::string(n) + "\"";
         sink_.warning(p->loc, args.name(),
-                      "unknown sample pattern \"" + pattern + "\" (known: " + known + "); keeping \"" +
+                      "unknown sample pattern " + quote(pattern) + " (known: " + known + "); keeping \"" +
                           std::string(nameOf(options_.samplePattern)) + "\"");
       }
     }
@@ -260,12 +261,12 @@ void RiContext::option(RequestArgs& args) {
   } else if (name == "searchpath" || name == "statistics") {
     // Built-in shaders need no search path; statistics are not kept yet.
     for (const Param& p : params.params()) p.used = true;
-    infoOnce("Option " + name, args.loc(), args.name(), "\"" + name + "\" is not supported; ignored");
+    infoOnce("Option " + name, args.loc(), args.name(), quote(name) + " is not supported; ignored");
   } else {
-    sink_.warnOnce("Option " + name, args.loc(), args.name(), "unknown option \"" + name + "\"; ignored");
+    sink_.warnOnce("Option " + name, args.loc(), args.name(), "unknown option " + quote(name) + "; ignored");
     for (const Param& p : params.params()) p.used = true;
   }
-  warnUnusedParams(params, args.name(), "Option \"" + name + "\"", sink_);
+  warnUnusedParams(params, args.name(), "Option " + quote(name), sink_);
 }
 
 }  // namespace reyes

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/ri/number_format.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -30,7 +31,7 @@ ParamList buildParamList(const Request& request, size_t first, const Declaration
       throw RibError(nameValue.loc, request.name,
                      "expected a parameter name (a string), got " + nameValue.describe());
     if (i + 1 >= values.size())
-      throw RibError(nameValue.loc, request.name, "parameter \"" + nameValue.string + "\" has no value");
+      throw RibError(nameValue.loc, request.name, "parameter " + quote(nameValue.string) + " has no value");
     const Value& value = values[i + 1];
 
     Param param;
@@ -40,8 +41,9 @@ ParamList buildParamList(const Request& request, size_t first, const Declaration
     if (looksInline(nameValue.string)) {
       std::optional<Declaration> parsed = parseDeclaration(nameValue.string, &param.name);
       if (!parsed || param.name.empty())
-        throw RibError(nameValue.loc, request.name,
-                       "\"" + nameValue.string + "\" is not a valid inline declaration (expected e.g. \"uniform float Kd\")");
+        throw RibError(
+            nameValue.loc, request.name,
+            quote(nameValue.string) + " is not a valid inline declaration (expected e.g. \"uniform float Kd\")");
       inlineDeclaration = *parsed;
       declaration = &inlineDeclaration;
     } else {
@@ -63,17 +65,17 @@ ParamList buildParamList(const Request& request, size_t first, const Declaration
     param.decl = *declaration;
 
     // Built only for a message.
-    auto quoted = [&] { return "parameter \"" + param.name + "\" (" + describeDeclaration(param.decl) + ")"; };
+    auto described = [&] { return "parameter " + quote(param.name) + " (" + describeDeclaration(param.decl) + ")"; };
     if (param.decl.isString()) {
       if (!value.isStringy())
-        throw RibError(nameValue.loc, request.name, quoted() + " expects strings, got " + value.describe());
+        throw RibError(nameValue.loc, request.name, described() + " expects strings, got " + value.describe());
       if (value.kind == Value::Kind::String)
         param.strings.push_back(value.string);
       else
         param.strings = value.strings;
     } else {
       if (!value.isNumeric())
-        throw RibError(nameValue.loc, request.name, quoted() + " expects numbers, got " + value.describe());
+        throw RibError(nameValue.loc, request.name, described() + " expects numbers, got " + value.describe());
       if (value.kind == Value::Kind::Number)
         param.numbers.push_back(value.number);
       else
@@ -81,12 +83,12 @@ ParamList buildParamList(const Request& request, size_t first, const Declaration
       if (param.decl.type == ParamType::Integer)
         for (double x : param.numbers)
           if (x != std::floor(x) || std::fabs(x) > 2147483647.0)
-            throw RibError(nameValue.loc, request.name, quoted() + " expects integers, got " + formatNumber(x));
+            throw RibError(nameValue.loc, request.name, described() + " expects integers, got " + formatNumber(x));
     }
     size_t components = size_t(param.decl.components());
     if (param.size() % components != 0)
       throw RibError(nameValue.loc, request.name,
-                     quoted() + " needs a multiple of " + std::to_string(components) + " values, got " +
+                     described() + " needs a multiple of " + std::to_string(components) + " values, got " +
                          std::to_string(param.size()));
 
     // A repeated name: the later one wins, as it would in a renderer reading in order.
@@ -94,7 +96,7 @@ ParamList buildParamList(const Request& request, size_t first, const Declaration
     for (Param& existing : list.params())
       if (existing.name == param.name) {
         sink.warning(nameValue.loc, request.name,
-                     "parameter \"" + param.name + "\" given twice; the last one is used");
+                     "parameter " + quote(param.name) + " given twice; the last one is used");
         existing = std::move(param);
         replaced = true;
         break;
@@ -107,7 +109,7 @@ ParamList buildParamList(const Request& request, size_t first, const Declaration
 void warnUnusedParams(const ParamList& params, const std::string& request, const std::string& user,
                       DiagnosticSink& sink) {
   for (const Param& p : params.params())
-    if (!p.used) sink.warning(p.loc, request, "parameter \"" + p.name + "\" is not used by " + user + "; ignored");
+    if (!p.used) sink.warning(p.loc, request, "parameter " + quote(p.name) + " is not used by " + user + "; ignored");
 }
 
 }  // namespace reyes

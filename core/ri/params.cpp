@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "core/util/diagnostics.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -94,8 +95,9 @@ double ParamList::getFloat(const std::string& name, double fallback) const {
   const Param* p = find(name);
   if (!p) return fallback;
   if (p->decl.isString() || p->numbers.size() != 1)
-    throw RibError(p->loc, "", "parameter \"" + name + "\" expects one number, got " +
-                                   std::to_string(p->size()) + (p->decl.isString() ? " strings" : " values"));
+    throw RibError(p->loc, "",
+                   "parameter " + quote(name) + " expects one number, got " + std::to_string(p->size()) +
+                       (p->decl.isString() ? " strings" : " values"));
   return p->numbers[0];
 }
 
@@ -103,7 +105,7 @@ std::string ParamList::getString(const std::string& name, const std::string& fal
   const Param* p = find(name);
   if (!p) return fallback;
   if (!p->decl.isString() || p->strings.size() != 1)
-    throw RibError(p->loc, "", "parameter \"" + name + "\" expects one string");
+    throw RibError(p->loc, "", "parameter " + quote(name) + " expects one string");
   return p->strings[0];
 }
 
@@ -111,8 +113,9 @@ std::vector<double> ParamList::getNumbers(const std::string& name, size_t n, std
   const Param* p = find(name);
   if (!p) return fallback;
   if (p->decl.isString() || p->numbers.size() != n)
-    throw RibError(p->loc, "", "parameter \"" + name + "\" expects " + std::to_string(n) + " numbers, got " +
-                                   std::to_string(p->size()));
+    throw RibError(
+        p->loc, "",
+        "parameter " + quote(name) + " expects " + std::to_string(n) + " numbers, got " + std::to_string(p->size()));
   return p->numbers;
 }
 

@@ -5,6 +5,7 @@
 
 #include "core/ri/number_format.h"
 
+#include "core/util/quote.h"
 namespace reyes {
 
 namespace {
@@ -77,7 +78,7 @@ std::string RequestArgs::choice(const std::string& what, std::initializer_list<c
     if (s == c) return s;
     list += std::string(list.empty() ? "" : ", ") + "\"" + c + "\"";
   }
-  fail(at, "unknown " + what + " \"" + s + "\" (expected " + list + ")");
+  fail(at, "unknown " + what + " " + quote(s) + " (expected " + list + ")");
 }
 
 std::vector<double> RequestArgs::numberArray(const std::string& what) {

@@ -5,6 +5,7 @@
 #include "core/ri/context.h"
 #include "core/ri/request_args.h"
 #include "core/shading/shader.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -14,8 +15,8 @@ void RiContext::surface(RequestArgs& args) {
   std::string name = args.string("a shader name");
   ParamList params = args.params();
   std::shared_ptr<const SurfaceShader> shader = makeSurfaceShader(name, params, args.loc());
-  if (!shader) args.fail(at, "unknown surface shader \"" + name + "\"; the current surface is kept");
-  warnUnusedParams(params, args.name(), "\"" + name + "\"", sink_);
+  if (!shader) args.fail(at, "unknown surface shader " + quote(name) + "; the current surface is kept");
+  warnUnusedParams(params, args.name(), quote(name), sink_);
   editAttributes().surface = std::move(shader);
 }
 
@@ -31,8 +32,8 @@ void RiContext::lightSource(RequestArgs& args) {
     sink_.warnOnce("AreaLightSource", args.loc(), args.name(),
                    "area lights are not supported yet; treated as a LightSource");
   std::shared_ptr<const LightShader> light = makeLightShader(name, params, ctm_, args.loc());
-  if (!light) args.fail(at, "unknown light shader \"" + name + "\"; ignored");
-  warnUnusedParams(params, args.name(), "\"" + name + "\"", sink_);
+  if (!light) args.fail(at, "unknown light shader " + quote(name) + "; ignored");
+  warnUnusedParams(params, args.name(), quote(name), sink_);
   lights_.push_back(light);
   lightHandles_[handle] = light;
   editAttributes().lights.push_back(std::move(light));
@@ -45,7 +46,7 @@ void RiContext::illuminate(RequestArgs& args) {
   int on = args.integer("0 or 1");
   args.expectEnd();
   auto it = lightHandles_.find(handle);
-  if (it == lightHandles_.end()) args.fail(at, "no light has the handle " + handle);
+  if (it == lightHandles_.end()) args.fail(at, "no light has the handle " + clipped(handle));
   const auto& light = it->second;
   auto& lights = editAttributes().lights;
   auto found = std::find(lights.begin(), lights.end(), light);

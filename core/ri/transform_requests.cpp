@@ -5,6 +5,7 @@
 #include "core/ri/context.h"
 #include "core/ri/request_args.h"
 #include "core/ri/transforms.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -84,7 +85,7 @@ void RiContext::coordinateSystem(RequestArgs& args) {
   std::string name = args.string("a coordinate system name");
   args.expectEnd();
   if (name.empty() || isStandardSpace(name))
-    args.fail(at, "\"" + name + "\" is a standard coordinate system and cannot be redefined");
+    args.fail(at, quote(name) + " is a standard coordinate system and cannot be redefined");
   coordinateSystems_[name] = ctm_;
 }
 
@@ -103,9 +104,9 @@ void RiContext::coordSysTransform(RequestArgs& args) {
   } else if (auto it = coordinateSystems_.find(name); it != coordinateSystems_.end()) {
     ctm_ = it->second;
   } else if (isStandardSpace(name)) {
-    args.fail(at, "CoordSysTransform to \"" + name + "\" is not supported");
+    args.fail(at, "CoordSysTransform to " + quote(name) + " is not supported");
   } else {
-    args.fail(at, "unknown coordinate system \"" + name + "\"");
+    args.fail(at, "unknown coordinate system " + quote(name));
   }
 }
 

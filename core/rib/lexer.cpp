@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/rib/short_decimal.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -253,7 +254,7 @@ void Lexer::lexNumber(Token& t) {
   }
   if (!isDelimiter(peek())) {
     std::string_view seen = text_.substr(start, pos_ - start + 1);
-    return fail(t, t.loc, "malformed number \"" + std::string(seen) + "\"");
+    return fail(t, t.loc, "malformed number " + quote(seen));
   }
   std::string_view digits = text_.substr(start, pos_ - start);
   std::string_view parsed = digits[0] == '+' ? digits.substr(1) : digits;
@@ -262,12 +263,11 @@ void Lexer::lexNumber(Token& t) {
     if (underflowsToZero(parsed))
       t.number = 0.0;
     else
-      t.problem = "number " + std::string(digits) + " is out of range (not finite)";
+      t.problem = "number " + clipped(digits) + " is out of range (not finite)";
   } else if (ec != std::errc() || end != parsed.data() + parsed.size()) {
-    return fail(t, t.loc, "malformed number \"" + std::string(digits) + "\"");
+    return fail(t, t.loc, "malformed number " + quote(digits));
   }
-  if (t.problem.empty() && !std::isfinite(t.number))
-    t.problem = "number " + std::string(digits) + " is not finite";
+  if (t.problem.empty() && !std::isfinite(t.number)) t.problem = "number " + clipped(digits) + " is not finite";
 }
 
 void Lexer::lexIdentifier(Token& t) {
@@ -275,8 +275,8 @@ void Lexer::lexIdentifier(Token& t) {
   size_t start = pos_;
   while (isIdentifierChar(peek())) ++pos_;
   if (!isDelimiter(peek())) {
-    std::string seen(text_.substr(start, pos_ - start));
-    return fail(t, locHere(), "unexpected character " + describeByte(peek()) + " after \"" + seen + "\"");
+    return fail(t, locHere(),
+                "unexpected character " + describeByte(peek()) + " after " + quote(text_.substr(start, pos_ - start)));
   }
   t.text.assign(text_.substr(start, pos_ - start));
   // Some writers print non-finite floats as words; they are values, not requests.

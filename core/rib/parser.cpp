@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/rib/lexer.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -149,8 +150,8 @@ bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& 
         syntaxError(token.loc, "arrays cannot be nested");
         return false;
       case Token::Kind::Identifier:
-        syntaxError(open,
-                    "unterminated array: '[' is not closed before \"" + token.text + "\" at " + token.loc.toString());
+        syntaxError(
+            open, "unterminated array: '[' is not closed before " + quote(token.text) + " at " + token.loc.toString());
         return false;
       case Token::Kind::End:
         syntaxError(open, "unterminated array: '[' is not closed at the end of the file");
@@ -205,8 +206,8 @@ bool RibParser::readArchive(const Request& request, int depth) {
   const std::string& written = request.values[0].string;
   if (depth + 1 > limits_.maxArchiveDepth) {
     sink_.error(request.loc, request.name,
-                "archives nested deeper than " + std::to_string(limits_.maxArchiveDepth) +
-                    " levels (does \"" + written + "\" include itself?)");
+                "archives nested deeper than " + std::to_string(limits_.maxArchiveDepth) + " levels (does " +
+                    quote(written) + " include itself?)");
     return true;
   }
   if (++archiveReads_ > limits_.maxArchiveReads) {
@@ -217,7 +218,7 @@ bool RibParser::readArchive(const Request& request, int depth) {
   std::string path = resolveArchivePath(*request.loc.file, written);
   std::optional<std::string> text = files_.read(path);
   if (!text) {
-    sink_.error(request.loc, request.name, "cannot read archive \"" + path + "\"");
+    sink_.error(request.loc, request.name, "cannot read archive " + quote(path));
     return true;
   }
   return parseText(*text, path, std::make_shared<const FileLoc>(request.loc), depth + 1, nullptr);

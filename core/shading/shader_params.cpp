@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/util/diagnostics.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -41,7 +42,7 @@ void ShaderParams::fail(const std::string& name, const std::string& message) con
       at = p.loc;
       break;
     }
-  throw RibError(at, request_, shader_ + ": parameter \"" + name + "\" " + message);
+  throw RibError(at, request_, shader_ + ": parameter " + quote(name) + " " + message);
 }
 
 float ShaderParams::getFloat(const std::string& name, float fallback) const {

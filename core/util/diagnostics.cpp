@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/util/quote.h"
+
 namespace reyes {
 
 namespace {
@@ -21,7 +23,7 @@ std::string Diagnostic::format() const {
   if (loc.file) out += loc.toString() + ": ";
   out += severityName(severity);
   out += ": ";
-  if (!request.empty()) out += request + ": ";
+  if (!request.empty()) out += clipped(request) + ": ";
   out += message;
   for (auto from = loc.includedFrom; from; from = from->includedFrom)
     out += "\n  included from " + from->toString();
