@@ -20,7 +20,7 @@
 #include "dispatcher/local_servers.h"
 #include "dispatcher/scene_package.h"
 #include "dispatcher/tile_journal.h"
-#include "farm/log_limiter.h"
+#include "farm/drop_log.h"
 #include "farm/socket_setup.h"
 #include "farm/tile_codec.h"
 #include "farm/zap_authenticator.h"
@@ -97,7 +97,7 @@ class Dispatcher {
   FarmStats stats(double wall) const;
 
   DispatchOptions options_;
-  LogLimiter dropLog_;
+  DropLog dropLog_;
   DiagnosticSink sink_;
   ScenePackage package_;
   std::string sceneBytes_;  // the encoded Scene message, made on first request
@@ -565,6 +565,7 @@ int Dispatcher::run() {
   }
   if (!options_.statsPath.empty() && !writeFarmStats(options_.statsPath, stats(secondsSince(start)))) {
     std::cerr << "reyes-dispatch: cannot write " << options_.statsPath << "\n";
+  sink_.reportHeldBack();
     if (code == 0) code = 1;
   }
   return code;

@@ -136,6 +136,7 @@ int main(int argc, char** argv) {
     for (auto& f : frames)
       std::cerr << "reyes: frame " << f.frame << (f.images.empty() ? " failed after " : " rendered in ") << f.seconds
                 << " s (" << f.stats.micropolygons << " micropolygons)\n";
+  sink.reportHeldBack();
   if (!statsPath.empty() && !writeStats(statsPath, input, threads, wall, reyes::processCpuSeconds(), parseSeconds,
                                         frames, sink.errorCount(), sink.warningCount())) {
     std::cerr << "reyes: cannot write " << statsPath << "\n";

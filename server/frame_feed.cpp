@@ -54,11 +54,14 @@ void FrameFeed::parse(wire::Scene files) {
     sink.error({}, "", std::string("internal error: ") + e.what());
   }
   std::string errors;
-  for (const auto& d : sink.all())
-    if (d.severity >= Severity::Error) {
-      errors += '\n';  // (not "\n" + ...: GCC 12 warns falsely about that, -Wrestrict)
-      errors += d.format();
-    }
+  auto add = [&errors](const Diagnostic& d) {
+    if (d.severity < Severity::Error) return;
+    errors += '\n';  // (not "\n" + ...: GCC 12 warns falsely about that, -Wrestrict)
+    errors += d.format();
+  };
+  // The sink keeps a bounded few; the summary counts the rest.
+  for (const auto& d : sink.all()) add(d);
+  if (std::optional<Diagnostic> summary = sink.heldBackSummary()) add(*summary);
   std::lock_guard lock(mutex_);
   errors_ = std::move(errors);
   parseSeconds_ = threadCpuSeconds() - start;

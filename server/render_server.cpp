@@ -18,7 +18,7 @@
 #include <zmq.hpp>
 
 #include "core/util/process_time.h"
-#include "farm/log_limiter.h"
+#include "farm/drop_log.h"
 #include "farm/socket_setup.h"
 #include "farm/tile_codec.h"
 #include "server/scene_store.h"
@@ -104,7 +104,7 @@ class RenderServer {
   void forgetConnection();
 
   ServerOptions options_;
-  LogLimiter dropLog_;
+  DropLog dropLog_;
   int threads_;
   // Finished tiles go out in batches of kBatch per thread (or sooner when the
   // server runs out of work): every message costs a wake-up of this thread,

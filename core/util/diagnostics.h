@@ -3,11 +3,13 @@
 // DiagnosticSink owned by whoever called it.
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/util/fileloc.h"
+#include "core/util/log_limiter.h"
 
 namespace reyes {
 
@@ -36,11 +38,26 @@ class RibError : public std::runtime_error {
 };
 
 // Collects diagnostics; thread-safe. A handler (e.g. print to stderr) may be set.
+//
+// Repeats are collapsed, as a hostile scene may hold 200,000 mistakes: of one
+// kind (the same severity, request and message but for the message's numbers
+// and quoted text) only the first `perKind` reach the handler and are kept,
+// and at most `total` in all. The rest are counted (errorCount() and
+// warningCount() count every one) and summed up by heldBackSummary().
 class DiagnosticSink {
  public:
   using Handler = std::function<void(const Diagnostic&)>;
-  DiagnosticSink() = default;
-  explicit DiagnosticSink(Handler handler) : handler_(std::move(handler)) {}
+  struct Limits {
+    int perKind = 10;
+    int total = 100;
+  };
+  // A message longer than this is clipped (a backstop: user text in messages
+  // is bounded by quote() already).
+  static constexpr size_t kMaxMessageBytes = 2000;
+
+  DiagnosticSink() : DiagnosticSink(nullptr) {}
+  explicit DiagnosticSink(Handler handler) : DiagnosticSink(std::move(handler), Limits()) {}
+  DiagnosticSink(Handler handler, Limits limits);
 
   void report(Diagnostic d);
   void error(const FileLoc& loc, const std::string& request, const std::string& message);
@@ -51,12 +68,25 @@ class DiagnosticSink {
 
   int errorCount() const;
   int warningCount() const;
+  // The diagnostics let through (see the collapse rule above).
   std::vector<Diagnostic> all() const;
+
+  // One line for the diagnostics held back so far, if any: "error: 199990
+  // more errors not shown (...)", as severe as the worst of them so that a
+  // caller printing errors only still prints it. Not counted, not kept.
+  std::optional<Diagnostic> heldBackSummary() const;
+  // Hands heldBackSummary() to the handler: the caller's last word.
+  void reportHeldBack();
 
  private:
   mutable std::mutex mutex_;
   Handler handler_;
+  Limits limits_;
+  LogLimiter limiter_;
   std::vector<Diagnostic> diagnostics_;
+  int errors_ = 0, warnings_ = 0;
+  uint64_t heldBackErrors_ = 0, heldBackWarnings_ = 0, heldBackOthers_ = 0;
+  Severity worstHeldBack_ = Severity::Info;
   std::vector<std::string> onceKeys_;
 };
 
