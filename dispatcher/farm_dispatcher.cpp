@@ -514,8 +514,10 @@ int Dispatcher::run() {
     setImageEncodeThreads(cores - options_.localServers * std::max(1, options_.serverThreads));
     if (options_.localServers > 0)
       localServers_ = std::make_unique<LocalServers>(options_.localServers, localEndpoint_, options_.serverThreads,
-                                                     options_.curveKeysDir, options_.quiet);
-    package_ = packageScene(options_.input, sink_);
+                                                     options_.maxArrayBytes, options_.curveKeysDir, options_.quiet);
+    ParseLimits limits;
+    limits.maxArrayBytes = options_.maxArrayBytes;
+    package_ = packageScene(options_.input, sink_, limits);
     if (options_.resume) {
       for (auto& record : readJournal(journalPath_)) {
         if (record.scene_hash() != package_.scene.hash()) continue;
@@ -563,9 +565,9 @@ int Dispatcher::run() {
     std::cerr << "reyes-dispatch: " << e.what() << std::endl;
     code = 2;
   }
+  sink_.reportHeldBack();
   if (!options_.statsPath.empty() && !writeFarmStats(options_.statsPath, stats(secondsSince(start)))) {
     std::cerr << "reyes-dispatch: cannot write " << options_.statsPath << "\n";
-  sink_.reportHeldBack();
     if (code == 0) code = 1;
   }
   return code;

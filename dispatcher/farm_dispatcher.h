@@ -3,7 +3,10 @@
 // render servers connect to; hands out bucket requests by credit, assembles
 // the returned tiles in the Film, journals them, and writes each frame's
 // images exactly as the reyes command does.
+#include <cstddef>
 #include <string>
+
+#include "core/rib/parser.h"
 
 namespace reyes::farm {
 
@@ -16,6 +19,7 @@ struct DispatchOptions {
   int minServers = 1;           // wait for this many before the first frame
   double heartbeatTimeout = 5;  // a server silent this long is taken for dead
   double serverTimeout = 60;    // no servers this long: give up
+  size_t maxArrayBytes = ParseLimits{}.maxArrayBytes;  // parsing here and in --local servers
   bool progress = false, quiet = false, resume = false;
   std::string statsPath, journalPath, curveKeysDir;
 };

@@ -16,11 +16,17 @@ std::string executableDirectory() {
   return ec ? std::string(".") : self.parent_path().string();
 }
 
-LocalServers::LocalServers(int count, const std::string& endpoint, int threads, const std::string& curveKeysDir,
-                           bool quiet) {
+LocalServers::LocalServers(int count, const std::string& endpoint, int threads, size_t maxArrayBytes,
+                           const std::string& curveKeysDir, bool quiet) {
   const std::string binary = executableDirectory() + "/reyes-server";
   if (access(binary.c_str(), X_OK) != 0) throw std::runtime_error("cannot find " + binary);
-  std::vector<std::string> args = {binary, "--connect", endpoint, "--threads", std::to_string(threads)};
+  std::vector<std::string> args = {binary,
+                                   "--connect",
+                                   endpoint,
+                                   "--threads",
+                                   std::to_string(threads),
+                                   "--max-array-bytes",
+                                   std::to_string(maxArrayBytes)};
   if (!curveKeysDir.empty()) args.insert(args.end(), {"--curve-keys", curveKeysDir});
   // Their joins and scenes are the dispatcher's to report; errors still print.
   args.push_back("--quiet");

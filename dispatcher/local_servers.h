@@ -4,6 +4,7 @@
 // (PR_SET_PDEATHSIG), and are stopped when it exits.
 #include <sys/types.h>
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -11,9 +12,11 @@ namespace reyes::farm {
 
 class LocalServers {
  public:
-  // Starts `count` reyes-server processes connecting to `endpoint`. Throws
-  // std::runtime_error when the binary is missing or fork fails.
-  LocalServers(int count, const std::string& endpoint, int threads, const std::string& curveKeysDir, bool quiet);
+  // Starts `count` reyes-server processes connecting to `endpoint`, with
+  // the dispatcher's --max-array-bytes. Throws std::runtime_error when the
+  // binary is missing or fork fails.
+  LocalServers(int count, const std::string& endpoint, int threads, size_t maxArrayBytes,
+               const std::string& curveKeysDir, bool quiet);
   ~LocalServers();
   LocalServers(const LocalServers&) = delete;
   LocalServers& operator=(const LocalServers&) = delete;

@@ -32,6 +32,10 @@ int main(int argc, char** argv) {
                  "encrypt and authenticate with CURVE: DIR holds dispatcher.key, dispatcher.key_secret, servers/*.key");
   app.add_flag("--progress", o.progress, "show a progress bar on stderr");
   app.add_option("--stats", o.statsPath, "write farm statistics to this JSON file");
+  app.add_option("--max-array-bytes", o.maxArrayBytes,
+                 "refuse a request whose arrays and values take more memory than this, here and in --local servers "
+                 "(default 1G; K, M, G suffixes)")
+      ->transform(CLI::AsSizeValue(false));
   app.add_flag("-q,--quiet", o.quiet, "print errors only");
   CLI11_PARSE(app, argc, argv);
   if (o.localServers == 0 && o.listen.empty()) o.listen = "tcp://*:7700";

@@ -31,7 +31,7 @@ class RecordingFileSystem : public FileSystem {
 
 }  // namespace
 
-ScenePackage packageScene(const std::string& path, DiagnosticSink& sink) {
+ScenePackage packageScene(const std::string& path, DiagnosticSink& sink, const ParseLimits& limits) {
   ScenePackage package;
   RecordingFileSystem files;
   RiContext ri(sink, [&package](Scene& scene) {
@@ -43,10 +43,10 @@ ScenePackage packageScene(const std::string& path, DiagnosticSink& sink) {
     mainPath = "<stdin>";
     std::string text((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
     files.files[mainPath] = text;
-    package.readable = parseRibString(text, mainPath, ri, sink, files);
+    package.readable = parseRibString(text, mainPath, ri, sink, files, limits);
   } else {
     if (!files.read(path)) throw std::runtime_error("cannot read " + path);
-    package.readable = parseRibFile(path, ri, sink, files);
+    package.readable = parseRibFile(path, ri, sink, files, limits);
   }
   package.scene.set_main_path(mainPath);
   for (auto& [name, contents] : files.files) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/rib/parser.h"
 #include "core/scene/options.h"
 #include "core/util/diagnostics.h"
 #include "farm/protocol.h"
@@ -26,6 +27,6 @@ struct ScenePackage {
 };
 
 // `path` "-" reads standard input. Throws std::runtime_error when the file cannot be read.
-ScenePackage packageScene(const std::string& path, DiagnosticSink& sink);
+ScenePackage packageScene(const std::string& path, DiagnosticSink& sink, const ParseLimits& limits = {});
 
 }  // namespace reyes::farm

@@ -16,7 +16,10 @@ namespace {
 struct StopParsing {};
 }  // namespace
 
-FrameFeed::FrameFeed(wire::Scene files) : thread_([this, f = std::move(files)]() mutable { parse(std::move(f)); }) {}
+FrameFeed::FrameFeed(wire::Scene files, const ParseLimits& limits, DiagnosticSink::Handler report)
+    : thread_([this, f = std::move(files), limits, r = std::move(report)]() mutable {
+        parse(std::move(f), limits, std::move(r));
+      }) {}
 
 FrameFeed::~FrameFeed() {
   {
@@ -27,7 +30,7 @@ FrameFeed::~FrameFeed() {
   thread_.join();
 }
 
-void FrameFeed::parse(wire::Scene files) {
+void FrameFeed::parse(wire::Scene files, const ParseLimits& limits, DiagnosticSink::Handler report) {
   const double start = threadCpuSeconds();
   MemoryFileSystem fs;
   std::string mainText;
@@ -36,7 +39,7 @@ void FrameFeed::parse(wire::Scene files) {
     if (f.path() == files.main_path()) mainText = f.contents();
   }
   files.clear_files();  // the memory file system holds the bytes now
-  DiagnosticSink sink;
+  DiagnosticSink sink(std::move(report));
   RiContext ri(sink, [&](Scene& scene) {
     std::unique_lock lock(mutex_);
     if (stop_) throw StopParsing{};
@@ -48,11 +51,12 @@ void FrameFeed::parse(wire::Scene files) {
     if (stop_) throw StopParsing{};
   });
   try {
-    parseRibString(mainText, files.main_path(), ri, sink, fs);
+    parseRibString(mainText, files.main_path(), ri, sink, fs, limits);
   } catch (const StopParsing&) {
   } catch (const std::exception& e) {
     sink.error({}, "", std::string("internal error: ") + e.what());
   }
+  sink.reportHeldBack();
   std::string errors;
   auto add = [&errors](const Diagnostic& d) {
     if (d.severity < Severity::Error) return;

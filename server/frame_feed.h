@@ -11,6 +11,7 @@
 #include <string>
 #include <thread>
 
+#include "core/rib/parser.h"
 #include "core/scene/scene.h"
 #include "farm/protocol.h"
 
@@ -18,8 +19,9 @@ namespace reyes::farm {
 
 class FrameFeed {
  public:
-  // Starts parsing `files` (checked already: SceneStore::add).
-  explicit FrameFeed(wire::Scene files);
+  // Starts parsing `files` (checked already: SceneStore::add). The parse's
+  // diagnostics, collapsed, go to `report` if given.
+  explicit FrameFeed(wire::Scene files, const ParseLimits& limits = {}, DiagnosticSink::Handler report = nullptr);
   // Stops the parse (at the next WorldEnd) and waits for its thread.
   ~FrameFeed();
   FrameFeed(const FrameFeed&) = delete;
@@ -37,7 +39,7 @@ class FrameFeed {
 
  private:
   static constexpr uint32_t kAhead = 1;  // frames parsed beyond the one asked for
-  void parse(wire::Scene files);
+  void parse(wire::Scene files, const ParseLimits& limits, DiagnosticSink::Handler report);
 
   mutable std::mutex mutex_;
   std::condition_variable changed_;

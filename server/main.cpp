@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
   app.add_option("--dispatcher-timeout", options.dispatcherTimeout,
                  "seconds without word from the dispatcher before saying hello again");
   app.add_option("--max-scene-bytes", options.maxSceneBytes, "refuse scenes larger than this");
+  app.add_option("--max-array-bytes", options.maxArrayBytes,
+                 "refuse a request whose arrays and values take more memory than this (default 1G; K, M, G suffixes)")
+      ->transform(CLI::AsSizeValue(false));
   app.add_option("--protocol-version", options.protocolVersion, "speak this protocol version (for tests)")->group("");
   app.add_flag("-q,--quiet", options.quiet, "print errors only");
   CLI11_PARSE(app, argc, argv);

@@ -64,7 +64,10 @@ class RenderServer {
         threads_(options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()))),
         slots_(2 * kBatch * threads_),
         name_(hostAndPid()),
-        store_(options.maxSceneBytes),
+        // The scene's own errors, which its dispatcher reports too: a
+        // request this server's --max-array-bytes refuses is named here.
+        store_(options.maxSceneBytes, options.maxArrayBytes,
+               [this](const std::string& hash, const Diagnostic& d) { log("scene " + hash + ": " + d.format()); }),
         parallelism_(tbb::global_control::max_allowed_parallelism, size_t(threads_) + 1),
         arena_(threads_, 0),
         socket_(context_, zmq::socket_type::dealer),
@@ -89,7 +92,8 @@ class RenderServer {
 
  private:
   void log(const std::string& message) {
-    if (!options_.quiet) std::cerr << "reyes-server " << name_ << ": " << message << std::endl;
+    // One write per line: scene parses log from their own threads.
+    if (!options_.quiet) std::cerr << ("reyes-server " + name_ + ": " + message + "\n") << std::flush;
   }
   void logDropped(const std::string& message) {
     const std::string line = dropLog_.admit(message);

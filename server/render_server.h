@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/rib/parser.h"
 #include "farm/protocol.h"
 
 namespace reyes::farm {
@@ -17,6 +18,7 @@ struct ServerOptions {
   double heartbeatSeconds = 0.5;
   double dispatcherTimeout = 10;  // no word from the dispatcher this long: say hello again
   uint64_t maxSceneBytes = uint64_t(kMaxServerMessageBytes);
+  size_t maxArrayBytes = ParseLimits{}.maxArrayBytes;  // memory of one request's values
   uint32_t protocolVersion = kProtocolVersion;  // tests pretend to be another version
   bool quiet = false;
 };

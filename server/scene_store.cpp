@@ -18,8 +18,11 @@ struct SceneStore::Entry {
   std::map<uint32_t, std::shared_ptr<const PreparedFrame>> prepared;
 };
 
-SceneStore::SceneStore(uint64_t maxSceneBytes, size_t scenesKept)
-    : maxSceneBytes_(maxSceneBytes), scenesKept_(std::max<size_t>(1, scenesKept)) {}
+SceneStore::SceneStore(uint64_t maxSceneBytes, size_t maxArrayBytes, ParseLog parseLog, size_t scenesKept)
+    : maxSceneBytes_(maxSceneBytes),
+      maxArrayBytes_(maxArrayBytes),
+      parseLog_(std::move(parseLog)),
+      scenesKept_(std::max<size_t>(1, scenesKept)) {}
 
 bool SceneStore::has(const std::string& hash) const { return find(hash) != nullptr; }
 
@@ -62,7 +65,13 @@ std::shared_ptr<const PreparedFrame> SceneStore::frame(const std::string& hash, 
   std::lock_guard lock(entry->mutex);
   if (auto it = entry->prepared.find(frame); it != entry->prepared.end()) return it->second;
 
-  if (!entry->feed) entry->feed = std::make_unique<FrameFeed>(std::move(entry->files));
+  if (!entry->feed) {
+    ParseLimits limits;
+    limits.maxArrayBytes = maxArrayBytes_;
+    DiagnosticSink::Handler report;
+    if (parseLog_) report = [log = parseLog_, hash](const Diagnostic& d) { log(hash, d); };
+    entry->feed = std::make_unique<FrameFeed>(std::move(entry->files), limits, std::move(report));
+  }
   std::shared_ptr<const Scene> scene = entry->feed->frame(frame);  // waits for the parser
   const double parsed = entry->feed->parseSeconds();
   *loadSortSeconds += parsed - entry->parseSecondsCounted;

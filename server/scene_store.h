@@ -4,6 +4,7 @@
 // the sorted scene of the frame being rendered. Thread-safe; the first
 // render job that needs a scene or a frame loads or sorts it, the others wait.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "core/render/prepared_scene.h"
+#include "core/rib/parser.h"
 #include "farm/protocol.h"
 
 namespace reyes::farm {
@@ -25,8 +27,13 @@ struct PreparedFrame {
 
 class SceneStore {
  public:
-  // `maxSceneBytes`: larger scenes are refused (a server protects its memory).
-  explicit SceneStore(uint64_t maxSceneBytes, size_t scenesKept = 2);
+  // Where a scene's parse diagnostics go (the server's log), if anywhere.
+  using ParseLog = std::function<void(const std::string& sceneHash, const Diagnostic&)>;
+
+  // `maxSceneBytes`: larger scenes are refused, and `maxArrayBytes` bounds
+  // the memory of one request's values (a server protects its memory).
+  explicit SceneStore(uint64_t maxSceneBytes, size_t maxArrayBytes = ParseLimits{}.maxArrayBytes,
+                      ParseLog parseLog = nullptr, size_t scenesKept = 2);
 
   bool has(const std::string& hash) const;
   // Checks the files against their hashes and keeps the scene (unparsed).
@@ -44,6 +51,8 @@ class SceneStore {
   std::shared_ptr<Entry> find(const std::string& hash) const;
 
   uint64_t maxSceneBytes_;
+  size_t maxArrayBytes_;
+  ParseLog parseLog_;
   size_t scenesKept_;
   mutable std::mutex mutex_;
   std::map<std::string, std::shared_ptr<Entry>> entries_;

@@ -9,7 +9,7 @@ namespace reyes {
 
 ParseLimits fuzzParseLimits() {
   ParseLimits limits;
-  limits.maxArrayElements = limits.maxStringBytes = limits.maxRequestValues = size_t(1) << 20;
+  limits.maxArrayBytes = limits.maxStringBytes = size_t(1) << 20;
   limits.maxArchiveDepth = 8;
   limits.maxArchiveReads = 64;
   return limits;

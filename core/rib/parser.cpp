@@ -27,16 +27,18 @@ class RibParser {
   };
 
   // Reads from the '[' in `token` to its ']', reading into `token`.
-  bool readArray(Lexer& lexer, Token& token, Request& request, size_t& valueCount, std::optional<Refusal>& refusal);
+  bool readArray(Lexer& lexer, Token& token, Request& request, size_t& bytes, std::optional<Refusal>& refusal);
   bool dispatch(const Request& request, int depth);
   bool readArchive(const Request& request, int depth);
   void syntaxError(const FileLoc& loc, const std::string& message) { sink_.error(loc, "", message); }
-  // Counts one more value of the request; the one past the limit refuses it.
-  // Small enough to inline: the message is built out of line.
-  void countValue(size_t& valueCount, const FileLoc& loc, std::optional<Refusal>& refusal) const {
-    if (++valueCount == limits_.maxRequestValues + 1 && !refusal) refusal = tooManyValues(loc);
+  // Counts `more` bytes held by the request's values; the value that takes
+  // them past the limit refuses the request. Small enough to inline: the
+  // message is built out of line.
+  void countBytes(size_t& bytes, size_t more, const Request& request, std::optional<Refusal>& refusal) const {
+    bytes += more;
+    if (bytes > limits_.maxArrayBytes && !refusal) refusal = tooBig(request);
   }
-  Refusal tooManyValues(const FileLoc& loc) const;
+  Refusal tooBig(const Request& request) const;
 
   RequestHandler& handler_;
   DiagnosticSink& sink_;
@@ -52,8 +54,10 @@ bool isValueStart(Token::Kind kind) {
   return kind == Token::Kind::Number || kind == Token::Kind::String || kind == Token::Kind::ArrayBegin;
 }
 
-RibParser::Refusal RibParser::tooManyValues(const FileLoc& loc) const {
-  return Refusal{loc, "more than " + std::to_string(limits_.maxRequestValues) + " values in one request"};
+RibParser::Refusal RibParser::tooBig(const Request& request) const {
+  // At the request, not the value: it is the request as a whole that is too big.
+  return Refusal{request.loc, "its values take more than " + std::to_string(limits_.maxArrayBytes) +
+                                  " bytes of memory (the limit for one request, --max-array-bytes); refused"};
 }
 
 bool RibParser::parseText(std::string_view text, const std::string& name, std::shared_ptr<const FileLoc> includedFrom,
@@ -85,15 +89,15 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
       if (value.numbers.capacity()) spareNumbers_.push_back(std::move(value.numbers));
     request.values.clear();
     std::optional<Refusal> refusal;
-    size_t valueCount = 0;
+    size_t bytes = 0;
     // A request's values run up to the next request name.
     for (lexer.next(token); isValueStart(token.kind); lexer.next(token)) {
       if (token.kind == Token::Kind::ArrayBegin) {
-        if (!readArray(lexer, token, request, valueCount, refusal)) return false;
+        if (!readArray(lexer, token, request, bytes, refusal)) return false;
         continue;
       }
       if (!token.problem.empty() && !refusal) refusal = Refusal{token.loc, token.problem};
-      countValue(valueCount, token.loc, refusal);
+      countBytes(bytes, sizeof(Value) + token.text.size(), request, refusal);
       if (refusal) continue;  // keep reading to stay in step, but store nothing more
       Value& value = request.values.emplace_back();
       value.loc = token.loc;
@@ -124,7 +128,7 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
   return true;
 }
 
-bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& valueCount,
+bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& bytes,
                           std::optional<Refusal>& refusal) {
   const FileLoc open = token.loc;
   // Built in place; dropped again if the request is refused.
@@ -136,8 +140,8 @@ bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& 
     array.numbers.clear();
     spareNumbers_.pop_back();
   }
+  countBytes(bytes, sizeof(Value), request, refusal);
   bool sawNumber = false, sawString = false;
-  size_t elements = 0;
   for (lexer.next(token);; lexer.next(token)) {
     switch (token.kind) {
       case Token::Kind::ArrayEnd:
@@ -163,9 +167,7 @@ bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& 
         if (sawNumber && sawString && !refusal)
           refusal = Refusal{token.loc, "an array cannot mix numbers and strings"};
         if (!token.problem.empty() && !refusal) refusal = Refusal{token.loc, token.problem};
-        if (++elements == limits_.maxArrayElements + 1 && !refusal)
-          refusal = Refusal{open, "array longer than " + std::to_string(limits_.maxArrayElements) + " elements"};
-        countValue(valueCount, token.loc, refusal);
+        countBytes(bytes, isNumber ? sizeof(double) : sizeof(std::string) + token.text.size(), request, refusal);
         if (refusal) break;  // read on to the ']' without storing
         if (isNumber) {
           array.numbers.push_back(token.number);

@@ -23,11 +23,13 @@ namespace reyes {
 
 // Bounds that keep hostile input from exhausting memory or time.
 struct ParseLimits {
-  size_t maxArrayElements = size_t(64) << 20;  // numbers or strings in one array
-  size_t maxStringBytes = size_t(64) << 20;    // bytes in one string
-  size_t maxRequestValues = size_t(64) << 20;  // numbers and strings in one request
-  int maxArchiveDepth = 64;                    // ReadArchive nesting
-  size_t maxArchiveReads = size_t(1) << 20;    // ReadArchive requests in one parse
+  // The memory one request's values may take as parsed: 8 bytes a number in
+  // an array, a string's bytes plus its header, and a Value (about 140
+  // bytes) for each value or array, which is what a flood of bare numbers costs.
+  size_t maxArrayBytes = size_t(1) << 30;
+  size_t maxStringBytes = size_t(64) << 20;  // bytes in one string
+  int maxArchiveDepth = 64;                  // ReadArchive nesting
+  size_t maxArchiveReads = size_t(1) << 20;  // ReadArchive requests in one parse
 };
 
 // Parses the file at `path`, read through `files`.

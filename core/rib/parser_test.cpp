@@ -156,23 +156,27 @@ TEST(Parser, RequestsBeforeASyntaxErrorAreHandled) {
   EXPECT_EQ(p.requests[1].name, "Sphere");
 }
 
-TEST(Parser, ArraysOverTheLimitAreRefusedWithoutStoringThem) {
+TEST(Parser, RequestsOverTheMemoryLimitAreRefusedWithoutStoringThem) {
   ParseLimits limits;
-  limits.maxArrayElements = 4;
-  Parsed p = parse("Polygon \"P\" [1 2 3 4 5 6]\nPoints \"P\" [1 2 3 4]\nWorldEnd", limits);
+  limits.maxArrayBytes = sizeof(Value) * 2 + 1 + 4 * sizeof(double);  // "P" and an array of four
+  Parsed p = parse("Polygon \"P\" [1 2 3 4 5]\nPoints \"P\" [1 2 3 4]\nWorldEnd", limits);
   ASSERT_TRUE(p.ok);
   ASSERT_EQ(p.requests.size(), 2u);
   EXPECT_EQ(p.requests[0].name, "Points");
-  EXPECT_EQ(p.first(), "t.rib:1:13: error: Polygon: array longer than 4 elements");
+  EXPECT_EQ(p.first(), "t.rib:1:1: error: Polygon: its values take more than " + std::to_string(limits.maxArrayBytes) +
+                           " bytes of memory (the limit for one request, --max-array-bytes); refused");
 }
 
-TEST(Parser, RequestsOverTheValueLimitAreRefused) {
+TEST(Parser, BareValuesCountAgainstTheMemoryLimit) {
+  // Outside an array each number is a Value of its own: a flood of them is
+  // what costs the most memory per byte of text.
   ParseLimits limits;
-  limits.maxRequestValues = 5;
-  Parsed p = parse("Req [1 2 3] [4 5] 6 7\nWorldEnd", limits);
+  limits.maxArrayBytes = sizeof(Value) * 5;
+  Parsed p = parse("Req 1 2 3 4 5\nReq 1 2 3 4 5 6\nWorldEnd", limits);
   ASSERT_TRUE(p.ok);
-  ASSERT_EQ(p.requests.size(), 1u);
-  EXPECT_EQ(p.first(), "t.rib:1:19: error: Req: more than 5 values in one request");
+  ASSERT_EQ(p.requests.size(), 2u);
+  EXPECT_EQ(p.requests[0].values.size(), 5u);
+  EXPECT_EQ(p.first().substr(0, 30), "t.rib:2:1: error: Req: its val");
 }
 
 TEST(Parser, StringsOverTheLimitAreRefused) {

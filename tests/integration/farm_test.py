@@ -442,6 +442,15 @@ class BadInput(FarmCase):
         self.assertIn("cannot render the scene", d.text())
         self.assertIn("over this server's limit", d.text())
 
+    def test_a_server_names_a_request_over_its_array_limit(self):
+        # The dispatcher (default limit) takes the polygon; this server's
+        # --max-array-bytes refuses it, and its log says which request.
+        rib = self.write("wide.rib", WIDE.replace("WorldEnd", 'Polygon "P" [' + "0 0 0 " * 400 + "]\nWorldEnd"))
+        d, endpoint = self.dispatcher(rib, "-o", os.path.join(self.tmp, "o.exr"))
+        s = self.server(endpoint, "--max-array-bytes", "4K")
+        self.assertEqual(d.wait(), 0, d.text())
+        s.wait_for(r"wide\.rib:\d+:1: error: Polygon: its values take more than 4096 bytes of memory")
+
     def test_curve_refuses_an_unlisted_key(self):
         keys = os.path.join(self.tmp, "keys")
         rogue = os.path.join(self.tmp, "rogue")
