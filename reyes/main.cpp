@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -65,16 +66,16 @@ int main(int argc, char** argv) {
   int threads = 0;
   bool progress = false, quiet = false;
   std::string statsPath;
-  app.add_option("scene", input, "RIB file to render ('-' reads standard input)")->required();
   reyes::ParseLimits limits;
+  app.add_option("scene", input, "RIB file to render ('-' reads standard input)")->required();
   app.add_option("-o,--output", outputOverride, "write the image here instead of the Display's file (.exr .tif .png)");
   app.add_option("--threads", threads, "render threads (default: all cores)")->check(CLI::Range(0, 1024));
   app.add_flag("--progress", progress, "show a progress bar on stderr");
   app.add_option("--stats", statsPath, "write render statistics to this JSON file");
-  app.add_flag("-q,--quiet", quiet, "print errors only");
   app.add_option("--max-array-bytes", limits.maxArrayBytes,
                  "refuse a request whose arrays and values take more memory than this (default 1G; K, M, G suffixes)")
       ->transform(CLI::AsSizeValue(false));
+  app.add_flag("-q,--quiet", quiet, "print errors only");
   CLI11_PARSE(app, argc, argv);
 
   const auto wallStart = Clock::now();
@@ -127,16 +128,18 @@ int main(int argc, char** argv) {
     std::string text((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
     readable = reyes::parseRibString(text, "<stdin>", ri, sink, files, limits);
   } else {
-    if (!files.read(input)) {
+    // Read once: a scene may be a 60 MB file.
+    const std::optional<std::string> text = files.read(input);
+    if (!text) {
       std::cerr << "reyes: cannot read " << input << "\n";
       return 2;
     }
-    readable = reyes::parseRibFile(input, ri, sink, files, limits);
+    readable = reyes::parseRibString(*text, input, ri, sink, files, limits);
   }
+  sink.reportHeldBack();
   const double parseSeconds = std::chrono::duration<double>(Clock::now() - parseStart).count() - renderSeconds;
   const double wall = std::chrono::duration<double>(Clock::now() - wallStart).count();
 
-  sink.reportHeldBack();
   if (!quiet)
     for (auto& f : frames)
       std::cerr << "reyes: frame " << f.frame << (f.images.empty() ? " failed after " : " rendered in ") << f.seconds

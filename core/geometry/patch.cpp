@@ -35,7 +35,7 @@ void makePatch(const PrimitiveSetup& setup, const std::string& type, const Param
   std::unique_ptr<Surface> s;
   if (bicubic) {
     std::array<glm::dvec4, 16> G;
-    for (size_t k = 0; k < 16; ++k) G[k] = data.objectPw[k];
+    for (size_t k = 0; k < 16; ++k) G[k] = data.objectPw(k);
     s = std::make_unique<BicubicPatch>(setup, data.transform, G, ub, vb);
   } else {
     s = std::make_unique<BilinearPatch>(setup, std::array<glm::dvec4, 4>{data.P[0], data.P[1], data.P[2], data.P[3]});

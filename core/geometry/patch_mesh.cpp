@@ -98,7 +98,7 @@ void makePatchMesh(const PrimitiveSetup& setup, const std::string& type, int nu,
             const int64_t col = (ip * uStep + k) % nu, row = (jp * vStep + l) % nv;
             const size_t index = size_t(row * nu + col);
             sel.vertex[size_t(l * 4 + k)] = index;
-            G[size_t(l * 4 + k)] = data.objectPw[index];
+            G[size_t(l * 4 + k)] = data.objectPw(index);
           }
         sel.bicubicVertex = true;
         s = std::make_unique<BicubicPatch>(setup, data.transform, G, ub, vb);

@@ -71,7 +71,7 @@ void PolygonFaceBuilder::addPatch(const PolygonFace& face, const std::array<uint
   for (size_t k = 0; k < 4; ++k) {
     const size_t vi = size_t(face.vertexIndex[corners[k]]);
     P[k] = glm::dvec4(points_[corners[k]], 1.0);
-    st[k] = glm::dvec2(data_.objectP[vi]);
+    st[k] = glm::dvec2(data_.objectP(vi));
     sel.varying[k] = sel.vertex[k] = vi;
     sel.faceVarying[k] = face.faceVaryingOffset + corners[k];
   }

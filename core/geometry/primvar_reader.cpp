@@ -148,6 +148,19 @@ void checkFinite(const PrimitiveSetup& setup, const Param& p) {
 
 }  // namespace
 
+glm::dvec4 PrimitiveData::objectPw(size_t k) const {
+  const std::vector<double>& x = positions->numbers;
+  if (positions->name == "P") return glm::dvec4(x[3 * k], x[3 * k + 1], x[3 * k + 2], 1.0);
+  if (positions->name == "Pw") return glm::dvec4(x[4 * k], x[4 * k + 1], x[4 * k + 2], x[4 * k + 3]);
+  return glm::dvec4(double(k % heightField.columns) * heightField.xStep,
+                    double(k / heightField.columns) * heightField.yStep, x[k], 1.0);
+}
+
+glm::dvec3 PrimitiveData::objectP(size_t k) const {
+  const glm::dvec4 h = objectPw(k);
+  return glm::dvec3(h) / h.w;
+}
+
 CameraTransform checkedTransform(const PrimitiveSetup& setup) {
   CameraTransform xf(setup.cameraFromObject);
   if (!xf.finite()) throw RibError(setup.loc, setup.request, "the current transformation is not finite");
@@ -182,24 +195,14 @@ PrimitiveData readPrimitiveData(const PrimitiveSetup& setup, const ParamList& pa
       checkCount(setup, *pos, vd, counts.vertex);
       checkFinite(setup, *pos);
       const size_t n = counts.vertex;
+      out.positions = pos;
+      if (heightField) out.heightField = *heightField;
       out.P.resize(n);
-      out.objectP.resize(n);
-      out.objectPw.resize(n);
-      const std::vector<double>& x = pos->numbers;
       for (size_t k = 0; k < n; ++k) {
-        glm::dvec4 h;
-        if (pos->name == "P")
-          h = glm::dvec4(x[3 * k], x[3 * k + 1], x[3 * k + 2], 1.0);
-        else if (pos->name == "Pw")
-          h = glm::dvec4(x[4 * k], x[4 * k + 1], x[4 * k + 2], x[4 * k + 3]);
-        else
-          h = glm::dvec4(double(k % heightField->columns) * heightField->xStep,
-                         double(k / heightField->columns) * heightField->yStep, x[k], 1.0);
+        const glm::dvec4 h = out.objectPw(k);
         if (h.w == 0.0)
           throw RibError(where(setup, *pos), setup.request,
                          quote(pos->name) + ": point " + std::to_string(k) + " has w = 0");
-        out.objectPw[k] = h;
-        out.objectP[k] = glm::dvec3(h) / h.w;
         out.P[k] = xf.homogeneous(h);
         if (out.P[k].w != 1.0) out.rational = true;
       }

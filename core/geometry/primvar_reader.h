@@ -41,13 +41,19 @@ struct PrimitiveData {
   // "Pw" was given or cameraFromObject is projective.
   std::vector<glm::dvec4> P;
   bool rational = false;
-  // Object-space positions as given (homogeneous; w == 1 unless "Pw"), and
-  // divided by w (for polygons' default s, t).
-  std::vector<glm::dvec4> objectPw;
-  std::vector<glm::dvec3> objectP;
+  // Object-space position k as given (homogeneous; w == 1 unless "Pw"), and
+  // divided by w (for polygons' default s, t). Read from the parameter when
+  // asked: copies of every vertex would cost 56 bytes each.
+  glm::dvec4 objectPw(size_t k) const;
+  glm::dvec3 objectP(size_t k) const;
   // Every other primitive variable: N, Cs, Os, s, t, st and user ones.
   std::vector<PrimvarArray> vars;
   CameraTransform transform;
+
+  // Where the positions come from: "P", "Pw" or "Pz" (with its layout), in
+  // the ParamList given to readPrimitiveData, which outlives this.
+  const Param* positions = nullptr;
+  HeightFieldLayout heightField;
 };
 
 enum class Positions {

@@ -45,7 +45,7 @@ TEST(PrimvarReader, PointsVectorsNormalsGoToCameraSpace) {
               param("vertex normal nn", {1, 1, 1}), param("vertex color c", {1, 1, 1})});
   const PrimitiveData d = readPrimitiveData(makeSetup("Points", M), pl, counts(1, 1, 1, 1), Positions::Required);
   EXPECT_EQ(glm::dvec3(d.P[0]), glm::dvec3(3, 3, 4));
-  EXPECT_EQ(d.objectP[0], glm::dvec3(1, 1, 1));
+  EXPECT_EQ(d.objectP(0), glm::dvec3(1, 1, 1));
   EXPECT_EQ(find(d, "p")->values, (std::vector<double>{3, 3, 4}));
   EXPECT_EQ(find(d, "dir")->values, (std::vector<double>{2, 1, 1}));
   EXPECT_EQ(find(d, "nn")->values, (std::vector<double>{0.5, 1, 1}));
@@ -95,7 +95,7 @@ TEST(PrimvarReader, RationalPositions) {
   const ParamList pl = params({param("Pw", {2, 4, 6, 2})});
   const PrimitiveData d = readPrimitiveData(makeSetup("Patch"), pl, counts(1, 1, 1, 1), Positions::Required);
   EXPECT_TRUE(d.rational);
-  EXPECT_EQ(d.objectP[0], glm::dvec3(1, 2, 3));
+  EXPECT_EQ(d.objectP(0), glm::dvec3(1, 2, 3));
   EXPECT_EQ(d.P[0], glm::dvec4(2, 4, 6, 2));
 }
 

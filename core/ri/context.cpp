@@ -152,7 +152,7 @@ RiContext::~RiContext() = default;
 
 size_t RiContext::openBlockCount() const { return blocks_.size(); }
 
-void RiContext::handle(const Request& request) {
+void RiContext::handle(Request& request) {
   const RequestEntry* entry = findRequest(request.name);
   if (!entry) throw RibError(request.loc, request.name, "unknown request");
   if (recording_ && request.name != "ObjectEnd") {
@@ -163,7 +163,7 @@ void RiContext::handle(const Request& request) {
   run(request, *entry);
 }
 
-void RiContext::run(const Request& request, const RequestEntry& entry) {
+void RiContext::run(Request& request, const RequestEntry& entry) {
   if ((entry.kind == Kind::Geometry || entry.kind == Kind::Instance) && !inWorld_)
     throw RibError(request.loc, request.name, "geometry outside WorldBegin/WorldEnd; ignored");
   if (entry.kind == Kind::Option && inWorld_)

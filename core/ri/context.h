@@ -54,7 +54,7 @@ class RiContext : public RequestHandler {
   RiContext(const RiContext&) = delete;
   RiContext& operator=(const RiContext&) = delete;
 
-  void handle(const Request& request) override;
+  void handle(Request& request) override;
   // Warns about blocks still open at the end of the input and closes them
   // (an unclosed world is not rendered).
   void endOfInput(const FileLoc& where) override;
@@ -103,8 +103,8 @@ class RiContext : public RequestHandler {
   struct MotionBlock;
 
   static const RequestEntry* findRequest(const std::string& name);
-  void run(const Request& request, const RequestEntry& entry);
-  void record(const Request& request, const RequestEntry& entry);
+  void run(Request& request, const RequestEntry& entry);
+  void record(Request& request, const RequestEntry& entry);
   // Inside MotionBegin/End: true for the first time sample, which runs.
   bool takeMotionSample(const Request& request, const RequestEntry& entry);
 

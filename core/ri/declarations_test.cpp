@@ -23,7 +23,7 @@ Built build(const std::string& text, const DeclarationTable& table = Declaration
   struct First : RequestHandler {
     Request request;
     bool seen = false;
-    void handle(const Request& r) override {
+    void handle(Request& r) override {
       if (!seen) request = r;
       seen = true;
     }

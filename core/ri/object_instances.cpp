@@ -7,7 +7,7 @@
 
 namespace reyes {
 
-void RiContext::record(const Request& request, const RequestEntry& entry) {
+void RiContext::record(Request& request, const RequestEntry& entry) {
   ObjectDefinition::Step step{request, nullptr};
   switch (entry.kind) {
     case Kind::Declaration:
@@ -129,8 +129,12 @@ void RiContext::instantiate(const std::shared_ptr<const ObjectDefinition>& objec
     try {
       if (step.instance)
         instantiate(step.instance, step.request.loc);
-      else
-        handle(step.request);
+      else {
+        // A copy: handling a request may take its arrays, and the
+        // definition is replayed by every instance.
+        Request request = step.request;
+        handle(request);
+      }
     } catch (const RibError& e) {
       if (instancingStopped_) {
         if (instanceDepth_ > 1) throw;

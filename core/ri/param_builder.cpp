@@ -21,10 +21,10 @@ Declaration inferredDeclaration(const Value& value) {
 
 }  // namespace
 
-ParamList buildParamList(const Request& request, size_t first, const DeclarationTable& declarations,
-                         DiagnosticSink& sink, UndeclaredParams undeclared, const DeclarationTable* specific) {
+ParamList buildParamList(Request& request, size_t first, const DeclarationTable& declarations, DiagnosticSink& sink,
+                         UndeclaredParams undeclared, const DeclarationTable* specific) {
   ParamList list;
-  const auto& values = request.values;
+  auto& values = request.values;
   for (size_t i = first; i < values.size(); i += 2) {
     const Value& nameValue = values[i];
     if (nameValue.kind != Value::Kind::String)
@@ -32,7 +32,7 @@ ParamList buildParamList(const Request& request, size_t first, const Declaration
                      "expected a parameter name (a string), got " + nameValue.describe());
     if (i + 1 >= values.size())
       throw RibError(nameValue.loc, request.name, "parameter " + quote(nameValue.string) + " has no value");
-    const Value& value = values[i + 1];
+    Value& value = values[i + 1];
 
     Param param;
     param.loc = nameValue.loc;
@@ -72,14 +72,14 @@ ParamList buildParamList(const Request& request, size_t first, const Declaration
       if (value.kind == Value::Kind::String)
         param.strings.push_back(value.string);
       else
-        param.strings = value.strings;
+        param.strings = std::move(value.strings);
     } else {
       if (!value.isNumeric())
         throw RibError(nameValue.loc, request.name, described() + " expects numbers, got " + value.describe());
       if (value.kind == Value::Kind::Number)
         param.numbers.push_back(value.number);
       else
-        param.numbers = value.numbers;
+        param.numbers = std::move(value.numbers);
       if (param.decl.type == ParamType::Integer)
         for (double x : param.numbers)
           if (x != std::floor(x) || std::fabs(x) > 2147483647.0)

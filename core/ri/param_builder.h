@@ -16,13 +16,14 @@ enum class UndeclaredParams {
   InferType,    // display and hider parameters belong to their drivers: numbers are floats, strings strings
 };
 
-// Reads request.values[first...] as "name" value pairs. Each value must match
+// Reads request.values[first...] as "name" value pairs, moving their arrays
+// into the list (a 30-million-number "P" is not copied). Each value must match
 // its declaration: strings for string types, numbers otherwise (integers for
 // integer types), in a multiple of the declaration's components. A mismatch
 // throws RibError at the parameter's name. `specific` (if given) is looked up
 // before `declarations`, an inline declaration ("uniform float Kd") before both.
-ParamList buildParamList(const Request& request, size_t first, const DeclarationTable& declarations,
-                         DiagnosticSink& sink, UndeclaredParams undeclared = UndeclaredParams::WarnAndSkip,
+ParamList buildParamList(Request& request, size_t first, const DeclarationTable& declarations, DiagnosticSink& sink,
+                         UndeclaredParams undeclared = UndeclaredParams::WarnAndSkip,
                          const DeclarationTable* specific = nullptr);
 
 // Warns at each parameter nobody read (a misspelt name, or one the shader or

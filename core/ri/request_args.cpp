@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "core/ri/number_format.h"
-
 #include "core/util/quote.h"
+
 namespace reyes {
 
 namespace {
@@ -16,7 +17,7 @@ std::string plural(size_t n, const char* one, const char* many) {
 bool isInteger(double x) { return x == std::floor(x) && std::fabs(x) <= 2147483647.0; }
 }  // namespace
 
-RequestArgs::RequestArgs(const Request& request, const DeclarationTable& declarations, DiagnosticSink& sink)
+RequestArgs::RequestArgs(Request& request, const DeclarationTable& declarations, DiagnosticSink& sink)
     : request_(request), declarations_(declarations), sink_(sink) {}
 
 void RequestArgs::fail(const std::string& message) const { throw RibError(request_.loc, request_.name, message); }
@@ -90,7 +91,11 @@ std::vector<double> RequestArgs::numberArray(const std::string& what) {
 
 std::vector<int> RequestArgs::integerArray(const std::string& what) {
   const FileLoc& at = nextLoc();
-  std::vector<double> numbers = numberArray(what);
+  const Value& v = value(what);
+  if (!v.isNumeric()) fail(v.loc, "expected " + what + " (an array of numbers), got " + v.describe());
+  // Read in place: a copy of a big index array as doubles would cost twice the ints.
+  const std::span<const double> numbers =
+      v.kind == Value::Kind::Number ? std::span(&v.number, 1) : std::span(v.numbers);
   std::vector<int> out;
   out.reserve(numbers.size());
   for (double x : numbers) {

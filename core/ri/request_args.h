@@ -17,7 +17,8 @@ namespace reyes {
 
 class RequestArgs {
  public:
-  RequestArgs(const Request& request, const DeclarationTable& declarations, DiagnosticSink& sink);
+  // params() moves the parameters' arrays out of `request`.
+  RequestArgs(Request& request, const DeclarationTable& declarations, DiagnosticSink& sink);
 
   const Request& request() const { return request_; }
   const std::string& name() const { return request_.name; }
@@ -53,7 +54,7 @@ class RequestArgs {
   // A light or object handle: an integer or a string, as a key ("1" or "\"key\"").
   std::string handle(const std::string& what);
 
-  // The remaining values as "name" value pairs.
+  // The remaining values as "name" value pairs; their arrays are moved, not copied.
   ParamList params(UndeclaredParams undeclared = UndeclaredParams::WarnAndSkip,
                    const DeclarationTable* specific = nullptr);
   // No more values may follow.
@@ -65,7 +66,7 @@ class RequestArgs {
  private:
   void readNumbers(double* out, size_t n);
 
-  const Request& request_;
+  Request& request_;
   const DeclarationTable& declarations_;
   DiagnosticSink& sink_;
   size_t next_ = 0;

@@ -26,7 +26,7 @@ struct RiRun {
       RiContext& ri;
       bool closeAtEnd;
       Forward(RiContext& r, bool c) : ri(r), closeAtEnd(c) {}
-      void handle(const Request& r) override { ri.handle(r); }
+      void handle(Request& r) override { ri.handle(r); }
       void endOfInput(const FileLoc& where) override {
         if (closeAtEnd) ri.endOfInput(where);
       }

@@ -159,6 +159,11 @@ void Lexer::next(Token& t) {
     fail(t, t.loc, "unexpected character " + describeByte(c));
 }
 
+size_t Lexer::bytesBefore(char c) const {
+  const size_t at = text_.find(c, pos_);
+  return (at == std::string_view::npos ? text_.size() : at) - std::min(pos_, text_.size());
+}
+
 void Lexer::lexString(Token& t) {
   t.kind = Token::Kind::String;
   advance();  // opening quote

@@ -23,6 +23,8 @@ class Lexer {
   // The same, written over `t`: a parser reading into one Token keeps its
   // strings' buffers and file names instead of building a Token per token.
   void next(Token& t);
+  // Bytes from here to the next `c` (or to the end of the text).
+  size_t bytesBefore(char c) const;
 
  private:
   FileLoc locHere() const;

@@ -28,7 +28,7 @@ class RibParser {
 
   // Reads from the '[' in `token` to its ']', reading into `token`.
   bool readArray(Lexer& lexer, Token& token, Request& request, size_t& bytes, std::optional<Refusal>& refusal);
-  bool dispatch(const Request& request, int depth);
+  bool dispatch(Request& request, int depth);
   bool readArchive(const Request& request, int depth);
   void syntaxError(const FileLoc& loc, const std::string& message) { sink_.error(loc, "", message); }
   // Counts `more` bytes held by the request's values; the value that takes
@@ -140,6 +140,11 @@ bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& 
     array.numbers.clear();
     spareNumbers_.pop_back();
   }
+  // A number takes two bytes of text at least ("0 "). Reserving what the
+  // text up to the next ']' can hold lets a 30-million-number array grow in
+  // place, never copied as it doubles; capacity it does not fill is address
+  // space, not memory (its pages are never touched).
+  array.numbers.reserve(std::min(lexer.bytesBefore(']') / 2 + 1, limits_.maxArrayBytes / sizeof(double) + 1));
   countBytes(bytes, sizeof(Value), request, refusal);
   bool sawNumber = false, sawString = false;
   for (lexer.next(token);; lexer.next(token)) {
@@ -181,7 +186,7 @@ bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& 
   }
 }
 
-bool RibParser::dispatch(const Request& request, int depth) {
+bool RibParser::dispatch(Request& request, int depth) {
   if (request.name == std::string_view("ReadArchive")) return readArchive(request, depth);  // lengths first
   try {
     handler_.handle(request);

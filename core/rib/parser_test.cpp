@@ -9,7 +9,7 @@ namespace {
 
 class RecordingHandler : public RequestHandler {
  public:
-  void handle(const Request& r) override {
+  void handle(Request& r) override {
     if (r.name == "Fail") throw RibError(r.values.empty() ? r.loc : r.values[0].loc, "", "refused on purpose");
     if (r.name == "Crash") throw std::runtime_error("boom");
     requests.push_back(r);

@@ -14,7 +14,7 @@ namespace {
 
 class RecordingHandler : public RequestHandler {
  public:
-  void handle(const Request& r) override { requests.push_back(r); }
+  void handle(Request& r) override { requests.push_back(r); }
   std::vector<Request> requests;
 };
 

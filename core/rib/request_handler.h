@@ -10,8 +10,10 @@ class RequestHandler {
  public:
   virtual ~RequestHandler() = default;
   // Handles one request. Throws RibError to refuse it: the parser reports the
-  // error and goes on with the next request.
-  virtual void handle(const Request& request) = 0;
+  // error and goes on with the next request. The handler may move values out
+  // of `request` (a parameter list takes its arrays instead of copying them);
+  // the parser reads nothing of it afterwards.
+  virtual void handle(Request& request) = 0;
   // Called once when the top-level text was read to its end without a syntax
   // error, with the location just past its last byte (to report open blocks).
   virtual void endOfInput(const FileLoc& /*where*/) {}
@@ -20,7 +22,7 @@ class RequestHandler {
 // Accepts and ignores everything (syntax checks, fuzzing).
 class NullRequestHandler : public RequestHandler {
  public:
-  void handle(const Request&) override {}
+  void handle(Request&) override {}
 };
 
 }  // namespace reyes
