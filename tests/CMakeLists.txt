@@ -33,6 +33,12 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME cli COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/cli_test.py
          $<TARGET_FILE_DIR:reyes> ${PROJECT_SOURCE_DIR})
 
+# Hostile input (a 50 MB name, 200,000 open blocks, a 30-million-number
+# Polygon): the bytes on stderr and the peak memory of each run.
+add_test(NAME hostile_input COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/hostile_input_test.py
+         $<TARGET_FILE_DIR:reyes>)
+set_tests_properties(hostile_input PROPERTIES TIMEOUT 300)
+
 # Debian's python3 runs the tests that need its packages (python3-zmq,
 # python3-yaml): the first python3 on PATH may be another installation.
 find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
