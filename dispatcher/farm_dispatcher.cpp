@@ -21,7 +21,7 @@
 #include "dispatcher/local_servers.h"
 #include "dispatcher/scene_package.h"
 #include "dispatcher/tile_journal.h"
-#include "farm/log_limiter.h"
+#include "farm/drop_log.h"
 #include "farm/socket_setup.h"
 #include "farm/tile_codec.h"
 #include "farm/zap_authenticator.h"
@@ -111,7 +111,7 @@ class Dispatcher {
   DispatchOptions options_;
   Clock::time_point started_ = Clock::now();
   FarmTimeline timeline_{started_};
-  LogLimiter dropLog_;
+  DropLog dropLog_;
   DiagnosticSink sink_;
   ScenePackage package_;
   std::string sceneBytes_;  // the encoded Scene message, made on first request
@@ -558,10 +558,12 @@ int Dispatcher::run() {
     setImageEncodeThreads(cores - options_.localServers * std::max(1, options_.serverThreads));
     if (options_.localServers > 0)
       localServers_ = std::make_unique<LocalServers>(options_.localServers, localEndpoint_, options_.serverThreads,
-                                                     options_.curveKeysDir, options_.quiet);
+                                                     options_.maxArrayBytes, options_.curveKeysDir, options_.quiet);
     {
       FarmTimeline::Busy busy(timeline_, "parse");
-      package_ = packageScene(options_.input, sink_);
+      ParseLimits limits;
+      limits.maxArrayBytes = options_.maxArrayBytes;
+      package_ = packageScene(options_.input, sink_, limits);
     }
     if (options_.resume) {
       for (auto& record : readJournal(journalPath_)) {
@@ -610,6 +612,7 @@ int Dispatcher::run() {
     std::cerr << "reyes-dispatch: " << e.what() << std::endl;
     code = 2;
   }
+  sink_.reportHeldBack();
   if (!options_.statsPath.empty() && !writeFarmStats(options_.statsPath, stats(secondsSince(started_)))) {
     std::cerr << "reyes-dispatch: cannot write " << options_.statsPath << "\n";
     if (code == 0) code = 1;

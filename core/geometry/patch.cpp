@@ -5,6 +5,7 @@
 #include "core/geometry/bilinear_patch.h"
 #include "core/geometry/primvar_reader.h"
 #include "core/util/diagnostics.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -12,7 +13,7 @@ void makePatch(const PrimitiveSetup& setup, const std::string& type, const Param
   const bool bicubic = type == "bicubic";
   if (!bicubic && type != "bilinear")
     throw RibError(setup.loc, setup.request,
-                   "unknown patch type \"" + type + "\" (expected \"bilinear\" or \"bicubic\")");
+                   "unknown patch type " + quote(type) + " (expected \"bilinear\" or \"bicubic\")");
   const Attributes* attrs = setup.attributes.get();
   const Basis ub = attrs ? attrs->uBasis : Basis::bezier();
   const Basis vb = attrs ? attrs->vBasis : Basis::bezier();
@@ -34,7 +35,7 @@ void makePatch(const PrimitiveSetup& setup, const std::string& type, const Param
   std::unique_ptr<Surface> s;
   if (bicubic) {
     std::array<glm::dvec4, 16> G;
-    for (size_t k = 0; k < 16; ++k) G[k] = data.objectPw[k];
+    for (size_t k = 0; k < 16; ++k) G[k] = data.objectPw(k);
     s = std::make_unique<BicubicPatch>(setup, data.transform, G, ub, vb);
   } else {
     s = std::make_unique<BilinearPatch>(setup, std::array<glm::dvec4, 4>{data.P[0], data.P[1], data.P[2], data.P[3]});

@@ -10,6 +10,7 @@
 #include "core/io/image_file_module.h"
 #include "core/io/quantize.h"
 #include "core/util/diagnostics.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -173,7 +174,7 @@ ImageWriteOptions imageWriteOptionsFrom(const ParamList& displayParams) {
   } else if (pixelType != "float") {
     const Param* p = displayParams.find("exrpixeltype");
     throw RibError(p ? p->loc : FileLoc{}, "Display",
-                   "parameter \"exrpixeltype\" must be \"half\" or \"float\", got \"" + pixelType + "\"");
+                   "parameter \"exrpixeltype\" must be \"half\" or \"float\", got " + quote(pixelType));
   }
   o.compression = displayParams.getString("compression", "");
   return o;

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/rib/lexer.h"
+#include "core/util/quote.h"
 
 namespace reyes {
 
@@ -26,16 +27,18 @@ class RibParser {
   };
 
   // Reads from the '[' in `token` to its ']', reading into `token`.
-  bool readArray(Lexer& lexer, Token& token, Request& request, size_t& valueCount, std::optional<Refusal>& refusal);
-  bool dispatch(const Request& request, int depth);
+  bool readArray(Lexer& lexer, Token& token, Request& request, size_t& bytes, std::optional<Refusal>& refusal);
+  bool dispatch(Request& request, int depth);
   bool readArchive(const Request& request, int depth);
   void syntaxError(const FileLoc& loc, const std::string& message) { sink_.error(loc, "", message); }
-  // Counts one more value of the request; the one past the limit refuses it.
-  // Small enough to inline: the message is built out of line.
-  void countValue(size_t& valueCount, const FileLoc& loc, std::optional<Refusal>& refusal) const {
-    if (++valueCount == limits_.maxRequestValues + 1 && !refusal) refusal = tooManyValues(loc);
+  // Counts `more` bytes held by the request's values; the value that takes
+  // them past the limit refuses the request. Small enough to inline: the
+  // message is built out of line.
+  void countBytes(size_t& bytes, size_t more, const Request& request, std::optional<Refusal>& refusal) const {
+    bytes += more;
+    if (bytes > limits_.maxArrayBytes && !refusal) refusal = tooBig(request);
   }
-  Refusal tooManyValues(const FileLoc& loc) const;
+  Refusal tooBig(const Request& request) const;
 
   RequestHandler& handler_;
   DiagnosticSink& sink_;
@@ -51,8 +54,10 @@ bool isValueStart(Token::Kind kind) {
   return kind == Token::Kind::Number || kind == Token::Kind::String || kind == Token::Kind::ArrayBegin;
 }
 
-RibParser::Refusal RibParser::tooManyValues(const FileLoc& loc) const {
-  return Refusal{loc, "more than " + std::to_string(limits_.maxRequestValues) + " values in one request"};
+RibParser::Refusal RibParser::tooBig(const Request& request) const {
+  // At the request, not the value: it is the request as a whole that is too big.
+  return Refusal{request.loc, "its values take more than " + std::to_string(limits_.maxArrayBytes) +
+                                  " bytes of memory (the limit for one request, --max-array-bytes); refused"};
 }
 
 bool RibParser::parseText(std::string_view text, const std::string& name, std::shared_ptr<const FileLoc> includedFrom,
@@ -84,15 +89,15 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
       if (value.numbers.capacity()) spareNumbers_.push_back(std::move(value.numbers));
     request.values.clear();
     std::optional<Refusal> refusal;
-    size_t valueCount = 0;
+    size_t bytes = 0;
     // A request's values run up to the next request name.
     for (lexer.next(token); isValueStart(token.kind); lexer.next(token)) {
       if (token.kind == Token::Kind::ArrayBegin) {
-        if (!readArray(lexer, token, request, valueCount, refusal)) return false;
+        if (!readArray(lexer, token, request, bytes, refusal)) return false;
         continue;
       }
       if (!token.problem.empty() && !refusal) refusal = Refusal{token.loc, token.problem};
-      countValue(valueCount, token.loc, refusal);
+      countBytes(bytes, sizeof(Value) + token.text.size(), request, refusal);
       if (refusal) continue;  // keep reading to stay in step, but store nothing more
       Value& value = request.values.emplace_back();
       value.loc = token.loc;
@@ -123,7 +128,7 @@ bool RibParser::parseText(std::string_view text, const std::string& name, std::s
   return true;
 }
 
-bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& valueCount,
+bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& bytes,
                           std::optional<Refusal>& refusal) {
   const FileLoc open = token.loc;
   // Built in place; dropped again if the request is refused.
@@ -135,8 +140,13 @@ bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& 
     array.numbers.clear();
     spareNumbers_.pop_back();
   }
+  // A number takes two bytes of text at least ("0 "). Reserving what the
+  // text up to the next ']' can hold lets a 30-million-number array grow in
+  // place, never copied as it doubles; capacity it does not fill is address
+  // space, not memory (its pages are never touched).
+  array.numbers.reserve(std::min(lexer.bytesBefore(']') / 2 + 1, limits_.maxArrayBytes / sizeof(double) + 1));
+  countBytes(bytes, sizeof(Value), request, refusal);
   bool sawNumber = false, sawString = false;
-  size_t elements = 0;
   for (lexer.next(token);; lexer.next(token)) {
     switch (token.kind) {
       case Token::Kind::ArrayEnd:
@@ -149,8 +159,8 @@ bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& 
         syntaxError(token.loc, "arrays cannot be nested");
         return false;
       case Token::Kind::Identifier:
-        syntaxError(open,
-                    "unterminated array: '[' is not closed before \"" + token.text + "\" at " + token.loc.toString());
+        syntaxError(
+            open, "unterminated array: '[' is not closed before " + quote(token.text) + " at " + token.loc.toString());
         return false;
       case Token::Kind::End:
         syntaxError(open, "unterminated array: '[' is not closed at the end of the file");
@@ -162,9 +172,7 @@ bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& 
         if (sawNumber && sawString && !refusal)
           refusal = Refusal{token.loc, "an array cannot mix numbers and strings"};
         if (!token.problem.empty() && !refusal) refusal = Refusal{token.loc, token.problem};
-        if (++elements == limits_.maxArrayElements + 1 && !refusal)
-          refusal = Refusal{open, "array longer than " + std::to_string(limits_.maxArrayElements) + " elements"};
-        countValue(valueCount, token.loc, refusal);
+        countBytes(bytes, isNumber ? sizeof(double) : sizeof(std::string) + token.text.size(), request, refusal);
         if (refusal) break;  // read on to the ']' without storing
         if (isNumber) {
           array.numbers.push_back(token.number);
@@ -178,7 +186,7 @@ bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& 
   }
 }
 
-bool RibParser::dispatch(const Request& request, int depth) {
+bool RibParser::dispatch(Request& request, int depth) {
   if (request.name == std::string_view("ReadArchive")) return readArchive(request, depth);  // lengths first
   try {
     handler_.handle(request);
@@ -205,8 +213,8 @@ bool RibParser::readArchive(const Request& request, int depth) {
   const std::string& written = request.values[0].string;
   if (depth + 1 > limits_.maxArchiveDepth) {
     sink_.error(request.loc, request.name,
-                "archives nested deeper than " + std::to_string(limits_.maxArchiveDepth) +
-                    " levels (does \"" + written + "\" include itself?)");
+                "archives nested deeper than " + std::to_string(limits_.maxArchiveDepth) + " levels (does " +
+                    quote(written) + " include itself?)");
     return true;
   }
   if (++archiveReads_ > limits_.maxArchiveReads) {
@@ -217,7 +225,7 @@ bool RibParser::readArchive(const Request& request, int depth) {
   std::string path = resolveArchivePath(*request.loc.file, written);
   std::optional<std::string> text = files_.read(path);
   if (!text) {
-    sink_.error(request.loc, request.name, "cannot read archive \"" + path + "\"");
+    sink_.error(request.loc, request.name, "cannot read archive " + quote(path));
     return true;
   }
   return parseText(*text, path, std::make_shared<const FileLoc>(request.loc), depth + 1, nullptr);
