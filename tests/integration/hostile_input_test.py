@@ -62,9 +62,12 @@ class HostileInput(unittest.TestCase):
         self.assertIn('name.rib:4:9: error: Surface: unknown surface shader "' + "a" * 80 + '..." (50000000 bytes)',
                       text)
         self.assertLess(len(err), 400)
-        # The file and the name in the request: about 100 MB over the floor
-        # before, 60 now (a 50 MB copy more would fail this).
-        self.assertLess(peak - self.floor, 100 * MiB, peak)
+        # The file's buffer (50 MB), the token read from it (a buffer grown by
+        # doubling: up to 100 MB) and the request's value (50 MB): under four
+        # copies of the name, 179 MB over the floor measured (the floor no
+        # longer includes OpenImageIO's libraries, which used to hide most of
+        # this); a fifth copy would fail this.
+        self.assertLess(peak - self.floor, 4 * 50 * MiB, peak)
 
     def test_200000_unclosed_blocks_give_a_dozen_lines(self):
         rib = self.write("blocks.rib", HEAD + "AttributeBegin\n" * 200_000 + "WorldEnd\n")
@@ -103,7 +106,9 @@ class HostileInput(unittest.TestCase):
         code, err, peak, _ = run(rib, "-o", self.out, "--max-array-bytes", "64M")
         self.assertEqual(code, 0, err[:500])
         self.assertIn("bare.rib:4:1: error: Sphere: its values take more than 67108864 bytes", err.decode())
-        self.assertLess(peak - self.floor, 64 * MiB + 4 * MiB + 2 * 2_000_000 * 2)
+        # The values up to the limit, in a vector grown by doubling (up to
+        # twice the limit), and the 4 MB file: 114 MB over the floor measured.
+        self.assertLess(peak - self.floor, 2 * 64 * MiB + 4 * MiB, peak)
 
     def test_many_kinds_of_mistake_are_capped_too(self):
         rib = self.write("kinds.rib", HEAD + "".join(f"Unknown{i}\n" for i in range(50_000)) + "WorldEnd\n")
