@@ -82,10 +82,14 @@ void BucketScheduler::give(int bucket, ServerId server) {
 }
 
 int BucketScheduler::next(ServerId server, int duplicateLimit) {
-  while (!returned_.empty()) {
-    const int b = *returned_.begin();
-    returned_.erase(returned_.begin());
-    if (!done_[size_t(b)]) {
+  for (auto it = returned_.begin(); it != returned_.end();) {
+    const int b = *it;
+    if (done_[size_t(b)]) {
+      it = returned_.erase(it);
+    } else if (hasFailedOn(b, server)) {
+      ++it;  // for another server
+    } else {
+      returned_.erase(it);
       give(b, server);
       return b;
     }
@@ -132,7 +136,7 @@ int BucketScheduler::duplicate(ServerId server) {
   for (int b = 0; b < count_; ++b) {
     if (done_[size_t(b)]) continue;
     const auto& h = holders_[size_t(b)];
-    if (h.empty() || h.count(server)) continue;
+    if (h.empty() || h.count(server) || hasFailedOn(b, server)) continue;
     if (h.size() < fewest) {
       fewest = h.size();
       best = b;
@@ -148,6 +152,21 @@ bool BucketScheduler::finish(int bucket) {
   for (ServerId server : holders_[size_t(bucket)]) --held_[server];
   holders_[size_t(bucket)].clear();
   return true;
+}
+
+bool BucketScheduler::hasFailedOn(int bucket, ServerId server) const {
+  auto it = failedOn_.find(bucket);
+  return it != failedOn_.end() && it->second.count(server) != 0;
+}
+
+size_t BucketScheduler::fail(int bucket, ServerId server) {
+  if (bucket < 0 || bucket >= count_) return 0;
+  std::set<ServerId>& failed = failedOn_[bucket];
+  failed.insert(server);
+  auto& h = holders_[size_t(bucket)];
+  if (h.erase(server)) --held_[server];
+  if (h.empty() && !done_[size_t(bucket)]) returned_.insert(bucket);
+  return failed.size();
 }
 
 void BucketScheduler::lose(ServerId server) {

@@ -44,6 +44,10 @@ class BucketScheduler {
   const std::set<ServerId>& holders(int bucket) const { return holders_[size_t(bucket)]; }
   // The server is gone: what it held and had not finished goes to the others.
   void lose(ServerId server);
+  // `server` could not render `bucket`: it goes to another server, never
+  // back to this one. Returns how many servers it has failed on.
+  size_t fail(int bucket, ServerId server);
+  bool hasFailedOn(int bucket, ServerId server) const;
 
   bool complete() const { return remaining_ == 0; }
   int remaining() const { return remaining_; }
@@ -78,6 +82,7 @@ class BucketScheduler {
   std::set<int> returned_;                   // from lost servers, handed out first
   std::vector<std::set<ServerId>> holders_;  // servers asked for each bucket
   std::map<ServerId, int> held_;             // buckets each server holds
+  std::map<int, std::set<ServerId>> failedOn_;  // servers that could not render a bucket
   static constexpr size_t kMaxHolders = 2;   // a bucket is duplicated at most once at a time
 };
 

@@ -177,5 +177,33 @@ TEST(BucketScheduler, OneColumnOrOneRowIsSplitInHalves) {
   EXPECT_EQ(row.next(2), 5) << "the second half of columns 1-9";
 }
 
+TEST(BucketScheduler, AFailedBucketGoesToAnotherServerNeverBack) {
+  BucketScheduler s(2, 1);
+  EXPECT_EQ(s.next(1), 0);
+  EXPECT_EQ(s.next(1), 1);
+  EXPECT_EQ(s.fail(0, 1), 1u);
+  EXPECT_FALSE(s.isHeldBy(0, 1));
+  EXPECT_TRUE(s.hasFailedOn(0, 1));
+  // Not back to the server it failed on, not even as a duplicate.
+  EXPECT_EQ(s.next(1, 4), -1);
+  EXPECT_EQ(s.next(2), 0);
+  EXPECT_EQ(s.fail(0, 2), 2u);
+  EXPECT_EQ(s.next(2, 4), 1) << "the other bucket, duplicated";
+  EXPECT_EQ(s.next(3), 0);
+  EXPECT_TRUE(s.finish(0));
+  EXPECT_TRUE(s.finish(1));
+  EXPECT_TRUE(s.complete());
+}
+
+TEST(BucketScheduler, AFailedBucketOfALostServerStillSkipsIt) {
+  BucketScheduler s(1, 1);
+  EXPECT_EQ(s.next(1), 0);
+  EXPECT_EQ(s.next(2, 1), 0) << "duplicated at the end of the frame";
+  EXPECT_EQ(s.fail(0, 1), 1u);
+  s.lose(2);
+  EXPECT_EQ(s.next(1, 4), -1);
+  EXPECT_EQ(s.next(3), 0);
+}
+
 }  // namespace
 }  // namespace reyes::farm

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <map>
@@ -53,6 +54,15 @@ const char* timelineKind(DisplayStreams::Event event) {
 struct FarmFailure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// This frame cannot be finished (a bucket failed on several servers); the
+// next frames are still rendered.
+struct FrameFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A bucket that fails on this many servers fails its frame (or sooner, when
+// every connected server has failed it).
+constexpr size_t kMaxBucketFailures = 3;
 
 // A connected server, by its ROUTER routing id.
 struct Link {
@@ -63,6 +73,8 @@ struct Link {
   uint64_t requestsSent = 0;      // bucket requests sent on this connection
   uint64_t requestsReceived = 0;  // ... of which it had received (its last credit)
   uint32_t freeSlots = 0;
+  // What the server claims, within what its threads can use.
+  void setFreeSlots(uint32_t claimed) { freeSlots = std::min(claimed, kBucketSlotsPerThread * uint32_t(threads)); }
   int credit() const { return int(freeSlots) - int(requestsSent - requestsReceived); }
 };
 
@@ -79,6 +91,7 @@ struct ActiveFrame {
   std::unique_ptr<DisplayStreams> displays;  // declared before the film that streams into it
   std::unique_ptr<Film> film;
   std::unique_ptr<BucketScheduler> scheduler;
+  std::map<int, std::vector<std::string>> bucketFailures;  // the servers' messages, by bucket
 };
 
 class Dispatcher {
@@ -97,6 +110,7 @@ class Dispatcher {
   void receive(const std::string& identity, const zmq::message_t& payload, Clock::time_point arrival);
   void handleHello(const std::string& identity, const wire::Hello& hello);
   void handleTile(Link& link, const wire::Tile& tile);
+  void handleBucketFailure(Link& link, const wire::Error& error);
   void takeCounters(Link& link, const wire::Credit& credit, const wire::ServerCounters& counters);
   void refuse(const std::string& from, const std::string& why);
   void cancelDuplicates(int bucket, BucketScheduler::ServerId answered);
@@ -286,6 +300,10 @@ void Dispatcher::receive(const std::string& identity, const zmq::message_t& payl
       break;
     }
     case wire::Envelope::kError:
+      if (e.error().has_bucket() && !e.error().fatal() && e.error().scene_hash() == package_.scene.hash()) {
+        handleBucketFailure(link, e.error());
+        break;
+      }
       if (e.error().scene_hash() == package_.scene.hash() || e.error().fatal())
         throw FarmFailure("server " + link.name + " cannot render the scene: " + e.error().message());
       log("server " + link.name + " reports: " + e.error().message());
@@ -296,7 +314,8 @@ void Dispatcher::receive(const std::string& identity, const zmq::message_t& payl
 }
 
 void Dispatcher::handleHello(const std::string& identity, const wire::Hello& hello) {
-  if (hello.name().empty() || hello.name().size() > 256 || hello.threads() == 0 || hello.threads() > 65536)
+  if (hello.name().empty() || hello.name().size() > 256 || hello.threads() == 0 ||
+      hello.threads() > kMaxServerThreads)
     return refuse("a peer", "hello with an impossible name or thread count");
   auto it = links_.find(identity);
   if (it != links_.end()) {
@@ -313,7 +332,7 @@ void Dispatcher::handleHello(const std::string& identity, const wire::Hello& hel
   tally.record.threads = int(hello.threads());
   tally.last = hello.counters();
   link.requestsReceived = hello.credit().requests_received();
-  link.freeSlots = hello.credit().free_slots();
+  link.setFreeSlots(hello.credit().free_slots());
   links_.emplace(identity, link);
   tally.record.bytesReceived += hello.ByteSizeLong();
   log("server " + hello.name() + " joined (" + std::to_string(hello.threads()) + " threads, " +
@@ -327,7 +346,7 @@ void Dispatcher::takeCounters(Link& link, const wire::Credit& credit, const wire
   // Credit only grows stale, never goes backwards within a connection.
   if (credit.requests_received() <= link.requestsSent && credit.requests_received() >= link.requestsReceived) {
     link.requestsReceived = credit.requests_received();
-    link.freeSlots = credit.free_slots();
+    link.setFreeSlots(credit.free_slots());
   }
   auto& tally = tallies_[link.name];
   if (counters.cpu_seconds() >= tally.last.cpu_seconds()) tally.last = counters;
@@ -372,6 +391,28 @@ void Dispatcher::handleTile(Link& link, const wire::Tile& wireTile) {
   cancelDuplicates(b, link.id);
   frame_->scheduler->finish(b);
   ++tally.buckets;
+}
+
+void Dispatcher::handleBucketFailure(Link& link, const wire::Error& error) {
+  if (!frame_ || error.frame() != frame_->plan->index) return;  // a frame already written or failed
+  if (error.bucket() >= uint32_t(frame_->context->layout.count()))
+    return refuse(link.name, "error for bucket " + std::to_string(error.bucket()) + ", not in the frame");
+  const int b = int(error.bucket());
+  if (frame_->scheduler->isDone(b)) return;
+  if (!frame_->scheduler->isHeldBy(b, link.id))
+    return refuse(link.name, "error for bucket " + std::to_string(b) + " it was not asked for");
+  std::vector<std::string>& messages = frame_->bucketFailures[b];
+  messages.push_back("server " + link.name + ": " + error.message());
+  const size_t failures = frame_->scheduler->fail(b, link.id);
+  size_t untried = 0;
+  for (const auto& [identity, other] : links_) untried += !frame_->scheduler->hasFailedOn(b, other.id);
+  if (failures >= kMaxBucketFailures || untried == 0) {
+    std::string why = "bucket " + std::to_string(b) + " failed on " + std::to_string(failures) + " server(s):";
+    for (const std::string& m : messages) why += "\n  " + m;
+    throw FrameFailure(why);
+  }
+  log("server " + link.name + " could not render bucket " + std::to_string(b) + " (" + error.message() +
+      "); it goes to another server");
 }
 
 // The other servers asked for `bucket` need not render it any more.
@@ -563,7 +604,7 @@ int Dispatcher::run() {
       FarmTimeline::Busy busy(timeline_, "parse");
       ParseLimits limits;
       limits.maxArrayBytes = options_.maxArrayBytes;
-      package_ = packageScene(options_.input, sink_, limits);
+      package_ = packageScene(options_.input, sink_, limits, options_.curveKeysDir);
     }
     if (options_.resume) {
       for (auto& record : readJournal(journalPath_)) {

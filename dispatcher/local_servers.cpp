@@ -49,9 +49,29 @@ LocalServers::LocalServers(int count, const std::string& endpoint, int threads, 
   }
 }
 
-LocalServers::~LocalServers() {
-  for (pid_t pid : pids_) kill(pid, SIGTERM);
-  for (pid_t pid : pids_) waitpid(pid, nullptr, 0);
+std::vector<int> stopProcesses(const std::vector<pid_t>& pids, std::chrono::milliseconds deadline) {
+  std::vector<int> status(pids.size(), 0);
+  std::vector<bool> reaped(pids.size(), false);
+  for (pid_t pid : pids) kill(pid, SIGTERM);
+  const auto end = std::chrono::steady_clock::now() + deadline;
+  for (size_t left = pids.size(); left > 0;) {
+    for (size_t i = 0; i < pids.size(); ++i)
+      if (!reaped[i] && waitpid(pids[i], &status[i], WNOHANG) != 0) reaped[i] = true, --left;
+    if (left == 0) break;
+    if (std::chrono::steady_clock::now() >= end) {
+      for (size_t i = 0; i < pids.size(); ++i)
+        if (!reaped[i]) {
+          kill(pids[i], SIGKILL);
+          waitpid(pids[i], &status[i], 0);
+          reaped[i] = true;
+        }
+      break;
+    }
+    usleep(5000);
+  }
+  return status;
 }
+
+LocalServers::~LocalServers() { stopProcesses(pids_, kLocalServerStopDeadline); }
 
 }  // namespace reyes::farm

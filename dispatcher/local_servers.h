@@ -4,6 +4,7 @@
 // (PR_SET_PDEATHSIG), and are stopped when it exits.
 #include <sys/types.h>
 
+#include <chrono>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -24,6 +25,14 @@ class LocalServers {
  private:
   std::vector<pid_t> pids_;
 };
+
+// Asks the processes to stop (SIGTERM), waits for them up to `deadline`, then
+// kills those still running (SIGKILL) and reaps them. Returns each one's
+// wait status, in order.
+std::vector<int> stopProcesses(const std::vector<pid_t>& pids, std::chrono::milliseconds deadline);
+
+// How long local servers get to exit after SIGTERM.
+constexpr std::chrono::milliseconds kLocalServerStopDeadline{3000};
 
 // The directory of the running executable.
 std::string executableDirectory();

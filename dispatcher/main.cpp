@@ -2,8 +2,10 @@
 // hands out buckets, assembles the tiles and writes the images the reyes
 // command would write, bit for bit.
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "dispatcher/farm_dispatcher.h"
+#include "farm/endpoint_policy.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"reyes-dispatch: render a RIB scene on a farm of reyes-server processes"};
@@ -30,6 +32,9 @@ int main(int argc, char** argv) {
   app.add_option("--journal", o.journalPath, "journal of finished tiles (default: OUTPUT.journal or SCENE.journal)");
   app.add_option("--curve-keys", o.curveKeysDir,
                  "encrypt and authenticate with CURVE: DIR holds dispatcher.key, dispatcher.key_secret, servers/*.key");
+  bool insecure = false;
+  app.add_flag("--insecure", insecure,
+               "allow a --listen endpoint other machines can reach without --curve-keys (a trusted network)");
   app.add_flag("--progress", o.progress, "show a progress bar on stderr");
   app.add_option("--stats", o.statsPath, "write farm statistics to this JSON file");
   app.add_option("--max-array-bytes", o.maxArrayBytes,
@@ -39,6 +44,12 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", o.quiet, "print errors only");
   CLI11_PARSE(app, argc, argv);
   if (o.localServers == 0 && o.listen.empty()) o.listen = "tcp://*:7700";
+  if (const std::string why = reyes::farm::endpointRefusal("reyes-dispatch", "--listen", o.listen,
+                                                          !o.curveKeysDir.empty(), insecure);
+      !o.listen.empty() && !why.empty()) {
+    std::cerr << why << "\n";
+    return 2;
+  }
   o.serverThreads = serverThreads > 0 ? serverThreads : 1;
   o.minServers = minServers > 0 ? minServers : std::max(1, o.localServers);
   return reyes::farm::runDispatch(o);

@@ -1,8 +1,12 @@
 #include "dispatcher/scene_package.h"
 
+#include <sys/stat.h>
+
+#include <filesystem>
 #include <iostream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 #include "core/ri/context.h"
@@ -15,25 +19,57 @@ namespace reyes::farm {
 
 namespace {
 
-// Reads the local disk and remembers every file it served.
+namespace fs = std::filesystem;
+
+using FileId = std::pair<dev_t, ino_t>;
+
+std::optional<FileId> fileId(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return std::nullopt;
+  return FileId{st.st_dev, st.st_ino};
+}
+
+// Every file under `dir`, by device and inode: a symbolic or hard link to one
+// of them is the same file.
+std::set<FileId> filesUnder(const std::string& dir) {
+  std::set<FileId> ids;
+  if (dir.empty()) return ids;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec))
+    if (auto id = fileId(it->path().string())) ids.insert(*id);
+  return ids;
+}
+
+// Reads the local disk and remembers every file it served, except withheld ones.
 class RecordingFileSystem : public FileSystem {
  public:
+  explicit RecordingFileSystem(std::set<FileId> withheld) : withheld_(std::move(withheld)) {}
   std::optional<std::string> read(const std::string& path) override {
+    if (!withheld_.empty()) {
+      if (auto id = fileId(path); id && withheld_.count(*id)) {
+        refused.push_back(path);
+        return std::nullopt;
+      }
+    }
     auto contents = disk_.read(path);
     if (contents) files[path] = *contents;
     return contents;
   }
   std::map<std::string, std::string> files;
+  std::vector<std::string> refused;
 
  private:
+  std::set<FileId> withheld_;
   LocalFileSystem disk_;
 };
 
 }  // namespace
 
-ScenePackage packageScene(const std::string& path, DiagnosticSink& sink, const ParseLimits& limits) {
+ScenePackage packageScene(const std::string& path, DiagnosticSink& sink, const ParseLimits& limits,
+                          const std::string& withheldDirectory) {
   ScenePackage package;
-  RecordingFileSystem files;
+  RecordingFileSystem files(filesUnder(withheldDirectory));
   RiContext ri(sink, [&package](Scene& scene) {
     // Only the options are needed here; the servers build the geometry.
     package.frames.push_back({uint32_t(package.frames.size()), scene.frameNumber, scene.options, scene.worldEndLoc});
@@ -45,9 +81,14 @@ ScenePackage packageScene(const std::string& path, DiagnosticSink& sink, const P
     files.files[mainPath] = text;
     package.readable = parseRibString(text, mainPath, ri, sink, files, limits);
   } else {
-    if (!files.read(path)) throw std::runtime_error("cannot read " + path);
-    package.readable = parseRibFile(path, ri, sink, files, limits);
+    if (files.read(path))
+      package.readable = parseRibFile(path, ri, sink, files, limits);
+    else if (files.refused.empty())
+      throw std::runtime_error("cannot read " + path);
   }
+  if (!files.refused.empty())
+    throw std::runtime_error("the scene reads " + files.refused.front() + ", a file of the CURVE key directory " +
+                             withheldDirectory + ": it is never shipped to servers");
   package.scene.set_main_path(mainPath);
   for (auto& [name, contents] : files.files) {
     auto* file = package.scene.add_files();

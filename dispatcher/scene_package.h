@@ -26,7 +26,10 @@ struct ScenePackage {
   bool readable = true;  // no syntax error stopped the parse
 };
 
-// `path` "-" reads standard input. Throws std::runtime_error when the file cannot be read.
-ScenePackage packageScene(const std::string& path, DiagnosticSink& sink, const ParseLimits& limits = {});
+// `path` "-" reads standard input. Throws std::runtime_error when the file
+// cannot be read, or when the scene reads a file of `withheldDirectory` (the
+// dispatcher's CURVE keys: never shipped, whatever path or link names them).
+ScenePackage packageScene(const std::string& path, DiagnosticSink& sink, const ParseLimits& limits = {},
+                          const std::string& withheldDirectory = {});
 
 }  // namespace reyes::farm

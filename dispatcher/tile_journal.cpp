@@ -69,6 +69,20 @@ void TileJournal::append(const std::string& sceneHash, uint32_t frame, const wir
   add(record);
 }
 
+namespace {
+
+// The rename itself reaches the disk with its directory.
+void syncDirectoryOf(const std::string& path) {
+  const size_t slash = path.rfind('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  (void)::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
 void TileJournal::frameWritten(const std::string& sceneHash, uint32_t frame, const std::vector<std::string>& images) {
   if (fd_ < 0) return;
   wire::JournalRecord record;
@@ -85,6 +99,9 @@ void TileJournal::frameWritten(const std::string& sceneHash, uint32_t frame, con
   if (fd < 0) throw std::runtime_error("cannot write journal " + temporary + ": " + std::strerror(errno));
   try {
     writeAll(fd, pending_, temporary);
+    // On disk before it replaces the old journal: a crash or power cut after
+    // the frame was written never leaves a journal that forgot it.
+    if (::fsync(fd) != 0) throw std::runtime_error("cannot sync journal " + temporary + ": " + std::strerror(errno));
   } catch (...) {
     ::close(fd);
     throw;
@@ -93,6 +110,7 @@ void TileJournal::frameWritten(const std::string& sceneHash, uint32_t frame, con
   pending_.clear();
   if (::rename(temporary.c_str(), path_.c_str()) != 0)
     throw std::runtime_error("cannot replace journal " + path_ + ": " + std::strerror(errno));
+  syncDirectoryOf(path_);
   ::close(fd_);
   fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd_ < 0) throw std::runtime_error("cannot open journal " + path_ + ": " + std::strerror(errno));

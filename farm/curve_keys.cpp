@@ -1,7 +1,12 @@
 #include "farm/curve_keys.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <zmq.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <filesystem>
 #include <fstream>
@@ -23,13 +28,21 @@ CurveKeyPair generateCurveKeyPair() {
 
 namespace {
 
+// Written to a temporary name and renamed. A secret's file is created with
+// mode 0600 (O_EXCL: never an older file's mode), so no moment exists when
+// another user could read it.
 void writeText(const fs::path& path, const std::string& text, bool secret) {
   const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!(out << text << "\n")) throw std::runtime_error("cannot write " + tmp.string());
+  unlink(tmp.c_str());
+  const int fd = open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, secret ? 0600 : 0644);
+  if (fd < 0) throw std::runtime_error("cannot create " + tmp.string() + ": " + std::strerror(errno));
+  const std::string line = text + "\n";
+  const bool written = write(fd, line.data(), line.size()) == ssize_t(line.size()) && fsync(fd) == 0;
+  close(fd);
+  if (!written) {
+    unlink(tmp.c_str());
+    throw std::runtime_error("cannot write " + tmp.string());
   }
-  if (secret) chmod(tmp.c_str(), 0600);
   fs::rename(tmp, path);
 }
 

@@ -19,6 +19,13 @@ constexpr uint32_t kProtocolVersion = 2;
 constexpr int64_t kMaxDispatcherMessageBytes = int64_t(64) << 20;  // tiles, hellos
 constexpr int64_t kMaxServerMessageBytes = int64_t(1) << 30;       // scenes
 
+// Bucket requests a server holds at once, per render thread: one batch
+// rendering while the last is answered. The dispatcher never grants more,
+// whatever free slots a server claims.
+constexpr uint32_t kBucketSlotsPerThread = 16;
+// Threads a hello may claim.
+constexpr uint32_t kMaxServerThreads = 4096;
+
 struct Decoded {
   bool ok = false;
   bool versionMismatch = false;  // parsed, but another protocol version

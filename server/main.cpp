@@ -2,7 +2,9 @@
 // and renders the buckets it is asked for, across scenes and frames, until
 // killed. Any number may join or leave at any time.
 #include <CLI/CLI.hpp>
+#include <iostream>
 
+#include "farm/endpoint_policy.h"
 #include "server/render_server.h"
 
 int main(int argc, char** argv) {
@@ -12,6 +14,9 @@ int main(int argc, char** argv) {
   app.add_option("--threads", options.threads, "render threads (default: all cores)")->check(CLI::Range(0, 1024));
   app.add_option("--curve-keys", options.curveKeysDir,
                  "encrypt and authenticate with CURVE: DIR holds server.key, server.key_secret, dispatcher.key");
+  bool insecure = false;
+  app.add_flag("--insecure", insecure,
+               "allow connecting to a dispatcher on another machine without --curve-keys (a trusted network)");
   app.add_option("--heartbeat", options.heartbeatSeconds, "seconds between heartbeats")->check(CLI::Range(0.01, 60.0));
   app.add_option("--dispatcher-timeout", options.dispatcherTimeout,
                  "seconds without word from the dispatcher before saying hello again");
@@ -20,7 +25,16 @@ int main(int argc, char** argv) {
                  "refuse a request whose arrays and values take more memory than this (default 1G; K, M, G suffixes)")
       ->transform(CLI::AsSizeValue(false));
   app.add_option("--protocol-version", options.protocolVersion, "speak this protocol version (for tests)")->group("");
+  app.add_option("--fail-buckets", options.failBuckets, "fail to render these buckets (for tests)")
+      ->delimiter(',')
+      ->group("");
   app.add_flag("-q,--quiet", options.quiet, "print errors only");
   CLI11_PARSE(app, argc, argv);
+  if (const std::string why = reyes::farm::endpointRefusal("reyes-server", "--connect", options.endpoint,
+                                                          !options.curveKeysDir.empty(), insecure);
+      !why.empty()) {
+    std::cerr << why << "\n";
+    return 2;
+  }
   return reyes::farm::runRenderServer(options);
 }

@@ -62,8 +62,9 @@ class RenderServer {
  public:
   explicit RenderServer(const ServerOptions& options)
       : options_(options),
-        threads_(options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()))),
-        slots_(2 * kBatch * threads_),
+        threads_(int(std::min(kMaxServerThreads, options.threads > 0 ? uint32_t(options.threads)
+                                                                      : std::max(1u, std::thread::hardware_concurrency())))),
+        slots_(int(kBucketSlotsPerThread) * threads_),
         name_(hostAndPid()),
         // The scene's own errors, which its dispatcher reports too: a
         // request this server's --max-array-bytes refuses is named here.
@@ -115,7 +116,7 @@ class RenderServer {
   // server runs out of work): every message costs a wake-up of this thread,
   // of ZeroMQ's I/O threads and of the dispatcher, and on a machine whose
   // cores all render, those wake-ups cost as much CPU as the sockets.
-  static constexpr int kBatch = 8;
+  static constexpr int kBatch = int(kBucketSlotsPerThread) / 2;
   int slots_;  // bucket requests held at once: one batch rendering while the last is answered
   std::string name_;
   SceneStore store_;
@@ -209,6 +210,7 @@ void RenderServer::startBucket(const BucketJob& job) {
   arena_.enqueue([this, job, generation] {
     Outgoing out{generation, {}, {}};
     if (generation == generation_ && !takeCancelled(job)) {
+      bool rendering = false;  // past loading the scene: an error is this bucket's
       try {
         double loadSort = 0;
         auto frame = store_.frame(job.sceneHash, job.frame, &loadSort);
@@ -219,6 +221,9 @@ void RenderServer::startBucket(const BucketJob& job) {
           RenderStats stats;
           const Lane lane(*this);
           const auto begin = Clock::now();
+          rendering = true;
+          if (options_.failBuckets.count(job.bucket))
+            throw std::runtime_error("bucket " + std::to_string(job.bucket) + " fails as --fail-buckets asks");
           const Tile tile = renderBucket(*frame->prepared, int(job.bucket), stats);
           wire::Tile& t = out.tile.emplace();
           tileToWire(tile, &t);
@@ -239,6 +244,10 @@ void RenderServer::startBucket(const BucketJob& job) {
         wire::Error& error = out.error.emplace();
         error.set_scene_hash(job.sceneHash);
         error.set_message(e.what());
+        if (rendering) {
+          error.set_frame(job.frame);
+          error.set_bucket(job.bucket);
+        }
       }
     }
     const bool urgent = !out.tile;  // errors and cancels free their slot at once

@@ -4,6 +4,7 @@
 // arena of render threads that turn bucket requests into tiles. Heartbeats
 // go out while buckets render, so a busy server is never taken for dead.
 #include <cstdint>
+#include <set>
 #include <string>
 
 #include "core/rib/parser.h"
@@ -20,6 +21,7 @@ struct ServerOptions {
   uint64_t maxSceneBytes = uint64_t(kMaxServerMessageBytes);
   size_t maxArrayBytes = ParseLimits{}.maxArrayBytes;  // memory of one request's values
   uint32_t protocolVersion = kProtocolVersion;  // tests pretend to be another version
+  std::set<uint32_t> failBuckets;  // tests: these buckets fail to render
   bool quiet = false;
 };
 

@@ -12,7 +12,8 @@
 #   REYES_DISPATCH_HOST  address the servers connect to (default: hostname -f)
 #   REYES_MIN_SERVERS    servers to wait for before rendering (default: all tasks)
 #   REYES_KEYS           CURVE key directory on every node, e.g. /etc/netreyes/keys
-#                        (see the farm docs for the key layout); unset = no CURVE
+#                        (see the farm docs for the key layout); required unless
+#                        REYES_INSECURE=1 (no encryption: a network you trust)
 #   REYES_DISPATCH_ARGS  extra reyes-dispatch options, e.g. "--server-timeout 60"
 #SBATCH --job-name=netreyes
 #SBATCH --nodes=2
@@ -38,7 +39,14 @@ min_servers=${REYES_MIN_SERVERS:-$SLURM_NTASKS}
 stats=${output%.*}.stats.json
 
 key_args=()
-if [ -n "${REYES_KEYS:-}" ]; then key_args=(--curve-keys "$REYES_KEYS"); fi
+if [ -n "${REYES_KEYS:-}" ]; then
+  key_args=(--curve-keys "$REYES_KEYS")
+elif [ "${REYES_INSECURE:-}" = 1 ]; then
+  key_args=(--insecure)
+else
+  echo "netreyes: set REYES_KEYS to a CURVE key directory (or REYES_INSECURE=1 on a trusted network)" >&2
+  exit 2
+fi
 thread_args=()
 if [ -n "${SLURM_CPUS_PER_TASK:-}" ]; then thread_args=(--threads "$SLURM_CPUS_PER_TASK"); fi
 read -r -a extra_args <<< "${REYES_DISPATCH_ARGS:-}"

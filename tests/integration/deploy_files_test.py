@@ -221,13 +221,25 @@ class Slurm(unittest.TestCase):
         self.assertTrue(os.path.exists(os.path.join(tmp, "server.stopped")), "servers stopped after the render")
 
     def test_exit_status_is_the_dispatchers(self):
-        r, _ = self.run_job(FAKE_STATUS="3")
+        r, _ = self.run_job(FAKE_STATUS="3", REYES_KEYS="/etc/netreyes/keys")
         self.assertEqual(r.returncode, 3, r.stderr)
 
     def test_servers_that_die_fail_the_job_instead_of_hanging(self):
-        r, tmp = self.run_job(FAKE_SERVER_DIES="1")
+        r, tmp = self.run_job(FAKE_SERVER_DIES="1", REYES_KEYS="/etc/netreyes/keys")
         self.assertEqual(r.returncode, 1, r.stderr)
         self.assertIn("servers ended", r.stderr)
+
+
+    def test_no_keys_is_refused_unless_insecure_by_name(self):
+        r, tmp = self.run_job()
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("REYES_KEYS", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(tmp, "dispatch.args")), "nothing started")
+        r, tmp = self.run_job(REYES_INSECURE="1")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("--insecure", self.args(tmp, "dispatch"))
+        self.assertIn("--insecure", self.args(tmp, "server"))
+        self.assertNotIn("--curve-keys", self.args(tmp, "dispatch"))
 
 
 class Kubernetes(unittest.TestCase):
@@ -285,18 +297,20 @@ class Kubernetes(unittest.TestCase):
         self.assertEqual(images, {"netreyes:latest"})
         self.assertIn("-t netreyes:latest", read("deploy", "docker", "Dockerfile"))
 
-    def test_kustomize_builds_with_and_without_curve_keys(self):
+    def test_curve_keys_are_on_by_default(self):
+        for directory in ("farm", "render"):
+            kustomization, _ = self.load(directory)
+            self.assertEqual(kustomization.get("components"), ["../curve-keys"], directory)
+
+    def test_kustomize_builds_with_curve_keys(self):
         if not shutil.which("kubectl"):
             self.skipTest("kubectl not installed")
         kube = path("deploy", "kubernetes")
-        with tempfile.TemporaryDirectory() as tmp:
-            rel = os.path.relpath(kube, tmp)  # kustomize refuses absolute paths
-            with open(os.path.join(tmp, "kustomization.yaml"), "w") as f:
-                yaml.safe_dump({"resources": [f"{rel}/farm", f"{rel}/render"], "components": [f"{rel}/curve-keys"]}, f)
-            for target in (os.path.join(kube, "farm"), os.path.join(kube, "render"), tmp):
-                r = subprocess.run(["kubectl", "kustomize", target], capture_output=True, text=True, timeout=60)
-                self.assertEqual(r.returncode, 0, r.stderr)
-            docs = {d["kind"]: d for d in yaml.safe_load_all(r.stdout)}
+        docs = {}
+        for target in (os.path.join(kube, "farm"), os.path.join(kube, "render")):
+            r = subprocess.run(["kubectl", "kustomize", target], capture_output=True, text=True, timeout=60)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            docs.update({d["kind"]: d for d in yaml.safe_load_all(r.stdout)})
         for kind in ("Deployment", "Job"):
             spec = docs[kind]["spec"]["template"]["spec"]
             args = spec["containers"][0]["args"]
@@ -334,9 +348,9 @@ class Binaries(unittest.TestCase):
 
     def test_options_used_are_accepted_by_the_binaries(self):
         used = {
-            "reyes-server": ["--connect", "--threads", "--curve-keys"],
+            "reyes-server": ["--connect", "--threads", "--curve-keys", "--insecure"],
             "reyes-dispatch": ["--listen", "--min-servers", "--stats", "--server-timeout", "--resume",
-                               "--curve-keys", "--local", "--server-threads"],
+                               "--curve-keys", "--local", "--server-threads", "--insecure"],
         }
         present = [n for n in used if os.access(os.path.join(BIN, n), os.X_OK)]
         if not present:

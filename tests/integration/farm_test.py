@@ -94,6 +94,80 @@ def spheres_scene(count, resolution, samples, seed=7):
     return "\n".join(lines) + "\n"
 
 
+def varint(n):
+    out = bytearray()
+    while True:
+        out.append((n & 0x7F) | (0x80 if n > 0x7F else 0))
+        n >>= 7
+        if not n:
+            return bytes(out)
+
+
+def field(number, payload):
+    """A length-delimited protobuf field (wire type 2)."""
+    return varint(number << 3 | 2) + varint(len(payload)) + payload
+
+
+def fields(data):
+    """(number, value) of each field of a protobuf message: ints for varints, bytes for the rest."""
+    at = 0
+
+    def read_varint():
+        nonlocal at
+        n = shift = 0
+        while True:
+            b = data[at]
+            at += 1
+            n |= (b & 0x7F) << shift
+            shift += 7
+            if b < 0x80:
+                return n
+    while at < len(data):
+        key = read_varint()
+        kind = key & 7
+        if kind == 0:
+            yield key >> 3, read_varint()
+        elif kind == 2:
+            n = read_varint()
+            yield key >> 3, data[at:at + n]
+            at += n
+        elif kind == 1:
+            at += 8
+        elif kind == 5:
+            at += 4
+        else:
+            raise ValueError(f"wire type {kind}")
+
+
+def hello_claiming(name, threads, free_slots, version=2):
+    """An Envelope with a Hello (protocol version 2's field numbers) claiming `free_slots`."""
+    credit = varint(2 << 3) + varint(free_slots)
+    hello = field(1, name.encode()) + varint(2 << 3) + varint(threads) + field(3, credit)
+    return varint(1 << 3) + varint(version) + field(2, hello)
+
+
+def varints(data):
+    """The values of a packed repeated varint field."""
+    n = shift = 0
+    for b in data:
+        n |= (b & 0x7F) << shift
+        shift += 7
+        if b < 0x80:
+            yield n
+            n = shift = 0
+
+
+def requested_buckets(envelope):
+    """The buckets a BucketRequest envelope (field 7) asks for; none for other messages."""
+    buckets = []
+    for number, value in fields(envelope):
+        if number == 7:
+            for n, v in fields(value):
+                if n == 4:
+                    buckets += list(varints(v)) if isinstance(v, bytes) else [v]
+    return buckets
+
+
 def tool(name):
     return os.path.join(BIN, name)
 
@@ -437,6 +511,52 @@ class Faults(FarmCase):
             self.reyes(single, ref)
             same_pixels(self, ref, os.path.join(self.tmp, f"seq.{n:04d}.exr"))
 
+    def test_a_bucket_a_server_cannot_render_goes_to_another(self):
+        rib = self.write("wide.rib", WIDE)
+        ref = os.path.join(self.tmp, "ref.exr")
+        self.reyes(rib, ref)
+        out = os.path.join(self.tmp, "o.exr")
+        d, endpoint = self.dispatcher(rib, "-o", out, "--min-servers", "2")
+        every_bucket = ",".join(str(b) for b in range(12 * 9))
+        self.server(endpoint, "--fail-buckets", every_bucket)
+        self.server(endpoint)
+        self.assertEqual(d.wait(), 0, d.text())
+        self.assertIn("it goes to another server", d.text())
+        self.assertIn("fails as --fail-buckets asks", d.text())
+        same_pixels(self, ref, out)
+
+    def test_a_bucket_that_fails_on_every_server_fails_its_frame_with_their_messages(self):
+        rib = self.write("wide.rib", WIDE)
+        out = os.path.join(self.tmp, "o.exr")
+        d, endpoint = self.dispatcher(rib, "-o", out, "--min-servers", "2")
+        servers = [self.server(endpoint, "--fail-buckets", "7") for _ in range(2)]
+        self.assertEqual(d.wait(), 1, d.text())
+        self.assertIn("bucket 7 failed on 2 server(s)", d.text())
+        for server in servers:
+            self.assertRegex(d.text(), rf"server \S+:{server.proc.pid}: bucket 7 fails as --fail-buckets asks")
+        self.assertFalse(os.path.exists(out))
+
+    def test_the_journal_is_on_disk_when_the_frame_is_written(self):
+        if not shutil.which("strace"):
+            self.skipTest("strace is not installed (deploy/install-deps.sh installs it)")
+        probe = subprocess.run(["strace", "-qq", "-e", "trace=none", "true"], capture_output=True, text=True)
+        if probe.returncode != 0:
+            self.skipTest("strace cannot trace here (ptrace not permitted): " + probe.stderr.strip())
+        rib = self.write("wide.rib", WIDE)
+        out = os.path.join(self.tmp, "o.exr")
+        trace = os.path.join(self.tmp, "trace")
+        r = subprocess.run(["strace", "-qq", "-y", "-o", trace, "-e", "trace=fsync,rename",
+                            tool("reyes-dispatch"), rib, "-o", out, "--local", "1", "-q"],
+                           capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(trace) as f:
+            calls = f.read()
+        synced = re.search(r"fsync\(\d+<[^>]*o\.exr\.journal\.tmp>\) = 0", calls)
+        self.assertIsNotNone(synced, calls)
+        renamed = re.search(r"rename\(\"[^\"]*o\.exr\.journal\.tmp\"", calls)
+        self.assertIsNotNone(renamed, calls)
+        self.assertGreater(renamed.start(), synced.start(), "synced before it replaces the journal:\n" + calls)
+
     def test_all_servers_gone_fails_and_keeps_the_journal(self):
         out = os.path.join(self.tmp, "o.exr")
         d, endpoint = self.dispatcher(self.slow_rib, "-o", out, "--heartbeat-timeout", "1", "--server-timeout", "1.5")
@@ -507,6 +627,63 @@ class BadInput(FarmCase):
         self.assertIn("dropped a message", d.text())
         self.assertIn("dropped", server.text())
 
+    def test_a_network_endpoint_needs_keys_or_insecure_by_name(self):
+        rib = self.write("wide.rib", WIDE)
+        for args in ([], ["--listen", "tcp://*:7700"], ["--listen", "tcp://0.0.0.0:7700"]):
+            r = subprocess.run([tool("reyes-dispatch"), rib, *args], capture_output=True, text=True, timeout=30)
+            self.assertEqual(r.returncode, 2, args)
+            self.assertIn("without --curve-keys", r.stderr)
+            self.assertIn("--insecure", r.stderr)
+        r = subprocess.run([tool("reyes-server"), "--connect", "tcp://render-head.example:7700"], capture_output=True,
+                           text=True, timeout=30)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("reyes-server: refusing --connect tcp://render-head.example:7700 without --curve-keys",
+                      r.stderr)
+        # By name, it listens.
+        d = self.start(tool("reyes-dispatch"), rib, "-o", os.path.join(self.tmp, "o.exr"), "--listen", "tcp://*:*",
+                       "--insecure", "--server-timeout", "1")
+        d.wait_for(r"listening on tcp://")
+
+    def test_a_server_gets_no_more_buckets_than_its_threads_can_use(self):
+        rib = self.write("wide.rib", WIDE)
+        ref = os.path.join(self.tmp, "ref.exr")
+        self.reyes(rib, ref)
+        out = os.path.join(self.tmp, "o.exr")
+        d, endpoint = self.dispatcher(rib, "-o", out, "--heartbeat-timeout", "1")
+        ctx = zmq.Context()
+        greedy = ctx.socket(zmq.DEALER)
+        greedy.setsockopt(zmq.LINGER, 0)
+        greedy.connect(endpoint)
+        greedy.send(hello_claiming("greedy:1", threads=1, free_slots=1000000))
+        asked = []
+        deadline = time.time() + 0.8
+        while time.time() < deadline:
+            if greedy.poll(50):
+                asked += requested_buckets(greedy.recv())
+        ctx.destroy(linger=0)
+        self.assertGreater(len(asked), 0, d.text())
+        self.assertLessEqual(len(asked), 16, "16 bucket slots per thread, whatever the server claims")
+        self.server(endpoint)  # takes over when the greedy one misses its heartbeats
+        self.assertEqual(d.wait(), 0, d.text())
+        same_pixels(self, ref, out)
+
+    def test_an_oversized_message_is_dropped_and_the_dispatcher_serves_on(self):
+        rib = self.write("wide.rib", WIDE)
+        ref = os.path.join(self.tmp, "ref.exr")
+        self.reyes(rib, ref)
+        out = os.path.join(self.tmp, "o.exr")
+        d, endpoint = self.dispatcher(rib, "-o", out)
+        ctx = zmq.Context()
+        big = ctx.socket(zmq.DEALER)
+        big.setsockopt(zmq.LINGER, 0)
+        big.connect(endpoint)
+        big.send(b"\0" * ((64 << 20) + 1))  # one byte over the dispatcher's limit
+        time.sleep(0.5)
+        ctx.destroy(linger=0)
+        self.server(endpoint)
+        self.assertEqual(d.wait(), 0, d.text())
+        same_pixels(self, ref, out)
+
     def test_version_mismatch_is_refused_on_both_sides(self):
         rib = self.write("wide.rib", WIDE)
         d, endpoint = self.dispatcher(rib, "-o", os.path.join(self.tmp, "o.exr"), "--server-timeout", "2")
@@ -560,7 +737,11 @@ class BadInput(FarmCase):
         names = [v["name"] for v in self.stats(stats)["servers"]]
         self.assertEqual(names, [n for n in names if n.endswith(f":{good.proc.pid}")])
         self.assertEqual(len(names), 1)
-        del intruder, plain
+        # Neither got the scene (or any bucket: a bucket request comes only after it).
+        self.assertIn("received scene", good.text())
+        for outsider in (intruder, plain):
+            self.assertNotIn("received scene", outsider.text())
+            self.assertNotIn("connected to ", outsider.text())
 
 
 def main():

@@ -7,6 +7,8 @@ resources:
   - data-pvc.yaml
   - dispatch-service.yaml
   - server-deployment.yaml
-# CURVE encryption and authentication (create the Secret first, see docs/deploy.md):
-# components:
-#   - ../curve-keys
+# CURVE encryption and authentication, required on a network address (create
+# the Secret first, see docs/deploy.md). Without it the programs refuse to
+# start unless given --insecure.
+components:
+  - ../curve-keys

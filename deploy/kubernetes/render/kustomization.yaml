@@ -6,6 +6,8 @@ apiVersion: kustomize.config.k8s.io/v1beta1
 kind: Kustomization
 resources:
   - dispatch-job.yaml
-# CURVE encryption and authentication (create the Secret first, see docs/deploy.md):
-# components:
-#   - ../curve-keys
+# CURVE encryption and authentication, required on a network address (create
+# the Secret first, see docs/deploy.md). Without it the programs refuse to
+# start unless given --insecure.
+components:
+  - ../curve-keys
