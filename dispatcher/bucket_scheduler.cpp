@@ -11,7 +11,8 @@ BucketScheduler::BucketScheduler(int columns, int rows, const std::vector<bool>&
       count_(columns_ * rows_),
       remaining_(count_),
       done_(size_t(count_), false),
-      holders_(size_t(count_)) {
+      holders_(size_t(count_)),
+      givenAt_(size_t(count_), 0) {
   for (int b = 0; b < count_ && size_t(b) < done.size(); ++b)
     if (done[size_t(b)]) {
       done_[size_t(b)] = true;
@@ -78,7 +79,17 @@ void BucketScheduler::split(Run& from, Run& to) {
 }
 
 void BucketScheduler::give(int bucket, ServerId server) {
+  if (holders_[size_t(bucket)].empty()) givenAt_[size_t(bucket)] = ++given_;
   if (holders_[size_t(bucket)].insert(server).second) ++held_[server];
+  noteHolders(bucket);
+}
+
+void BucketScheduler::noteHolders(int bucket) {
+  const std::pair<uint64_t, int> key{givenAt_[size_t(bucket)], bucket};
+  if (!done_[size_t(bucket)] && holders_[size_t(bucket)].size() == 1)
+    singlyHeld_.insert(key);
+  else
+    singlyHeld_.erase(key);
 }
 
 int BucketScheduler::next(ServerId server, int duplicateLimit) {
@@ -131,18 +142,15 @@ int BucketScheduler::steal(ServerId server) {
 }
 
 int BucketScheduler::duplicate(ServerId server) {
-  int best = -1;
-  size_t fewest = kMaxHolders;
-  for (int b = 0; b < count_; ++b) {
-    if (done_[size_t(b)]) continue;
-    const auto& h = holders_[size_t(b)];
-    if (h.empty() || h.count(server) || hasFailedOn(b, server)) continue;
-    if (h.size() < fewest) {
-      fewest = h.size();
-      best = b;
-    }
-  }
-  return best;
+  // A bucket is duplicated at most once at a time (kMaxHolders = 2): the
+  // candidates are the buckets out with one server. The one handed out last
+  // is the one its server will reach last (a server renders its requests in
+  // order): most likely not started, so the copy saves the most time, and
+  // the cancel its server gets spares it the work.
+  static_assert(kMaxHolders == 2);
+  for (auto it = singlyHeld_.rbegin(); it != singlyHeld_.rend(); ++it)
+    if (!holders_[size_t(it->second)].count(server) && !hasFailedOn(it->second, server)) return it->second;
+  return -1;
 }
 
 bool BucketScheduler::finish(int bucket) {
@@ -151,6 +159,7 @@ bool BucketScheduler::finish(int bucket) {
   --remaining_;
   for (ServerId server : holders_[size_t(bucket)]) --held_[server];
   holders_[size_t(bucket)].clear();
+  noteHolders(bucket);
   return true;
 }
 
@@ -166,6 +175,7 @@ size_t BucketScheduler::fail(int bucket, ServerId server) {
   auto& h = holders_[size_t(bucket)];
   if (h.erase(server)) --held_[server];
   if (h.empty() && !done_[size_t(bucket)]) returned_.insert(bucket);
+  noteHolders(bucket);
   return failed.size();
 }
 
@@ -184,7 +194,9 @@ void BucketScheduler::lose(ServerId server) {
   }
   for (int b = 0; b < count_; ++b) {
     auto& h = holders_[size_t(b)];
-    if (h.erase(server) && h.empty() && !done_[size_t(b)]) returned_.insert(b);
+    if (!h.erase(server)) continue;
+    if (h.empty() && !done_[size_t(b)]) returned_.insert(b);
+    noteHolders(b);
   }
   held_.erase(server);
 }

@@ -13,13 +13,14 @@
 //   - image rows complete while the frame renders, so the dispatcher writes
 //     and compresses them as they come, not all at the end.
 // Buckets of a lost server go back to the others. At the end of the frame,
-// buckets still out are handed to idle servers too, and the first tile to
-// arrive wins.
+// buckets still out are handed to idle servers too (the one handed out last
+// first: its server will reach it last), and the first tile to arrive wins.
 #include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <map>
 #include <set>
+#include <utility>
 #include <vector>
 
 namespace reyes::farm {
@@ -73,6 +74,7 @@ class BucketScheduler {
   int steal(ServerId server);
   int duplicate(ServerId server);
   void give(int bucket, ServerId server);
+  void noteHolders(int bucket);  // keeps singlyHeld_ up to date after holders_[bucket] changed
 
   double bucketAspect_;
   int columns_, rows_, count_;
@@ -83,6 +85,10 @@ class BucketScheduler {
   std::vector<std::set<ServerId>> holders_;  // servers asked for each bucket
   std::map<ServerId, int> held_;             // buckets each server holds
   std::map<int, std::set<ServerId>> failedOn_;  // servers that could not render a bucket
+  // Buckets not done that exactly one server holds, by when they were handed out.
+  std::set<std::pair<uint64_t, int>> singlyHeld_;
+  std::vector<uint64_t> givenAt_;  // when each bucket was first handed out (its order)
+  uint64_t given_ = 0;
   static constexpr size_t kMaxHolders = 2;   // a bucket is duplicated at most once at a time
 };
 

@@ -132,9 +132,10 @@ TEST(BucketScheduler, EndOfFrameDuplicatesOutstandingBucketsOnce) {
   BucketScheduler s(2, 1);
   EXPECT_EQ(s.next(1), 0);
   EXPECT_EQ(s.next(2), 1);
-  // Nothing new is left: idle servers get the others' outstanding buckets.
-  EXPECT_EQ(s.next(3, 2), 0);
+  // Nothing new is left: idle servers get the others' outstanding buckets,
+  // the one handed out last first.
   EXPECT_EQ(s.next(3, 2), 1);
+  EXPECT_EQ(s.next(3, 2), 0);
   EXPECT_EQ(s.next(4, 2), -1) << "a bucket is duplicated at most once";
   EXPECT_TRUE(s.finish(1));
   EXPECT_FALSE(s.finish(1)) << "the late duplicate is recognised";
@@ -143,12 +144,12 @@ TEST(BucketScheduler, EndOfFrameDuplicatesOutstandingBucketsOnce) {
 TEST(BucketScheduler, DuplicatesOnlyWhatAnIdleServerCanStartNow) {
   BucketScheduler s(4, 1);
   for (int b = 0; b < 4; ++b) EXPECT_EQ(s.next(1, 1), b);
-  EXPECT_EQ(s.next(2, 1), 0) << "server 2 is idle: it gets one duplicate";
+  EXPECT_EQ(s.next(2, 1), 3) << "server 2 is idle: it gets one duplicate, the one server 1 reaches last";
   EXPECT_EQ(s.next(2, 1), -1) << "...and no more while it holds one";
-  EXPECT_EQ(s.holders(0), (std::set<BucketScheduler::ServerId>{1, 2}));
-  EXPECT_TRUE(s.finish(0));
-  EXPECT_TRUE(s.holders(0).empty());
-  EXPECT_EQ(s.next(2, 1), 1) << "its duplicate answered, it gets the next";
+  EXPECT_EQ(s.holders(3), (std::set<BucketScheduler::ServerId>{1, 2}));
+  EXPECT_TRUE(s.finish(3));
+  EXPECT_TRUE(s.holders(3).empty());
+  EXPECT_EQ(s.next(2, 1), 2) << "its duplicate answered, it gets the next from the end";
 }
 
 TEST(BucketScheduler, SkipsBucketsAlreadyDone) {

@@ -127,5 +127,12 @@ set_tests_properties(bench_startup_runs PROPERTIES TIMEOUT 120)
 
 # Scene loading as a render server does it, without rendering: run under
 # callgrind by bench/load_benchmark.py for instructions per phase.
+# The farm's scale model (bench/farm_model.py drives it): the real bucket
+# scheduler on a simulated clock.
+add_executable(farm_model ${CMAKE_CURRENT_SOURCE_DIR}/bench/farm_model.cpp)
+target_link_libraries(farm_model PRIVATE reyes_dispatch_lib)
+add_test(NAME bench_farm_model COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bench/farm_model_test.py
+         $<TARGET_FILE_DIR:farm_model>)
+set_tests_properties(bench_farm_model PROPERTIES TIMEOUT 60)
 add_executable(load_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/load_bench.cpp)
 target_link_libraries(load_bench PRIVATE reyes_core)

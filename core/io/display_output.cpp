@@ -109,6 +109,17 @@ void DisplayStreams::writeLoop() {
       if (queue_.empty()) return;
       chunk = std::move(queue_.front());
       queue_.pop_front();
+      // The bands waiting behind it go in the same write: a writer whose
+      // format compresses blocks of rows on several threads (OpenEXR) gets
+      // several blocks at once. The file's bytes are the same either way.
+      while (!queue_.empty() && queue_.front().y0 == chunk.y1 &&
+             queue_.front().depth.empty() == chunk.depth.empty()) {
+        Chunk& next = queue_.front();
+        chunk.rgba.insert(chunk.rgba.end(), next.rgba.begin(), next.rgba.end());
+        chunk.depth.insert(chunk.depth.end(), next.depth.begin(), next.depth.end());
+        chunk.y1 = next.y1;
+        queue_.pop_front();
+      }
     }
     changed_.notify_all();
     try {

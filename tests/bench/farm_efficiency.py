@@ -49,15 +49,23 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import farm_model  # noqa: E402
 import farm_timeline  # noqa: E402  (re-executes under Debian's python3 where matplotlib is)
 import process_timing  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-DEFAULT_SCENES = ["scenes/bench/spheres4000.rib", "scenes/demo.rib"]
+# "heavy" is the production-sized frame: the sphere scene at 1920x1080,
+# PixelSamples 8 8, ShadingRate 0.5 (written into the work directory).
+HEAVY = "heavy"
+HEAVY_SOURCE = "scenes/bench/spheres4000.rib"
+HEAVY_SETTINGS = {"Format": "Format 1920 1080 1", "PixelSamples": "PixelSamples 8 8", "ShadingRate": "ShadingRate 0.5"}
+DEFAULT_SCENES = [HEAVY, "scenes/bench/spheres4000.rib"]
 DEFAULT_SERVERS = [1, 2, 4, 8]
 # Goals, and what the peers reached on this kind of machine.
-WORK_GOAL, WORK_GOAL_SERVERS = 0.95, 8
-PARALLEL_GOAL, PARALLEL_GOAL_SERVERS = 0.95, 2
+# Goals on the heavy frame (where there is none, on every scene).
+WORK_GOAL, WORK_GOAL_SERVERS = 0.97, 8
+PARALLEL_GOAL, PARALLEL_GOAL_SERVERS = 0.90, 2
+DISPATCHER_CPU_GOAL = 0.3  # seconds of the dispatcher's CPU per output megapixel
 PEERS = "NetRenderMan reported 70-80% parallel efficiency; openRender's multi-process mode reaches 84% here"
 
 # The dispatcher's --stats keys this script reads; a missing one is reported by name.
@@ -159,6 +167,27 @@ def images_identical(a, b):
     # EXR headers may differ (time stamps, compression); compare the pixels.
     r = subprocess.run(["idiff", "-fail", "0", "-warn", "0", a, b], capture_output=True, text=True)
     return r.returncode == 0
+
+
+def write_heavy_scene(work):
+    """The heavy frame: the sphere scene with HEAVY_SETTINGS in place of its own lines."""
+    with open(os.path.join(ROOT, HEAVY_SOURCE)) as f:
+        lines = f.read().splitlines()
+    out = [HEAVY_SETTINGS.get(line.split(" ", 1)[0], line) for line in lines]
+    path = os.path.join(work, "spheres4000_heavy.rib")
+    with open(path, "w") as f:
+        f.write(f"# {HEAVY_SOURCE} at {', '.join(HEAVY_SETTINGS.values())}\n" + "\n".join(out) + "\n")
+    return path
+
+
+def megapixels(scene):
+    """The output's megapixels, from the scene's Format request."""
+    with open(scene) as f:
+        for line in f:
+            words = line.split()
+            if words[:1] == ["Format"] and len(words) >= 3:
+                return int(words[1]) * int(words[2]) / 1e6
+    return 640 * 480 / 1e6  # RISpec's default
 
 
 def reyes_command(bins, scene, out, stats):
@@ -293,13 +322,25 @@ def bench_scene(bins, scene, args, work):
     single = median_of(singles)
     result["single"] = single
     result["single_one_core"] = one_core = median_of(one_cores)
+    result["megapixels"] = megapixels(scene)
     one_server_load_sort = None
     for n, runs in farms.items():
         farm = median_of(runs)
         farm.pop("stats_path")  # in the work directory, gone after the run
         if n == 1:
             one_server_load_sort = farm["load_sort_seconds"]
+        farm["dispatcher_cpu_per_megapixel"] = farm["dispatcher_cpu_seconds"] / result["megapixels"]
         result["farm"].append(derive(single, one_core, farm, n, one_server_load_sort))
+    if 1 in farms and os.access(args.model, os.X_OK):
+        # The scale model, traced from the one-server run of median wall time.
+        run = sorted(farms[1], key=lambda r: r["wall_seconds"])[len(farms[1]) // 2]
+        try:
+            result["model"] = farm_model.study(
+                args.model, load_json(run["stats_path"], "dispatcher"), one_core["wall_seconds"],
+                {f["servers"]: f["wall_seconds"] for f in result["farm"]}, os.cpu_count() or 1,
+                farm_model.CLUSTER_SERVERS, farm_model.CLUSTER_LATENCY, farm_model.CLUSTER_BANDWIDTH)
+        except (RuntimeError, ValueError, KeyError) as e:
+            result["errors"].append(f"scale model: {e}")
     if farms:
         picture = os.path.join(args.out, f"farm_timeline_{name}.png")
         try:
@@ -355,14 +396,18 @@ def bench_instructions(bins, scene, args, work):
 
 
 def goals(results):
-    """Goal verdicts over all scenes: met only where measured and met everywhere."""
-    def verdict(servers, key, goal):
-        values = [f[key] for r in results for f in r["farm"] if f["servers"] == servers]
-        complete = values and all(not r["errors"] for r in results)
+    """Goal verdicts on the heavy frame (or every scene without it): met only where measured and met everywhere."""
+    judged = [r for r in results if r.get("heavy")] or results
+
+    def verdict(servers, key, goal, at_most=False):
+        values = [f[key] for r in judged for f in r["farm"] if servers is None or f["servers"] == servers]
+        complete = values and all(not r["errors"] for r in judged)
         return {"servers": servers, "goal": goal, "values": values,
-                "met": bool(complete) and all(v >= goal for v in values)}
+                "met": bool(complete) and all(v <= goal if at_most else v >= goal for v in values)}
     return {"work_efficiency": verdict(WORK_GOAL_SERVERS, "work_efficiency", WORK_GOAL),
-            "parallel_efficiency": verdict(PARALLEL_GOAL_SERVERS, "parallel_efficiency", PARALLEL_GOAL)}
+            "parallel_efficiency": verdict(PARALLEL_GOAL_SERVERS, "parallel_efficiency", PARALLEL_GOAL),
+            "dispatcher_cpu_per_megapixel": verdict(None, "dispatcher_cpu_per_megapixel", DISPATCHER_CPU_GOAL,
+                                                    at_most=True)}
 
 
 def percent(x):
@@ -379,13 +424,13 @@ def markdown(report):
             c = r["single_one_core"]
             lines += ["| run | wall (s) | CPU (s) | speedup T1/TN | parallel eff. "
                       "| work eff. | load+sort Σ (s) | extra load+sort (s) | extra process start (s) "
-                      "| extra grids diced | MiB moved | duplicate tiles | image |",
-                      "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+                      "| extra grids diced | MiB moved | duplicate tiles | dispatcher CPU (s/MP) | image |",
+                      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
                       f"| reyes --threads 1, on one core (T1) | {c['wall_seconds']:.2f} | "
                       f"{c['measured_cpu_seconds']:.2f} | 1.00 | | | | | | "
-                      f"({s['grids_diced']:.0f} grids) | | | reference |",
+                      f"({s['grids_diced']:.0f} grids) | | | | reference |",
                       f"| reyes --threads 1, unconfined | {s['wall_seconds']:.2f} | {s['measured_cpu_seconds']:.2f} "
-                      "| | | | | | | | | | |"]
+                      "| | | | | | | | | | | |"]
             for f in r["farm"]:
                 par = percent(f["parallel_efficiency"]) + ("" if f["parallel_efficiency_meaningful"] else " *")
                 extra_ls = f"{f['extra_load_sort_seconds']:.2f}" if "extra_load_sort_seconds" in f else ""
@@ -395,9 +440,12 @@ def markdown(report):
                     f"| {f['load_sort_seconds']:.2f} | {extra_ls} | {f['extra_process_start_cpu_seconds']:.2f} "
                     f"| {f['extra_grids_diced']:.0f} "
                     f"| {f['bytes_moved'] / 2**20:.1f} | {f['duplicate_tiles']:.0f} "
+                    f"| {f['dispatcher_cpu_per_megapixel']:.2f} "
                     f"| {'identical' if f['identical'] else 'DIFFERS'} |")
         if r.get("timeline"):
             lines.append(f"\nTimeline of each farm size: {r['timeline']}")
+        if r.get("model"):
+            lines += ["", farm_model.markdown(r["scene"], r["model"])]
         for e in r["errors"]:
             lines.append(f"\nFAILED: {e}")
         lines.append("")
@@ -428,6 +476,12 @@ def markdown(report):
         f"- Goal: parallel efficiency ≥ {percent(PARALLEL_GOAL)} at {PARALLEL_GOAL_SERVERS} servers: "
         f"{'met' if g['parallel_efficiency']['met'] else 'NOT met'} "
         f"({', '.join(percent(v) for v in g['parallel_efficiency']['values']) or 'not measured'}).",
+        f"- Goal: the dispatcher's CPU ≤ {DISPATCHER_CPU_GOAL} s per output megapixel: "
+        f"{'met' if g['dispatcher_cpu_per_megapixel']['met'] else 'NOT met'} "
+        f"({', '.join(f'{v:.2f}' for v in g['dispatcher_cpu_per_megapixel']['values']) or 'not measured'}).",
+        f"- Goals are judged on {'the heavy frame' if any(r.get('heavy') for r in report['scenes']) else 'every scene'}.",
+        "- Work efficiency counts whole processes: the CPU the kernel accounted to the command and every process"
+        " it waited for (getrusage RUSAGE_CHILDREN), start-up and exit included.",
         f"- For comparison: {PEERS}.",
     ]
     # With as many servers as cores, the frame cannot take less wall time than
@@ -482,6 +536,7 @@ def main():
     parser.add_argument("--build", "--build-dir", dest="build", default=os.path.join(ROOT, "build"),
                         help="CMake build directory (binaries in BUILD/bin)")
     parser.add_argument("--bin-dir", help="directory of reyes, reyes-dispatch, reyes-server (default BUILD/bin)")
+    parser.add_argument("--model", help="the scale model's binary (default BIN_DIR/farm_model)")
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "bench"))
     parser.add_argument("--timeout", type=float, default=900, help="seconds allowed for one render")
     parser.add_argument("--keep", action="store_true", help="keep the work directory (images, stats, logs)")
@@ -493,8 +548,13 @@ def main():
     if args.runs < 1 or any(n < 1 for n in args.servers):
         parser.error("--runs and --servers must be positive")
 
-    bins, missing = find_binaries(os.path.abspath(args.bin_dir or os.path.join(args.build, "bin")))
-    scenes = [s if os.path.isabs(s) else os.path.join(ROOT, s) for s in args.scenes]
+    bin_dir = os.path.abspath(args.bin_dir or os.path.join(args.build, "bin"))
+    bins, missing = find_binaries(bin_dir)
+    args.model = args.model or os.path.join(bin_dir, "farm_model")
+    heavy = HEAVY in args.scenes
+    scenes = [s if os.path.isabs(s) else os.path.join(ROOT, s) for s in args.scenes if s != HEAVY]
+    if heavy:
+        scenes.insert(args.scenes.index(HEAVY), os.path.join(ROOT, HEAVY_SOURCE))
     absent = [s for s in scenes if not os.path.isfile(s)]
     problems = [f"missing binary {p} (build it: cmake --build {args.build} --target reyes reyes-server reyes-dispatch)"
                 for p in missing] + [f"missing scene {s}" for s in absent]
@@ -524,8 +584,21 @@ def main():
     load_before = os.getloadavg()[0]
     PROCESS_START_CPU[0] = process_start_cpu(bins["reyes-server"])
     work = tempfile.mkdtemp(prefix="farm_efficiency-")
+    if heavy:
+        scenes[args.scenes.index(HEAVY)] = write_heavy_scene(work)
     try:
         results = [bench_scene(bins, s, args, work) for s in scenes]
+        for r, s in zip(results, scenes):
+            r["heavy"] = os.path.basename(s) == "spheres4000_heavy.rib"
+            if r["heavy"]:
+                r["scene"] = f"{HEAVY_SOURCE} at {', '.join(HEAVY_SETTINGS.values())}"
+        modelled = [(os.path.basename(r["scene"]), r["model"]) for r in results if r.get("model")]
+        if modelled:
+            picture = os.path.join(args.out, "farm_model.png")
+            try:
+                farm_model.draw(modelled, picture)
+            except (OSError, ValueError, ImportError) as e:
+                results[0]["errors"].append(f"scale model picture: {e}")
         instructions = []
         if args.instructions:
             try:

@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""The scale model against cases whose wall time is known by arithmetic.
+
+Usage: farm_model_test.py BUILD_BIN_DIR
+"""
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import farm_model  # noqa: E402
+
+MODEL = ""
+
+
+def trace(columns=4, rows=4, cost=0.01, parse=0.1, load_sort=0.2, per_tile=0.0, writer_per_tile=0.0, finish=0.0):
+    return {"columns": columns, "rows": rows, "parse": parse, "load_sort": load_sort, "scene_bytes": 0,
+            "tile_bytes": 0, "per_tile": per_tile, "writer_per_tile": writer_per_tile, "finish": finish,
+            "costs": {b: cost for b in range(columns * rows)}, "render_seconds": cost * columns * rows}
+
+
+class Arithmetic(unittest.TestCase):
+    def wall(self, t, servers, **kw):
+        return farm_model.predict(MODEL, t, servers, latency=0, **kw)["wall_seconds"]
+
+    def test_one_server_renders_every_bucket_after_parse_and_load(self):
+        self.assertAlmostEqual(self.wall(trace(), 1), 0.1 + 0.2 + 16 * 0.01, delta=0.002)
+
+    def assertTail(self, wall, ideal, cost):
+        """At least the ideal; at most a few buckets more: at the end idle servers copy the
+        others' queued buckets one at a time, and the copy that loses was work for nothing."""
+        self.assertGreaterEqual(wall, ideal - 0.001)
+        self.assertLessEqual(wall, ideal + 4 * cost)
+
+    def test_four_servers_share_the_buckets(self):
+        self.assertTail(self.wall(trace(16, 16), 4), 0.1 + 0.2 + 64 * 0.01, 0.01)
+
+    def test_servers_sharing_one_core_take_turns_loading_and_rendering(self):
+        self.assertTail(self.wall(trace(16, 16), 4, cores=1), 0.1 + 4 * 0.2 + 256 * 0.01, 0.01)
+
+    def test_a_slow_dispatcher_sets_the_pace(self):
+        # Tiles queue at the dispatcher: the last is handled 16 handlings after the first tile.
+        self.assertAlmostEqual(self.wall(trace(per_tile=0.02), 4), 0.1 + 0.2 + 0.01 + 16 * 0.02, delta=0.011)
+
+    def test_the_writer_finishes_after_the_last_tile(self):
+        self.assertAlmostEqual(self.wall(trace(writer_per_tile=0.05, finish=0.3), 4),
+                               0.1 + 0.2 + 0.01 + 16 * 0.05 + 0.3, delta=0.011)
+
+    def test_a_bucket_slower_than_the_rest_is_duplicated_at_the_end(self):
+        t = trace(columns=8, rows=1)
+        t["costs"][3] = 0.5
+        p = farm_model.predict(MODEL, t, 2, latency=0)
+        # Its owner is on it: an idle server gets a copy, which cannot finish first (same cost),
+        # and the frame ends when the first copy does.
+        self.assertAlmostEqual(p["wall_seconds"], 0.1 + 0.2 + 3 * 0.01 + 0.5, delta=0.011)
+
+    def test_scaling_a_trace_keeps_each_buckets_cost(self):
+        t = trace(columns=2, rows=1)
+        t["costs"] = {0: 1.0, 1: 2.0}
+        s = farm_model.scaled(t, 2)
+        self.assertEqual((s["columns"], s["rows"]), (4, 2))
+        self.assertEqual([s["costs"][b] for b in range(8)], [1, 1, 2, 2, 1, 1, 2, 2])
+        self.assertEqual(s["render_seconds"], 12)
+
+
+if __name__ == "__main__":
+    MODEL = os.path.join(sys.argv.pop(1), "farm_model")
+    unittest.main(verbosity=2)
