@@ -53,6 +53,12 @@ add_test(NAME deploy_files COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}
          $<TARGET_FILE_DIR:reyes> ${PROJECT_SOURCE_DIR})
 set_tests_properties(deploy_files PROPERTIES TIMEOUT 60)
 
+# render.sbatch on a real one-node Slurm cluster (deploy/slurm/local-cluster.sh);
+# "Skipped" with the reason where one cannot start (not root, no packages).
+add_test(NAME slurm COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/integration/slurm_test.py
+         $<TARGET_FILE_DIR:reyes-dispatch> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 # The render farm end to end (real processes on loopback). Debian's python3
 # (where python3-zmq is installed) runs it; three CTest entries so -j2 splits it.
 foreach(group Images Faults BadInput)
