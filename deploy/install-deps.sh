@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev
   libzmq3-dev cppzmq-dev libsodium-dev libprotobuf-dev protobuf-compiler zlib1g-dev
   clang libclang-rt-14-dev valgrind strace
-  slurm-wlm munge
+  slurm-wlm munge iproute2
   python3 python3-numpy python3-yaml python3-zmq python3-openimageio python3-matplotlib
 )
 

@@ -59,6 +59,13 @@ add_test(NAME slurm COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/integr
          $<TARGET_FILE_DIR:reyes-dispatch> ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+# The farm across network namespaces on a bridge: a link cut mid-frame, and
+# tc netem latency and loss where the kernel has it ("Skipped", with the
+# reason, where namespaces cannot be made).
+add_test(NAME network COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/integration/network_test.py
+         $<TARGET_FILE_DIR:reyes-dispatch> ${PROJECT_SOURCE_DIR})
+set_tests_properties(network PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 # The render farm end to end (real processes on loopback). Debian's python3
 # (where python3-zmq is installed) runs it; three CTest entries so -j2 splits it.
 foreach(group Images Faults BadInput)
