@@ -25,10 +25,8 @@ reyes_layer_tests(geometry_tests reyes_geometry geometry)
 reyes_layer_tests(shading_tests reyes_shading shading)
 reyes_layer_tests(ri_tests reyes_ri ri)
 reyes_layer_tests(render_tests reyes_core scene render film io)
-# io_test_util.h reads images back through OpenImageIO; a test checks
-# OpenEXR's thread count.
-find_package(OpenEXR CONFIG REQUIRED)
-target_link_libraries(render_tests PRIVATE PkgConfig::OIIO OpenEXR::OpenEXR)
+# io_test_util.h reads images back through OpenImageIO.
+target_link_libraries(render_tests PRIVATE PkgConfig::OIIO)
 
 # The reyes command end to end.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

@@ -1,20 +1,22 @@
-// libreyes_exr.so: OpenEXR files through OpenEXR's own library (see
-// image_file_module.h), written as OpenImageIO wrote them: scanlines in
+// libreyes_exr.so: OpenEXR files through OpenEXR's C library (OpenEXRCore,
+// see image_file_module.h), written as OpenImageIO wrote them: scanlines in
 // increasing y, the data window inside a display window at the origin, the
 // default screen window and pixel aspect, a Software attribute.
-#include <Iex.h>
-#include <ImfChannelList.h>
-#include <ImfFrameBuffer.h>
-#include <ImfHeader.h>
-#include <ImfIO.h>
-#include <ImfOutputFile.h>
-#include <ImfStringAttribute.h>
-#include <ImfThreading.h>
-#include <half.h>
+//
+// ZIP and ZIPS chunks (the default, and what nearly every renderer writes)
+// are packed and compressed here with libdeflate, several chunks at once on
+// the encode threads: OpenEXR's own ZIP codec (zlib) costs about three times
+// the CPU, and the farm's dispatcher spends most of its time there. Every
+// other compression goes through OpenEXRCore's own codecs. The C library
+// links only zlib: the module loads in a fraction of the C++ library's time.
+#include <Imath/half.h>
+#include <libdeflate.h>
+#include <openexr.h>
 
-#include <cerrno>
-#include <cstdio>
+#include <algorithm>
 #include <cstring>
+#include <memory>
+#include <numeric>
 #include <string>
 #include <thread>
 #include <vector>
@@ -24,151 +26,240 @@
 namespace reyes {
 namespace {
 
-// OpenImageIO's names ("zip", "zip:1", "dwaa:45", ...); anything else is zip, as there.
-void setCompression(Imf::Header& header, const std::string& compression) {
-  const size_t colon = compression.find(':');
-  const std::string method = compression.substr(0, colon);
-  const int level = colon == std::string::npos ? 0 : std::atoi(compression.c_str() + colon + 1);
-  Imf::Compression c = Imf::ZIP_COMPRESSION;
-  if (method == "none")
-    c = Imf::NO_COMPRESSION;
-  else if (method == "rle")
-    c = Imf::RLE_COMPRESSION;
-  else if (method == "zips")
-    c = Imf::ZIPS_COMPRESSION;
-  else if (method == "piz")
-    c = Imf::PIZ_COMPRESSION;
-  else if (method == "pxr24")
-    c = Imf::PXR24_COMPRESSION;
-  else if (method == "b44")
-    c = Imf::B44_COMPRESSION;
-  else if (method == "b44a")
-    c = Imf::B44A_COMPRESSION;
-  else if (method == "dwaa")
-    c = Imf::DWAA_COMPRESSION;
-  else if (method == "dwab")
-    c = Imf::DWAB_COMPRESSION;
-  header.compression() = c;
-  if (level > 0 && (c == Imf::ZIP_COMPRESSION || c == Imf::ZIPS_COMPRESSION)) header.zipCompressionLevel() = level;
-  if (level > 0 && (c == Imf::DWAA_COMPRESSION || c == Imf::DWAB_COMPRESSION))
-    header.dwaCompressionLevel() = float(level);
-}
-
-// A file stream that remembers a failed write: OpenEXR writes the table of
-// line offsets from OutputFile's destructor, which swallows errors.
-class FileStream final : public Imf::OStream {
- public:
-  explicit FileStream(const std::string& path) : Imf::OStream(path.c_str()), file_(std::fopen(path.c_str(), "wb")) {
-    if (!file_) fail();
-  }
-  ~FileStream() override {
-    if (file_) std::fclose(file_);
-  }
-  void write(const char c[], int n) override {
-    if (std::fwrite(c, 1, size_t(n), file_) != size_t(n)) fail();
-  }
-  uint64_t tellp() override { return uint64_t(ftello(file_)); }
-  void seekp(uint64_t pos) override {
-    if (fseeko(file_, off_t(pos), SEEK_SET) != 0) fail();
-  }
-  // After the OutputFile is gone: every byte written and the file closed.
-  bool close(std::string* error) {
-    const bool closed = std::fclose(file_) == 0;
-    file_ = nullptr;
-    if (!closed && error_.empty()) error_ = std::strerror(errno);
-    if (!error_.empty()) *error = fileName() + std::string(": ") + error_;
-    return error_.empty();
-  }
-
- private:
-  [[noreturn]] void fail() {
-    error_ = std::strerror(errno);
-    throw Iex::IoExc(fileName() + std::string(": ") + error_);
-  }
-  std::FILE* file_;
-  std::string error_;
+struct Compression {
+  exr_compression_t type = EXR_COMPRESSION_ZIP;
+  int level = 0;  // 0: the codec's default
 };
 
-// image_writer.cpp stores every OpenEXR channel as half or float.
-Imf::PixelType exrType(PixelStorage s) { return s == PixelStorage::Half ? Imf::HALF : Imf::FLOAT; }
+// OpenImageIO's names ("zip", "zip:1", "dwaa:45", ...); anything else is zip, as there.
+Compression parseCompression(const std::string& compression) {
+  const size_t colon = compression.find(':');
+  const std::string method = compression.substr(0, colon);
+  Compression c;
+  c.level = colon == std::string::npos ? 0 : std::atoi(compression.c_str() + colon + 1);
+  if (method == "none") c.type = EXR_COMPRESSION_NONE;
+  else if (method == "rle") c.type = EXR_COMPRESSION_RLE;
+  else if (method == "zips") c.type = EXR_COMPRESSION_ZIPS;
+  else if (method == "piz") c.type = EXR_COMPRESSION_PIZ;
+  else if (method == "pxr24") c.type = EXR_COMPRESSION_PXR24;
+  else if (method == "b44") c.type = EXR_COMPRESSION_B44;
+  else if (method == "b44a") c.type = EXR_COMPRESSION_B44A;
+  else if (method == "dwaa") c.type = EXR_COMPRESSION_DWAA;
+  else if (method == "dwab") c.type = EXR_COMPRESSION_DWAB;
+  return c;
+}
+
+bool compressedHere(exr_compression_t c) {
+  return c == EXR_COMPRESSION_ZIP || c == EXR_COMPRESSION_ZIPS || c == EXR_COMPRESSION_NONE;
+}
+
+// OpenEXR's ZIP chunk: the bytes split into two halves (even, odd), each
+// byte replaced by its difference from the one before, then deflated (zlib
+// format). A chunk that does not get smaller is stored as it is.
+void compressZip(libdeflate_compressor* compressor, const std::vector<uint8_t>& raw, std::vector<uint8_t>& split,
+                 std::vector<uint8_t>& delta, std::vector<uint8_t>& out) {
+  const size_t n = raw.size(), pairs = n / 2;
+  split.resize(n);
+  delta.resize(n);
+  // Plain loops over separate buffers, which the compiler vectorises.
+  const uint8_t* in = raw.data();
+  uint8_t* even = split.data();
+  uint8_t* odd = split.data() + (n + 1) / 2;
+  for (size_t j = 0; j < pairs; ++j) even[j] = in[2 * j];
+  for (size_t j = 0; j < pairs; ++j) odd[j] = in[2 * j + 1];
+  if (n % 2) even[pairs] = in[n - 1];
+  const uint8_t* s = split.data();
+  uint8_t* d = delta.data();
+  if (n) d[0] = s[0];
+  for (size_t i = 1; i < n; ++i) d[i] = uint8_t(s[i] - s[i - 1] + 128);
+  out.resize(libdeflate_zlib_compress_bound(compressor, n));
+  const size_t size = libdeflate_zlib_compress(compressor, d, n, out.data(), out.size());
+  if (size == 0 || size >= n)
+    out = raw;
+  else
+    out.resize(size);
+}
 
 class Writer final : public ImageFileWriter {
  public:
-  Writer(const std::string& path, const ImageFileSpec& s) : spec_(s), stream_(path) {
-    const Imath::Box2i display({0, 0}, {s.fullWidth - 1, s.fullHeight - 1});
-    const Imath::Box2i data({s.x, s.y}, {s.x + s.width - 1, s.y + s.height - 1});
-    Imf::Header header(display, data);
-    for (size_t c = 0; c < s.channelNames.size(); ++c)
-      header.channels().insert(s.channelNames[c], Imf::Channel(exrType(s.channelStorage[c])));
-    setCompression(header, s.compression);
-    if (!s.software.empty()) header.insert("Software", Imf::StringAttribute(s.software));
-    file_ = std::make_unique<Imf::OutputFile>(stream_, header);
+  Writer(const std::string& path, const ImageFileSpec& s, int threads) : spec_(s), threads_(std::max(1, threads)) {
+    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    init.user_data = this;
+    init.error_handler_fn = [](exr_const_context_t ctxt, exr_result_t code, const char* message) {
+      void* self = nullptr;
+      exr_get_user_data(ctxt, &self);
+      static_cast<Writer*>(self)->fail(std::string(message ? message : exr_get_default_error_message(code)));
+    };
+    compression_ = parseCompression(s.compression);
+    if (!check(exr_start_write(&ctxt_, path.c_str(), EXR_WRITE_FILE_DIRECTLY, &init))) return;
+    exr_attr_box2i_t display{{0, 0}, {s.fullWidth - 1, s.fullHeight - 1}};
+    exr_attr_box2i_t data{{s.x, s.y}, {s.x + s.width - 1, s.y + s.height - 1}};
+    exr_attr_v2f_t centre{0, 0};
+    if (!check(exr_add_part(ctxt_, "", EXR_STORAGE_SCANLINE, &part_)) ||
+        !check(exr_initialize_required_attr(ctxt_, part_, &display, &data, 1.f, &centre, 1.f,
+                                            EXR_LINEORDER_INCREASING_Y, compression_.type)))
+      return;
+    // A file's channels are in alphabetical order; the caller's are not.
+    order_.resize(s.channelNames.size());
+    std::iota(order_.begin(), order_.end(), size_t(0));
+    std::sort(order_.begin(), order_.end(), [&](size_t a, size_t b) { return s.channelNames[a] < s.channelNames[b]; });
+    for (size_t c : order_) {
+      if (exr_add_channel(ctxt_, part_, s.channelNames[c].c_str(), fileType(s.channelStorage[c]),
+                          EXR_PERCEPTUALLY_LOGARITHMIC, 1, 1) != EXR_ERR_SUCCESS) {
+        fail("cannot add channel " + s.channelNames[c]);
+        return;
+      }
+      lineBytes_ += size_t(s.width) * bytesOf(s.channelStorage[c]);
+    }
+    if (compression_.level > 0 && (compression_.type == EXR_COMPRESSION_ZIP || compression_.type == EXR_COMPRESSION_ZIPS))
+      check(exr_set_zip_compression_level(ctxt_, part_, compression_.level));
+    if (compression_.level > 0 && (compression_.type == EXR_COMPRESSION_DWAA || compression_.type == EXR_COMPRESSION_DWAB))
+      check(exr_set_dwa_compression_level(ctxt_, part_, float(compression_.level)));
+    if (!s.software.empty()) check(exr_attr_set_string(ctxt_, part_, "Software", s.software.c_str()));
+    if (!error_.empty() || !check(exr_write_header(ctxt_))) return;
+    check(exr_get_scanlines_per_chunk(ctxt_, part_, &linesPerChunk_));
+    nextChunk_ = s.y;
+  }
+
+  ~Writer() override {
+    if (ctxt_) exr_finish(&ctxt_);
   }
 
   bool writeScanlines(int y0, int y1, PixelStorage type, const void* data) override {
     if (type != PixelStorage::Float) return fail("the OpenEXR writer takes float pixels");
-    try {
-      const size_t xStride = toFileTypes(static_cast<const float*>(data), size_t(y1 - y0) * size_t(spec_.width));
-      const size_t yStride = xStride * size_t(spec_.width);
-      // OpenEXR addresses a slice by absolute pixel position.
-      char* origin = pixels_.data() - ptrdiff_t(spec_.x) * ptrdiff_t(xStride) - ptrdiff_t(y0) * ptrdiff_t(yStride);
-      Imf::FrameBuffer frame;
-      for (size_t c = 0; c < offsets_.size(); ++c)
-        frame.insert(spec_.channelNames[c],
-                     Imf::Slice(exrType(spec_.channelStorage[c]), origin + offsets_[c], xStride, yStride));
-      file_->setFrameBuffer(frame);
-      file_->writePixels(y1 - y0);
-      return true;
-    } catch (const std::exception& e) {
-      return fail(e.what());
+    if (!error_.empty()) return false;
+    const float* rows = static_cast<const float*>(data);
+    const size_t channels = spec_.channelNames.size();
+    // Rows are packed as a chunk holds them: per line, each channel's run.
+    for (int y = y0; y < y1; ++y, rows += size_t(spec_.width) * channels) {
+      const size_t at = pending_.size();
+      pending_.resize(at + lineBytes_);
+      uint8_t* out = pending_.data() + at;
+      for (size_t c : order_) {
+        if (spec_.channelStorage[c] == PixelStorage::Half) {
+          for (int x = 0; x < spec_.width; ++x, out += 2) {
+            const uint16_t h = imath_float_to_half(rows[size_t(x) * channels + c]);
+            std::memcpy(out, &h, 2);
+          }
+        } else {
+          for (int x = 0; x < spec_.width; ++x, out += 4) std::memcpy(out, &rows[size_t(x) * channels + c], 4);
+        }
+      }
     }
+    pendingLines_ += y1 - y0;
+    return writeChunks(false);
   }
 
   bool close() override {
-    if (!file_) return error_.empty();
-    file_.reset();  // writes the line offsets
-    std::string error;
-    return stream_.close(&error) ? true : fail(error);
+    if (!ctxt_) return error_.empty();
+    writeChunks(true);
+    const exr_result_t result = exr_finish(&ctxt_);
+    ctxt_ = nullptr;
+    return check(result) && error_.empty();
   }
 
   std::string error() const override { return error_; }
 
  private:
-  // OpenEXR writes a channel only from a slice of the channel's own type:
-  // floats to half here, rounded to nearest even as OpenImageIO did. Returns
-  // the bytes per pixel of pixels_.
-  size_t toFileTypes(const float* data, size_t pixels) {
-    const size_t channels = spec_.channelNames.size();
-    offsets_.assign(channels, 0);
-    size_t pixelBytes = 0;
-    for (size_t c = 0; c < channels; ++c) {
-      offsets_[c] = pixelBytes;
-      pixelBytes += spec_.channelStorage[c] == PixelStorage::Half ? sizeof(half) : sizeof(float);
-    }
-    pixels_.resize(pixels * pixelBytes);
-    char* out = pixels_.data();
-    for (size_t p = 0; p < pixels; ++p, out += pixelBytes)
-      for (size_t c = 0; c < channels; ++c) {
-        const float v = data[p * channels + c];
-        if (spec_.channelStorage[c] == PixelStorage::Half) {
-          const half h(v);
-          std::memcpy(out + offsets_[c], &h, sizeof h);
-        } else {
-          std::memcpy(out + offsets_[c], &v, sizeof v);
-        }
-      }
-    return pixelBytes;
-  }
+  static exr_pixel_type_t fileType(PixelStorage s) { return s == PixelStorage::Half ? EXR_PIXEL_HALF : EXR_PIXEL_FLOAT; }
+  static size_t bytesOf(PixelStorage s) { return s == PixelStorage::Half ? 2 : 4; }
 
+  bool check(exr_result_t result) {
+    if (result == EXR_ERR_SUCCESS) return true;
+    return fail(exr_get_default_error_message(result));
+  }
   bool fail(const std::string& why) {
     if (error_.empty()) error_ = why;
     return false;
   }
+
+  // Writes every complete chunk of pending_ (and, at the end, what is left).
+  bool writeChunks(bool last) {
+    const int end = spec_.y + spec_.height;
+    std::vector<int> starts;
+    std::vector<std::vector<uint8_t>> packed;
+    size_t offset = 0;
+    while (nextChunk_ < end && pendingLines_ > 0) {
+      const int lines = std::min(linesPerChunk_, end - nextChunk_);
+      const int take = std::min(lines, pendingLines_);
+      if (take < lines && !last) break;
+      const size_t bytes = size_t(take) * lineBytes_;
+      starts.push_back(nextChunk_);
+      packed.emplace_back(pending_.begin() + std::ptrdiff_t(offset), pending_.begin() + std::ptrdiff_t(offset + bytes));
+      offset += bytes;
+      pendingLines_ -= take;
+      nextChunk_ += linesPerChunk_;
+    }
+    pending_.erase(pending_.begin(), pending_.begin() + std::ptrdiff_t(offset));
+    if (starts.empty()) return error_.empty();
+    if (compressedHere(compression_.type)) return writeCompressedHere(starts, packed);
+    for (size_t k = 0; k < starts.size() && error_.empty(); ++k) encodeWithOpenExr(starts[k], packed[k]);
+    return error_.empty();
+  }
+
+  // ZIP, ZIPS and no compression: chunks compressed on up to threads_ threads, written in order.
+  bool writeCompressedHere(const std::vector<int>& starts, std::vector<std::vector<uint8_t>>& packed) {
+    if (compression_.type != EXR_COMPRESSION_NONE) {
+      const int level = compression_.level > 0 ? std::min(compression_.level, 12) : kDefaultLevel;
+      const size_t workers = std::min(packed.size(), size_t(threads_));
+      // A compressor (about 1 MiB of tables) per thread, kept for the file.
+      while (compressors_.size() < workers) compressors_.emplace_back(libdeflate_alloc_compressor(level));
+      auto work = [&](size_t first) {
+        std::vector<uint8_t> split, delta, out;
+        for (size_t k = first; k < packed.size(); k += workers) {
+          compressZip(compressors_[first].get(), packed[k], split, delta, out);
+          packed[k].swap(out);
+        }
+      };
+      std::vector<std::thread> helpers;
+      for (size_t w = 1; w < workers; ++w) helpers.emplace_back(work, w);
+      work(0);
+      for (auto& t : helpers) t.join();
+    }
+    for (size_t k = 0; k < starts.size() && error_.empty(); ++k)
+      check(exr_write_scanline_chunk(ctxt_, part_, starts[k], packed[k].data(), packed[k].size()));
+    return error_.empty();
+  }
+
+  // Every other compression: OpenEXRCore's codec for the chunk at line y.
+  void encodeWithOpenExr(int y, std::vector<uint8_t>& packed) {
+    exr_chunk_info_t info;
+    if (!check(exr_write_scanline_chunk_info(ctxt_, part_, y, &info))) return;
+    exr_encode_pipeline_t encoder;
+    if (!check(exr_encoding_initialize(ctxt_, part_, &info, &encoder))) return;
+    size_t channelOffset = 0;
+    for (int16_t c = 0; c < encoder.channel_count; ++c) {
+      exr_coding_channel_info_t& ch = encoder.channels[c];
+      const size_t bytes = size_t(ch.bytes_per_element);
+      ch.encode_from_ptr = packed.data() + channelOffset;
+      ch.user_pixel_stride = int32_t(bytes);
+      ch.user_line_stride = int32_t(lineBytes_);
+      ch.user_bytes_per_element = ch.bytes_per_element;
+      ch.user_data_type = ch.data_type;
+      channelOffset += size_t(spec_.width) * bytes;
+    }
+    if (check(exr_encoding_choose_default_routines(ctxt_, part_, &encoder))) check(exr_encoding_run(ctxt_, part_, &encoder));
+    exr_encoding_destroy(ctxt_, &encoder);
+  }
+
+  // libdeflate's level 4: about zlib's ratio at a third of its time.
+  static constexpr int kDefaultLevel = 4;
+
+  struct FreeCompressor {
+    void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+  };
   ImageFileSpec spec_;
-  std::vector<size_t> offsets_;  // of each channel in a pixel of pixels_
-  std::vector<char> pixels_;     // the rows being written, in the file's types
-  FileStream stream_;
-  std::unique_ptr<Imf::OutputFile> file_;
+  int threads_;
+  std::vector<std::unique_ptr<libdeflate_compressor, FreeCompressor>> compressors_;
+  Compression compression_;
+  exr_context_t ctxt_ = nullptr;
+  int part_ = 0;
+  int32_t linesPerChunk_ = 1;
+  std::vector<size_t> order_;    // the caller's channel index of each file channel
+  size_t lineBytes_ = 0;         // one packed line, every channel
+  std::vector<uint8_t> pending_;  // packed lines not yet written
+  int pendingLines_ = 0;
+  int nextChunk_ = 0;  // first line of the next chunk to write
   std::string error_;
 };
 
@@ -180,13 +271,12 @@ class Module final : public ImageFileModule {
                                         std::string* error) override {
     // OpenImageIO's default too: one thread per core.
     const int threads = threads_ > 0 ? threads_ : int(std::thread::hardware_concurrency());
-    if (threads != Imf::globalThreadCount()) Imf::setGlobalThreadCount(threads);
-    try {
-      return std::make_unique<Writer>(path, spec);
-    } catch (const std::exception& e) {
-      *error = e.what();
+    auto writer = std::make_unique<Writer>(path, spec, threads);
+    if (!writer->error().empty()) {
+      *error = path + ": " + writer->error();
       return nullptr;
     }
+    return writer;
   }
 
  private:

@@ -2,6 +2,7 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -47,8 +48,12 @@ ImageFileModule* load(const char* moduleFile) {
 
 const char* imageFileModuleFor(ImageFormat format, const std::string& compression) {
   switch (format) {
-    case ImageFormat::OpenEXR:
-      return "libreyes_exr.so";
+    case ImageFormat::OpenEXR: {
+      // OpenEXR's C library (3.1) has no DWA coder: OpenImageIO's C++ OpenEXR does it.
+      std::string method = compression.substr(0, compression.find(':'));
+      for (char& c : method) c = char(std::tolower(static_cast<unsigned char>(c)));
+      return method == "dwaa" || method == "dwab" ? "libreyes_oiio.so" : "libreyes_exr.so";
+    }
     case ImageFormat::TIFF: {
       // libtiff's JPEG and fax coders: left to OpenImageIO, which sets them up.
       const std::string method = compression.substr(0, compression.find(':'));

@@ -2,18 +2,20 @@
 // The interface through which image output writes a file, and the modules
 // that implement it, one shared library per writer:
 //
-//   libreyes_exr.so   OpenEXR's own library (.exr)
+//   libreyes_exr.so   OpenEXR's C library and libdeflate (.exr)
 //   libreyes_tiff.so  libtiff (.tif)
 //   libreyes_png.so   libpng (.png)
 //   libreyes_oiio.so  OpenImageIO: JPEG, and what the others leave to it
-//                     (TIFF with jpeg or ccittrle compression)
+//                     (TIFF with jpeg or ccittrle compression, EXR with dwaa
+//                     or dwab)
 //
 // A module is loaded with dlopen when the first image of its format is
 // written, by the thread that writes the image's first rows, so a frame
 // loads only the libraries it writes with, and a program loads none before
 // main(). OpenImageIO as Debian builds it pulls in about 260 shared
-// libraries, whose loading and relocation cost 0.2-0.35 s of CPU; OpenEXR
-// with its 3 libraries, libtiff with its 8 and libpng cost milliseconds.
+// libraries, whose loading and relocation cost 0.2-0.35 s of CPU; OpenEXR's
+// C library with zlib and libdeflate, libtiff with its 8 and libpng cost
+// milliseconds.
 //
 // Not loaded earlier, on a thread of its own: while dlopen runs it holds the
 // dynamic loader's locks, and every thread the program creates meanwhile

@@ -2,10 +2,11 @@
 // wrote: read back through OpenImageIO, the same windows, channels, storage
 // types and pixel values, for every format and type image_writer_test.cpp
 // covers and more.
-#include <ImfThreading.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include "core/io/image_file_module.h"
@@ -150,8 +151,6 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"piz.exr", kRGBA, kFloat, kFloat, "half", "piz"},
         Case{"pxr24.exr", kRGBAZ, kFloat, kFloat, "float", "pxr24"},
         Case{"b44.exr", kRGBA, kFloat, kFloat, "half", "b44"}, Case{"b44a.exr", kRGBA, kFloat, kFloat, "half", "b44a"},
-        Case{"dwaa.exr", kRGBA, kFloat, kFloat, "half", "dwaa:45"},
-        Case{"dwab.exr", kRGBA, kFloat, kFloat, "float", "DWAB"},
         Case{"unknown.exr", kRGBA, kFloat, kFloat, "float", "bogus"},
         // TIFF: 8, 16, 32-bit and signed integers, floats, mixed types as float,
         // every channel layout a Display mode makes, crops, compressions.
@@ -182,16 +181,44 @@ TEST(DirectWriter, OpenImageIoWritesOnlyWhatHasNoDirectWriter) {
   EXPECT_STREQ(imageFileModuleFor(ImageFormat::JPEG, "jpeg:98"), "libreyes_oiio.so");
   EXPECT_STREQ(imageFileModuleFor(ImageFormat::TIFF, "jpeg:90"), "libreyes_oiio.so");
   EXPECT_STREQ(imageFileModuleFor(ImageFormat::TIFF, "ccittrle"), "libreyes_oiio.so");
+  EXPECT_STREQ(imageFileModuleFor(ImageFormat::OpenEXR, "dwaa:45"), "libreyes_oiio.so");
+  EXPECT_STREQ(imageFileModuleFor(ImageFormat::OpenEXR, "DWAB"), "libreyes_oiio.so");
 }
 
-TEST(DirectWriter, OpenExrCompressesOnTheEncodeThreads) {
-  // The module's OpenEXR is the one this test links: one library instance.
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST(DirectWriter, OpenExrFilesAreTheSameOnAnyNumberOfEncodeThreads) {
+  // 200 rows: 13 zip chunks, compressed on up to 3 threads at once.
   ScratchDir dir;
   const Case c("threads.exr", kRGBA, kFloat);
+  ImageBuffer img(64, 200, kRGBA);
+  for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = float(i % 977) / 977.0f;
+  std::vector<std::string> files;
   for (int threads : {3, 1}) {
     setImageEncodeThreads(threads);
-    write(dir / c.name, c, testImage(c), nullptr);
-    EXPECT_EQ(Imf::globalThreadCount(), threads);
+    const std::string path = dir / (std::to_string(threads) + c.name);
+    write(path, c, img, nullptr);
+    files.push_back(readFile(path));
+  }
+  EXPECT_EQ(files[0], files[1]);
+  EXPECT_GT(files[0].size(), 1000u);
+}
+
+TEST(DirectWriter, DwaCompressedOpenExrGoesThroughOpenImageIo) {
+  ScratchDir dir;
+  ImageBuffer img(40, 40, kRGBA);
+  for (float& v : img.pixels) v = 0.25f;
+  for (const char* compression : {"dwaa:45", "dwab"}) {
+    ImageWriteOptions options;
+    options.compression = compression;
+    options.halfFloat = true;
+    writeImage(dir / "d.exr", "openexr", img, std::vector<QuantizeSpec>(4, kFloat), options);
+    const ReadImage r = readImage(dir / "d.exr");
+    EXPECT_EQ(r.spec.get_string_attribute("compression"), std::string(compression).substr(0, 4)) << compression;
+    EXPECT_NEAR(r.floats[0], 0.25f, 0.01f);
   }
 }
 
