@@ -127,6 +127,19 @@ Encoded encode(ImageFormat format, const ImageBuffer& image, const std::vector<Q
   e.data.resize(size_t(image.width) * size_t(image.height) * n * bytes);
   const int alpha = image.channelIndex("A");
   const bool unpremultiply = format == ImageFormat::PNG && alpha >= 0;
+  const bool floats = L.bufferType == SampleType::Float &&
+                      std::all_of(L.channelType.begin(), L.channelType.end(),
+                                  [](SampleType t) { return t == SampleType::Float; });
+  if (floats && !unpremultiply) {
+    // Float files (OpenEXR's, float TIFF): the values as they are, in the file's channel order.
+    float* out = reinterpret_cast<float*>(e.data.data());
+    const size_t pixels = size_t(image.width) * size_t(image.height);
+    for (size_t p = 0; p < pixels; ++p, out += n) {
+      const float* pixel = &image.pixels[p * nch];
+      for (size_t k = 0; k < n; ++k) out[k] = pixel[L.source[k]];
+    }
+    return e;
+  }
   unsigned char* dst = e.data.data();
   for (int py = 0; py < image.height; ++py)
     for (int px = 0; px < image.width; ++px) {
