@@ -1,7 +1,7 @@
 add_library(reyes_dispatch_lib STATIC
   bucket_scheduler.cpp farm_dispatcher.cpp farm_stats.cpp farm_timeline.cpp local_servers.cpp scene_package.cpp tile_journal.cpp)
-find_package(ZLIB REQUIRED)  # the journal's CRC-32
-target_link_libraries(reyes_dispatch_lib PUBLIC reyes_farm reyes_output reyes_progress PRIVATE ZLIB::ZLIB)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # the journal's CRC-32
+target_link_libraries(reyes_dispatch_lib PUBLIC reyes_farm reyes_output reyes_progress PRIVATE PkgConfig::DEFLATE)
 
 add_executable(reyes-dispatch main.cpp)
 target_link_libraries(reyes-dispatch PRIVATE reyes_dispatch_lib CLI11::CLI11)

@@ -2,7 +2,7 @@
 
 #include <fcntl.h>
 #include <unistd.h>
-#include <zlib.h>
+#include <libdeflate.h>
 
 #include <cstring>
 #include <fstream>
@@ -19,7 +19,8 @@ void putU32(std::string& out, uint32_t v) {
   for (int i = 0; i < 4; ++i) out += char((v >> (8 * i)) & 0xFF);
 }
 uint32_t crc32Of(const char* data, size_t size) {
-  return uint32_t(::crc32_z(::crc32_z(0, nullptr, 0), reinterpret_cast<const Bytef*>(data), size));
+  // The CRC-32 of zlib and gzip; libdeflate's runs several times faster.
+  return libdeflate_crc32(0, data, size);
 }
 void writeAll(int fd, const std::string& bytes, const std::string& path) {
   size_t done = 0;

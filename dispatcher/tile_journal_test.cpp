@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 
 namespace reyes::farm {
 namespace {
@@ -123,6 +124,35 @@ TEST_F(Journal, AWrittenFrameReplacesItsTilesByOneRecord) {
   EXPECT_FALSE(records[2].frame_written());
   EXPECT_EQ(records[2].tile().bucket(), 7u);
   EXPECT_NE(access((path + ".tmp").c_str(), F_OK), 0) << "no temporary left behind";
+}
+
+// The CRC-32 of zlib and gzip (reflected polynomial 0xEDB88320), bit by bit.
+uint32_t referenceCrc32(const std::string& bytes) {
+  uint32_t crc = 0xFFFFFFFFu;
+  for (unsigned char byte : bytes) {
+    crc ^= byte;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+TEST_F(Journal, RecordsCarryZlibsCrc32OfTheirPayload) {
+  EXPECT_EQ(referenceCrc32("123456789"), 0xCBF43926u);  // the check value of CRC-32
+  {
+    TileJournal journal(path);
+    journal.append("hash", 2, tile(5));
+    journal.flush();
+  }
+  std::ifstream in(path, std::ios::binary);
+  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GE(data.size(), 12u);
+  auto u32 = [&](size_t at) {
+    return uint32_t(uint8_t(data[at])) | uint32_t(uint8_t(data[at + 1])) << 8 | uint32_t(uint8_t(data[at + 2])) << 16 |
+           uint32_t(uint8_t(data[at + 3])) << 24;
+  };
+  const uint32_t length = u32(4);
+  ASSERT_EQ(data.size(), 12u + length);
+  EXPECT_EQ(u32(8 + length), referenceCrc32(data.substr(8, length)));
 }
 
 TEST_F(Journal, RemoveDeletesTheFile) {
