@@ -172,6 +172,18 @@ def tool(name):
     return os.path.join(BIN, name)
 
 
+def one_node_keys(bin_dir, keys):
+    """CURVE keys for a dispatcher and servers sharing one key directory: both
+    key pairs, and the server's public key listed as servers/node.key."""
+    for name in ("dispatcher", "server"):
+        r = subprocess.run([os.path.join(bin_dir, "reyes-keygen"), keys, name], capture_output=True, text=True)
+        if r.returncode != 0:
+            raise AssertionError(r.stderr)
+    os.makedirs(os.path.join(keys, "servers"))
+    shutil.copy(os.path.join(keys, "server.key"), os.path.join(keys, "servers", "node.key"))
+    return keys
+
+
 def same_pixels(test, a, b):
     d = subprocess.run(["idiff", "-fail", "0", "-warn", "0", a, b], capture_output=True, text=True)
     test.assertEqual(d.returncode, 0, f"{a} and {b} differ:\n{d.stdout}")

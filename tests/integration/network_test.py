@@ -92,15 +92,6 @@ class Network(unittest.TestCase):
                 return False
         return True
 
-    def keys(self):
-        keys = os.path.join(self.tmp, "keys")
-        for name in ("dispatcher", "server"):
-            r = subprocess.run([os.path.join(BIN, "reyes-keygen"), keys, name], capture_output=True, text=True)
-            self.assertEqual(r.returncode, 0, r.stderr)
-        os.makedirs(os.path.join(keys, "servers"))
-        shutil.copy(os.path.join(keys, "server.key"), os.path.join(keys, "servers", "node.key"))
-        return keys
-
     def render(self, netem):
         if netem and not self.netem():
             self.skipTest("NETEM NOT TESTED: this kernel has no netem qdisc (sch_netem): latency and loss not added")
@@ -111,7 +102,7 @@ class Network(unittest.TestCase):
         r = subprocess.run([os.path.join(BIN, "reyes"), rib, "-o", ref, "-q", "--threads", "2"], capture_output=True,
                            text=True, timeout=300)
         self.assertEqual(r.returncode, 0, r.stderr)
-        keys = self.keys()
+        keys = farm_test.one_node_keys(BIN, os.path.join(self.tmp, "keys"))
         out = os.path.join(self.tmp, "o.exr")
         endpoint = f"tcp://{self.address['d']}:7700"
         d = self.run_in("d", os.path.join(BIN, "reyes-dispatch"), rib, "-o", out, "--listen", endpoint,

@@ -17,29 +17,12 @@ import sys
 import tempfile
 import unittest
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import farm_test  # noqa: E402  (the scene with transparency and a wide filter, the keys)
+
 BIN = ""
 SRC = ""
 
-SCENE = """Format 96 72 1
-PixelSamples 3 3
-PixelFilter "catmull-rom" 3 3
-Option "limits" "bucketsize" [8 8]
-Projection "perspective" "fov" [40]
-Display "slurm.exr" "openexr" "rgba"
-Translate 0 0 6
-WorldBegin
-LightSource "ambientlight" 1 "intensity" [0.2]
-LightSource "distantlight" 2 "from" [-1 1 -1] "to" [0 0 0]
-AttributeBegin
-  Color [0.9 0.3 0.2] Surface "plastic"
-  Translate -0.6 0 0.5 Sphere 1 -1 1 360
-AttributeEnd
-AttributeBegin
-  Color [0.2 0.5 0.9] Opacity [0.4 0.4 0.4] Surface "matte"
-  Translate 0.7 0.2 -0.3 Sphere 0.9 -0.9 0.9 360
-AttributeEnd
-WorldEnd
-"""
 
 
 def free_port():
@@ -73,18 +56,12 @@ class Slurm(unittest.TestCase):
     def test_render_sbatch_gives_the_reyes_image(self):
         rib = os.path.join(self.tmp, "scene.rib")
         with open(rib, "w") as f:
-            f.write(SCENE)
+            f.write(farm_test.WIDE)
         ref = os.path.join(self.tmp, "ref.exr")
         r = subprocess.run([os.path.join(BIN, "reyes"), rib, "-o", ref, "-q"], capture_output=True, text=True,
                            timeout=120)
         self.assertEqual(r.returncode, 0, r.stderr)
-        # One key directory serves both sides on one node.
-        keys = os.path.join(self.tmp, "keys")
-        for name in ("dispatcher", "server"):
-            r = subprocess.run([os.path.join(BIN, "reyes-keygen"), keys, name], capture_output=True, text=True)
-            self.assertEqual(r.returncode, 0, r.stderr)
-        os.makedirs(os.path.join(keys, "servers"))
-        shutil.copy(os.path.join(keys, "server.key"), os.path.join(keys, "servers", "node.key"))
+        keys = farm_test.one_node_keys(BIN, os.path.join(self.tmp, "keys"))  # both sides on one node
         out = os.path.join(self.tmp, "out.exr")
         log = os.path.join(self.tmp, "job.log")
         env = dict(self.env, REYES_BIN=BIN, REYES_KEYS=keys, REYES_DISPATCH_HOST="127.0.0.1",
