@@ -201,7 +201,10 @@ class Writer final : public ImageFileWriter {
   bool writeCompressedHere(const std::vector<int>& starts, std::vector<std::vector<uint8_t>>& packed) {
     if (compression_.type != EXR_COMPRESSION_NONE) {
       const int level = compression_.level > 0 ? std::min(compression_.level, 12) : kDefaultLevel;
-      const size_t workers = std::min(packed.size(), size_t(threads_));
+      // A thread per quarter megabyte at most: below that, starting one costs more than it saves.
+      size_t bytes = 0;
+      for (const auto& chunk : packed) bytes += chunk.size();
+      const size_t workers = std::max<size_t>(1, std::min({packed.size(), size_t(threads_), bytes >> 18}));
       // A compressor (about 1 MiB of tables) per thread, kept for the file.
       while (compressors_.size() < workers) compressors_.emplace_back(libdeflate_alloc_compressor(level));
       auto work = [&](size_t first) {

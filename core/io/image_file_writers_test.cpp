@@ -191,10 +191,10 @@ std::string readFile(const std::string& path) {
 }
 
 TEST(DirectWriter, OpenExrFilesAreTheSameOnAnyNumberOfEncodeThreads) {
-  // 200 rows: 13 zip chunks, compressed on up to 3 threads at once.
+  // 300 rows of 256 pixels: 19 zip chunks, 1.2 MB, compressed on up to 3 threads at once.
   ScratchDir dir;
   const Case c("threads.exr", kRGBA, kFloat);
-  ImageBuffer img(64, 200, kRGBA);
+  ImageBuffer img(256, 300, kRGBA);
   for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = float(i % 977) / 977.0f;
   std::vector<std::string> files;
   for (int threads : {3, 1}) {
