@@ -17,6 +17,8 @@
 
 namespace reyes {
 
+struct SurfaceMotion;  // core/geometry/surface_motion.h
+
 struct UvRect {
   float u0 = 0, u1 = 1, v0 = 0, v1 = 1;
 };
@@ -114,6 +116,11 @@ class Surface {
   // and analytic normals by it, the hider tells front from back by it.
   bool rightHanded() const { return rightHanded_; }
 
+  // Motion blur: the same surface at its later time samples (see
+  // surface_motion.h); null while it does not move.
+  const SurfaceMotion* motion() const { return motion_.get(); }
+  void setMotion(std::shared_ptr<const SurfaceMotion> motion) { motion_ = std::move(motion); }
+
  protected:
   // s and t where the primitive gives neither "s", "t" nor "st". Default: the
   // mapped u and v. Polygons override it (object-space x and y, per the spec).
@@ -127,6 +134,7 @@ class Surface {
   ParameterMap parameterMap_;
   float displacementPad_ = 0;
   bool rightHanded_ = false;
+  std::shared_ptr<const SurfaceMotion> motion_;
 };
 
 using SurfaceList = std::vector<std::unique_ptr<Surface>>;

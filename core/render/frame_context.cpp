@@ -7,10 +7,14 @@ namespace reyes {
 FrameContext::FrameContext(const Options& o, int frame, DiagnosticSink& sink)
     : FrameLayout(o),
       options(o),
-      pattern(o.xSamples, o.ySamples, frame, /*needTime=*/false, /*needLens=*/false, o.samplePattern, o.sampleSeed),
+      // No motion: no time samples; no depth of field: no lens samples.
+      pattern(o.xSamples, o.ySamples, frame, /*needTime=*/o.motionBlocks && o.shutterClose > o.shutterOpen,
+              /*needLens=*/ThinLens(o, camera).active, o.samplePattern, o.sampleSeed),
       taps(filter, pattern),
       diagnostics(sink),
       gridSize(std::max(1, o.gridSize)),
-      eyeSplitLimit(std::max(0, o.eyeSplits)) {}
+      eyeSplitLimit(std::max(0, o.eyeSplits)),
+      motionBlur(o.motionBlocks && o.shutterClose > o.shutterOpen),
+      lens(o, camera) {}
 
 }  // namespace reyes

@@ -5,6 +5,7 @@
 #include "core/render/filter_taps.h"
 #include "core/render/frame_layout.h"
 #include "core/render/sample_pattern.h"
+#include "core/render/thin_lens.h"
 #include "core/scene/options.h"
 #include "core/util/diagnostics.h"
 
@@ -19,6 +20,14 @@ struct FrameContext : FrameLayout {
   DiagnosticSink& diagnostics;
   int gridSize;  // max micropolygons per grid
   int eyeSplitLimit;
+  // Motion blur: some primitive moves and the shutter stays open a while.
+  // Sample times are fractions of [shutterOpen, shutterClose].
+  bool motionBlur;
+  ThinLens lens;  // depth of field; lens.active false: a pinhole
+  // A RIB time as a fraction of the shutter interval.
+  float shutterFraction(double t) const {
+    return motionBlur ? float((t - options.shutterOpen) / (double(options.shutterClose) - options.shutterOpen)) : 0.0f;
+  }
 };
 
 }  // namespace reyes

@@ -17,14 +17,16 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 float cross(const glm::vec2& u, const glm::vec2& v) { return u.x * v.y - u.y * v.x; }
 
-// A convex polygon of up to four edges and the triangle(s) used to interpolate.
+// An interpolation triangle of a micropolygon: three of its corners.
 struct Triangle {
-  int k0, k1, k2;  // vertex indices into the grid
+  int k0, k1, k2;    // vertex indices into the grid (for colours)
+  float z0, z1, z2;  // the corners' depths
   glm::vec2 p0, e1, e2;
   float invArea = 0;  // 0: degenerate
-  void set(int a, int b, int c, const glm::vec2& pa, const glm::vec2& pb, const glm::vec2& pc) {
+  void set(int a, int b, int c, const glm::vec3& pa, const glm::vec3& pb, const glm::vec3& pc) {
     k0 = a, k1 = b, k2 = c;
-    p0 = pa, e1 = pb - pa, e2 = pc - pa;
+    z0 = pa.z, z1 = pb.z, z2 = pc.z;
+    p0 = glm::vec2(pa), e1 = glm::vec2(pb) - p0, e2 = glm::vec2(pc) - p0;
     const float area = cross(e1, e2);
     invArea = area != 0 ? 1.0f / area : 0.0f;
   }
@@ -143,6 +145,26 @@ BucketHider::BucketHider(const FrameContext& frame, int bucket)
       }
     }
   }
+  if (frame.motionBlur || frame.lens.active) orderByTime(pixels);
+}
+
+void BucketHider::orderByTime(size_t pixels) {
+  // Each pixel's samples by the shutter interval their time lies in (a
+  // counting sort, in cell order within an interval): with motion blur a
+  // pixel has exactly one sample per interval, without it one interval.
+  const int intervals = frame_.motionBlur ? nx_ * ny_ : 1;
+  timeIntervals_ = intervals;
+  const PixelSample* table = frame_.pattern.all().data();
+  auto slotOf = [&](size_t s) {
+    const int interval = frame_.motionBlur ? SamplePattern::timeStratum(table[cellSample_[s]].time, intervals) : 0;
+    return size_t(cellPixel_[s]) * size_t(intervals) + size_t(interval);
+  };
+  timeStart_.assign(pixels * size_t(intervals) + 1, 0);
+  for (size_t s = 0; s < samples_; ++s) ++timeStart_[slotOf(s) + 1];
+  for (size_t k = 1; k < timeStart_.size(); ++k) timeStart_[k] += timeStart_[k - 1];
+  timeOrder_.resize(samples_);
+  std::vector<uint32_t> next(timeStart_.begin(), timeStart_.end() - 1);
+  for (size_t s = 0; s < samples_; ++s) timeOrder_[next[slotOf(s)]++] = uint32_t(s);
 }
 
 void BucketHider::hit(size_t s, float z, const glm::vec3& color, const glm::vec3& opacity, const RasterGrid& grid) {
@@ -157,8 +179,144 @@ void BucketHider::hit(size_t s, float z, const glm::vec3& color, const glm::vec3
   firstFragment_[s] = int(fragments_.size() - 1);
 }
 
+// One micropolygon (corners a, b, c, d: a to b along u, a to d along v) as
+// the point tests see it: one convex part with four edges, or two triangles
+// split at the diagonal through the reflex vertex, and the triangles that
+// interpolate depth and colour. A still micropolygon is set up once; a
+// moving or defocused one again at each sample's time and lens position,
+// with the same code.
+struct BucketHider::Micropolygon {
+  int i, j;       // its place in the grid: edges on the grid's border lie on seams
+  int k[4];       // vertex indices of a, b, c, d
+  glm::vec3 r[4];  // raster corners (z: depth)
+  bool convex = false;
+  float sign = 1;
+  int partCount = 0;
+  ConvexPart parts[2];
+  Triangle tris[2];
+  glm::vec3 flatC{0}, flatO{0};  // flat shading: the micropolygon's mean colour and opacity
+  glm::vec4 flatOpaque{0};       // flatC with alpha 1, or 0 for matte
+
+  // Sets up the point tests; false when nothing of it is drawn (no area, or
+  // a back face that is culled).
+  bool setup(const RasterGrid& grid) {
+    const glm::vec2 a(r[0]), b(r[1]), c(r[2]), d(r[3]);
+    // Twice the signed area, from differences: raster coordinates are
+    // large and a micropolygon small, so the shoelace sum of absolute
+    // coordinates would lose the sign to cancellation.
+    const float winding = cross(b - a, c - a) + cross(c - a, d - a);
+    if (winding == 0) return false;  // no area
+    if (grid.cullBackFaces && winding * grid.frontSign < 0) return false;
+    // The far side of an opaque closed convex surface is behind its near side.
+    if (grid.opaque && grid.cullHiddenBackFaces && winding * grid.outsideSign < 0) return false;
+    sign = winding > 0 ? 1.0f : -1.0f;
+    const float turnA = cross(a - d, b - a) * sign, turnB = cross(b - a, c - b) * sign;
+    const float turnC = cross(c - b, d - c) * sign, turnD = cross(d - c, a - d) * sign;
+    convex = turnA >= 0 && turnB >= 0 && turnC >= 0 && turnD >= 0;
+    if (convex) {
+      partCount = 1;
+      parts[0].edges[0] = EdgeFunction::make(a, b, winding);
+      parts[0].edges[1] = EdgeFunction::make(b, c, winding);
+      parts[0].edges[2] = EdgeFunction::make(c, d, winding);
+      parts[0].edges[3] = EdgeFunction::make(d, a, winding);
+      parts[0].empty = false;
+      // Edges on the grid's boundary lie on seams shared with other grids.
+      constexpr float kSeamSlack = 2e-4f;  // pixels: a few float ulps at raster scale
+      if (j == 0) parts[0].edges[0].widen(kSeamSlack);
+      if (i + 2 == grid.nu) parts[0].edges[1].widen(kSeamSlack);
+      if (j + 2 == grid.nv) parts[0].edges[2].widen(kSeamSlack);
+      if (i == 0) parts[0].edges[3].widen(kSeamSlack);
+      parts[0].pack();
+      tris[0].set(k[0], k[1], k[2], r[0], r[1], r[2]);
+      tris[1].set(k[0], k[2], k[3], r[0], r[2], r[3]);
+      return true;
+    }
+    partCount = 2;
+    if (turnB < 0 || turnD < 0) {
+      tris[0].set(k[0], k[1], k[3], r[0], r[1], r[3]);
+      tris[1].set(k[1], k[2], k[3], r[1], r[2], r[3]);
+    } else {
+      tris[0].set(k[0], k[1], k[2], r[0], r[1], r[2]);
+      tris[1].set(k[0], k[2], k[3], r[0], r[2], r[3]);
+    }
+    for (int t = 0; t < 2; ++t) {
+      const glm::vec2 p0 = tris[t].p0, p1 = p0 + tris[t].e1, p2 = p0 + tris[t].e2;
+      const float w = cross(tris[t].e1, tris[t].e2);
+      parts[t].edges[0] = EdgeFunction::make(p0, p1, w);
+      parts[t].edges[1] = EdgeFunction::make(p1, p2, w);
+      parts[t].edges[2] = EdgeFunction::make(p2, p0, w);
+      parts[t].edges[3] = EdgeFunction::make(p0, p0, w);
+      parts[t].empty = w == 0;
+      parts[t].pack();
+    }
+    return true;
+  }
+
+  void setFlatColor(const RasterGrid& grid) {
+    flatC = 0.25f * (grid.Ci[k[0]] + grid.Ci[k[1]] + grid.Ci[k[2]] + grid.Ci[k[3]]);
+    flatO = 0.25f * (grid.Oi[k[0]] + grid.Oi[k[1]] + grid.Oi[k[2]] + grid.Oi[k[3]]);
+    flatOpaque = grid.matte ? glm::vec4(0) : glm::vec4(flatC, 1.0f);
+  }
+
+  // The part holding point p, or -1.
+  int partHolding(const glm::vec2& p) const {
+    for (int t = 0; t < partCount; ++t)
+      if (parts[t].inside(p.x, p.y)) return t;
+    return -1;
+  }
+
+  // The triangle to interpolate in for point p of part `part`.
+  const Triangle& triangleAt(const glm::vec2& p, int part) const {
+    if (!convex) return tris[part];
+    const glm::vec2 a(r[0]), c(r[2]);
+    const float side = cross(c - a, p - a) * sign;  // > 0: the (a, c, d) half
+    return (side > 0 && tris[1].invArea != 0) || tris[0].invArea == 0 ? tris[1] : tris[0];
+  }
+};
+
+// A sample that passed the depth, bound and inside tests: interpolate in the
+// triangle that holds it and keep it if it is nearer. Shared by still and
+// moving micropolygons.
+inline void BucketHider::sample(size_t s, const Micropolygon& mp, int part, const RasterGrid& grid) {
+  const glm::vec2 p = position_[s];
+  const Triangle& tri = mp.triangleAt(p, part);
+  if (tri.invArea == 0) return;
+  float beta, gamma;
+  tri.weights(p, &beta, &gamma);
+  const float alpha = 1.0f - beta - gamma;
+  const float z = alpha * tri.z0 + beta * tri.z1 + gamma * tri.z2;
+  if (z >= nearestZ_[s]) return;
+  if (grid.opaque && !grid.smooth) {
+    // The common case, written out: the nearest opaque point so far.
+    nearestZ_[s] = z;
+    nearest_[s] = mp.flatOpaque;
+    pixelDirty_[cellPixel_[s]] = 1;
+    bucketDirty_ = true;
+    return;
+  }
+  if (grid.smooth) {
+    const glm::vec3 C = alpha * grid.Ci[tri.k0] + beta * grid.Ci[tri.k1] + gamma * grid.Ci[tri.k2];
+    const glm::vec3 O = alpha * grid.Oi[tri.k0] + beta * grid.Oi[tri.k1] + gamma * grid.Oi[tri.k2];
+    hit(s, z, C, O, grid);
+  } else {
+    hit(s, z, mp.flatC, mp.flatO, grid);
+  }
+}
+
 void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
   const auto start = Clock::now();
+  // Invariant 6: a frame with no motion and no depth of field never takes
+  // the blurred path.
+  if (grid.moving() || frame_.lens.active)
+    rasterizeBlurred(grid, stats);
+  else
+    rasterizeStill(grid, stats);
+  stats.sampleSeconds += std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Still micropolygons: each is set up once (on its first candidate sample)
+// and tested against the cells its bound touches, four cells at a time.
+void BucketHider::rasterizeStill(const RasterGrid& grid, RenderStats& stats) {
   const int nu = grid.nu;
   const float bx0 = float(rect_.x0), bx1 = float(rect_.x1), by0 = float(rect_.y0), by1 = float(rect_.y1);
   const bool opaque = grid.opaque;
@@ -199,76 +357,18 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
           if (maxX < bx0 || minX >= bx1 || maxY < by0 || minY >= by1) continue;
           const float minZ = std::min(std::min(ra.z, rb.z), std::min(rc.z, rd.z));
 
-          const glm::vec2 a(ra), b(rb), c(rc), d(rd);
           // Edge functions and interpolation triangles are set up only once a
           // sample passes the cheap depth and bound tests: most micropolygons of
           // a deep scene are hidden and never need them.
           bool prepared = false;
-          bool convex = false;
-          float sign = 1;
-          ConvexPart parts[2];  // set by prepare()
-          Triangle tris[2];
-          int partCount = 0;
-          glm::vec3 flatC(0), flatO(0);
-          glm::vec4 flatOpaque(0);  // flatC with alpha 1, or 0 for matte
+          Micropolygon mp;
           auto prepare = [&]() -> bool {
             prepared = true;
-            // Twice the signed area, from differences: raster coordinates are
-            // large and a micropolygon small, so the shoelace sum of absolute
-            // coordinates would lose the sign to cancellation.
-            const float winding = cross(b - a, c - a) + cross(c - a, d - a);
-            if (winding == 0) return false;  // no area
-            if (grid.cullBackFaces && winding * grid.frontSign < 0) return false;
-            // The far side of an opaque closed convex surface is behind its near side.
-            if (opaque && grid.cullHiddenBackFaces && winding * grid.outsideSign < 0) return false;
-            // Convex: one part with four edges. Otherwise two triangles split at
-            // the diagonal through the reflex vertex.
-            sign = winding > 0 ? 1.0f : -1.0f;
-            const float turnA = cross(a - d, b - a) * sign, turnB = cross(b - a, c - b) * sign;
-            const float turnC = cross(c - b, d - c) * sign, turnD = cross(d - c, a - d) * sign;
-            convex = turnA >= 0 && turnB >= 0 && turnC >= 0 && turnD >= 0;
-            if (convex) {
-              partCount = 1;
-              parts[0].edges[0] = EdgeFunction::make(a, b, winding);
-              parts[0].edges[1] = EdgeFunction::make(b, c, winding);
-              parts[0].edges[2] = EdgeFunction::make(c, d, winding);
-              parts[0].edges[3] = EdgeFunction::make(d, a, winding);
-              parts[0].empty = false;
-              // Edges on the grid's boundary lie on seams shared with other grids.
-              constexpr float kSeamSlack = 2e-4f;  // pixels: a few float ulps at raster scale
-              if (j == 0) parts[0].edges[0].widen(kSeamSlack);
-              if (i + 2 == nu) parts[0].edges[1].widen(kSeamSlack);
-              if (j + 2 == grid.nv) parts[0].edges[2].widen(kSeamSlack);
-              if (i == 0) parts[0].edges[3].widen(kSeamSlack);
-              parts[0].pack();
-              tris[0].set(ka, kb, kc, a, b, c);
-              tris[1].set(ka, kc, kd, a, c, d);
-            } else {
-              partCount = 2;
-              if (turnB < 0 || turnD < 0) {
-                tris[0].set(ka, kb, kd, a, b, d);
-                tris[1].set(kb, kc, kd, b, c, d);
-              } else {
-                tris[0].set(ka, kb, kc, a, b, c);
-                tris[1].set(ka, kc, kd, a, c, d);
-              }
-              for (int t = 0; t < 2; ++t) {
-                const glm::vec2 p0 = tris[t].p0, p1 = p0 + tris[t].e1, p2 = p0 + tris[t].e2;
-                const float w = cross(tris[t].e1, tris[t].e2);
-                parts[t].edges[0] = EdgeFunction::make(p0, p1, w);
-                parts[t].edges[1] = EdgeFunction::make(p1, p2, w);
-                parts[t].edges[2] = EdgeFunction::make(p2, p0, w);
-                parts[t].edges[3] = EdgeFunction::make(p0, p0, w);
-                parts[t].empty = w == 0;
-                parts[t].pack();
-              }
-            }
-            // Flat shading uses the micropolygon's mean colour.
-            if (!grid.smooth) {
-              flatC = 0.25f * (grid.Ci[ka] + grid.Ci[kb] + grid.Ci[kc] + grid.Ci[kd]);
-              flatO = 0.25f * (grid.Oi[ka] + grid.Oi[kb] + grid.Oi[kc] + grid.Oi[kd]);
-              flatOpaque = grid.matte ? glm::vec4(0) : glm::vec4(flatC, 1.0f);
-            }
+            mp.i = i, mp.j = j;
+            mp.k[0] = ka, mp.k[1] = kb, mp.k[2] = kc, mp.k[3] = kd;
+            mp.r[0] = ra, mp.r[1] = rb, mp.r[2] = rc, mp.r[3] = rd;
+            if (!mp.setup(grid)) return false;
+            if (!grid.smooth) mp.setFlatColor(grid);
             return true;
           };
 
@@ -282,38 +382,6 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
             cx1 = std::min(cellColumns_ - 1, cx1 - cx1 % nx_ + nx_ - 1);
             cy1 = std::min(cellRows_ - 1, cy1 - cy1 % ny_ + ny_ - 1);
           }
-          // A sample that passed the depth, bound and inside tests: interpolate
-          // in the triangle that holds it and keep it if it is nearer.
-          auto sample = [&](size_t s, int part) {
-            const glm::vec2 p = position_[s];
-            const Triangle* tri = &tris[part];
-            if (convex) {
-              const float side = cross(c - a, p - a) * sign;  // > 0: the (a, c, d) half
-              tri = (side > 0 && tris[1].invArea != 0) || tris[0].invArea == 0 ? &tris[1] : &tris[0];
-            }
-            if (tri->invArea == 0) return;
-            float beta, gamma;
-            tri->weights(p, &beta, &gamma);
-            const float alpha = 1.0f - beta - gamma;
-            const float z =
-                alpha * grid.raster[tri->k0].z + beta * grid.raster[tri->k1].z + gamma * grid.raster[tri->k2].z;
-            if (z >= nearestZ_[s]) return;
-            if (opaque && !grid.smooth) {
-              // The common case, written out: the nearest opaque point so far.
-              nearestZ_[s] = z;
-              nearest_[s] = flatOpaque;
-              pixelDirty_[cellPixel_[s]] = 1;
-              bucketDirty_ = true;
-              return;
-            }
-            if (grid.smooth) {
-              const glm::vec3 C = alpha * grid.Ci[tri->k0] + beta * grid.Ci[tri->k1] + gamma * grid.Ci[tri->k2];
-              const glm::vec3 O = alpha * grid.Oi[tri->k0] + beta * grid.Oi[tri->k1] + gamma * grid.Oi[tri->k2];
-              hit(s, z, C, O, grid);
-            } else {
-              hit(s, z, flatC, flatO, grid);
-            }
-          };
 
           using Lanes = EdgeQuad::Lanes;
           using Mask = EdgeQuad::Mask;
@@ -326,11 +394,8 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
                 const glm::vec2 p = position_[s];
                 if (p.x < minX || p.x > maxX || p.y < minY || p.y > maxY) continue;
                 if (!prepared && !prepare()) goto nextMicropolygon;
-                for (int t = 0; t < partCount; ++t)
-                  if (parts[t].inside(p.x, p.y)) {
-                    sample(s, t);
-                    break;
-                  }
+                const int part = mp.partHolding(p);
+                if (part >= 0) sample(s, mp, part, grid);
               }
               continue;
             }
@@ -354,13 +419,13 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
               int bits = laneBits(candidates);
               if (!bits) continue;
               if (!prepared && !prepare()) goto nextMicropolygon;
-              const Mask in0 = parts[0].insideLanes(x, y);
-              const Mask in1 = partCount > 1 ? parts[1].insideLanes(x, y) : Mask{};
+              const Mask in0 = mp.parts[0].insideLanes(x, y);
+              const Mask in1 = mp.partCount > 1 ? mp.parts[1].insideLanes(x, y) : Mask{};
               const int bits0 = laneBits(in0);
               bits &= bits0 | laneBits(in1);
               for (; bits; bits &= bits - 1) {  // in cell order
                 const int k = __builtin_ctz(unsigned(bits));
-                sample(s0 + size_t(k), (bits0 >> k) & 1 ? 0 : 1);
+                sample(s0 + size_t(k), mp, (bits0 >> k) & 1 ? 0 : 1, grid);
               }
             }
           }
@@ -368,7 +433,151 @@ void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
         }
       }
     }
-  stats.sampleSeconds += std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+namespace {
+
+// Where a grid's keys put a time t of the shutter: between key `key` and
+// key + 1, a fraction f of the way.
+struct KeySpan {
+  int key;
+  float f;
+};
+
+KeySpan spanAt(const std::vector<float>& keyTimes, float t) {
+  int key = 0;
+  while (key + 2 < int(keyTimes.size()) && t > keyTimes[size_t(key) + 1]) ++key;
+  const float t0 = keyTimes[size_t(key)], t1 = keyTimes[size_t(key) + 1];
+  return {key, t1 > t0 ? std::clamp((t - t0) / (t1 - t0), 0.0f, 1.0f) : 0.0f};
+}
+
+// Vertex k of a moving grid at a time.
+glm::vec3 vertexAt(const RasterGrid& grid, int k, KeySpan span) {
+  const glm::vec3& a = grid.keyRaster[size_t(span.key)][size_t(k)];
+  const glm::vec3& b = grid.keyRaster[size_t(span.key) + 1][size_t(k)];
+  return a + span.f * (b - a);
+}
+
+}  // namespace
+
+// Moving or defocused micropolygons. Each sample sees the micropolygon where
+// its own time and lens position put it. The shutter is cut into as many
+// intervals as a pixel has samples (each pixel has exactly one sample in
+// each); in each interval a micropolygon visits only the samples of that
+// interval inside its bound over the interval, grown by its circle of
+// confusion, and is set up again for each.
+void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
+  const int nu = grid.nu, nv = grid.nv;
+  const bool moves = grid.moving();
+  const ThinLens& lens = frame_.lens;
+  const int intervals = moves ? timeIntervals_ : 1;
+  const int width = rect_.width();
+  const float bx0 = float(rect_.x0), bx1 = float(rect_.x1), by0 = float(rect_.y0), by1 = float(rect_.y1);
+  const bool opaque = grid.opaque;
+  const PixelSample* table = frame_.pattern.all().data();
+  const size_t keys = moves ? grid.keyRaster.size() : 1;
+  auto keyVertex = [&](size_t key, int k) -> const glm::vec3& {
+    return moves ? grid.keyRaster[key][size_t(k)] : grid.raster[size_t(k)];
+  };
+  // A bound of raster points grown by the circle of confusion over their depths.
+  struct Box {
+    float minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY, minZ = INFINITY, maxZ = -INFINITY;
+    void add(const glm::vec3& r) {
+      minX = std::min(minX, r.x), maxX = std::max(maxX, r.x);
+      minY = std::min(minY, r.y), maxY = std::max(maxY, r.y);
+      minZ = std::min(minZ, r.z), maxZ = std::max(maxZ, r.z);
+    }
+    void defocus(const ThinLens& lens, float pad) {
+      glm::vec2 c(pad);
+      if (lens.active) c += lens.confusion(minZ, maxZ);
+      minX -= c.x, maxX += c.x, minY -= c.y, maxY += c.y;
+    }
+  };
+  // Rounding may put a point at a sample's time a hair outside its interval's bound.
+  constexpr float kPad = 1e-3f;
+
+  constexpr int kBlock = 4;
+  for (int bj = 0; bj + 1 < nv; bj += kBlock)
+    for (int bi = 0; bi + 1 < nu; bi += kBlock) {
+      const int iEnd = std::min(bi + kBlock, nu - 1), jEnd = std::min(bj + kBlock, nv - 1);
+      // The block over the whole shutter and lens, as in the still path.
+      Box block;
+      for (int j = bj; j <= jEnd; ++j)
+        for (int i = bi; i <= iEnd; ++i) {
+          if (std::isnan(grid.raster[size_t(j) * size_t(nu) + size_t(i)].x)) continue;
+          for (size_t key = 0; key < keys; ++key) block.add(keyVertex(key, j * nu + i));
+        }
+      block.defocus(lens, kPad);
+      if (block.maxX < bx0 || block.minX >= bx1 || block.maxY < by0 || block.minY >= by1) continue;
+      if (occluded(block.minX, block.minY, block.maxX, block.maxY, block.minZ)) {
+        stats.occludedBlocks++;
+        continue;
+      }
+      stats.testedBlocks++;
+      for (int j = bj; j < jEnd; ++j)
+        for (int i = bi; i < iEnd; ++i) {
+          Micropolygon mp;
+          mp.i = i, mp.j = j;
+          mp.k[0] = j * nu + i, mp.k[1] = mp.k[0] + 1, mp.k[3] = mp.k[0] + nu, mp.k[2] = mp.k[3] + 1;
+          if (grid.clipped) {
+            bool clipped = false;
+            for (int c = 0; c < 4; ++c) clipped = clipped || std::isnan(grid.raster[size_t(mp.k[c])].x);
+            if (clipped) continue;
+          }
+          if (!grid.smooth) mp.setFlatColor(grid);
+          for (int interval = 0; interval < intervals; ++interval) {
+            // The micropolygon's bound over the interval: linear motion
+            // between keys stays inside the bound of its ends and the keys
+            // between them.
+            Box box;
+            if (moves) {
+              const float t0 = float(interval) / float(intervals), t1 = float(interval + 1) / float(intervals);
+              const KeySpan s0 = spanAt(grid.keyTimes, t0), s1 = spanAt(grid.keyTimes, t1);
+              for (int c = 0; c < 4; ++c) {
+                box.add(vertexAt(grid, mp.k[c], s0));
+                box.add(vertexAt(grid, mp.k[c], s1));
+                for (int key = s0.key + 1; key <= s1.key; ++key) box.add(grid.keyRaster[size_t(key)][size_t(mp.k[c])]);
+              }
+            } else {
+              for (int c = 0; c < 4; ++c) box.add(grid.raster[size_t(mp.k[c])]);
+            }
+            box.defocus(lens, kPad);
+            if (box.maxX < bx0 || box.minX >= bx1 || box.maxY < by0 || box.minY >= by1) continue;
+            const int px0 = std::max(rect_.x0, int(std::floor(box.minX)));
+            const int px1 = std::min(rect_.x1 - 1, int(std::floor(box.maxX)));
+            const int py0 = std::max(rect_.y0, int(std::floor(box.minY)));
+            const int py1 = std::min(rect_.y1 - 1, int(std::floor(box.maxY)));
+            for (int py = py0; py <= py1; ++py)
+              for (int px = px0; px <= px1; ++px) {
+                // The pixel's samples in this interval (a still grid: all of them).
+                const size_t slot =
+                    (size_t(py - rect_.y0) * size_t(width) + size_t(px - rect_.x0)) * size_t(timeIntervals_);
+                const uint32_t o0 = timeStart_[slot + (moves ? size_t(interval) : 0)];
+                const uint32_t o1 = timeStart_[slot + (moves ? size_t(interval) + 1 : size_t(timeIntervals_))];
+                for (uint32_t o = o0; o < o1; ++o) {
+                  const size_t s = timeOrder_[o];
+                  if (opaque && box.minZ >= nearestZ_[s]) continue;
+                  const glm::vec2 p = position_[s];
+                  if (p.x < box.minX || p.x > box.maxX || p.y < box.minY || p.y > box.maxY) continue;
+                  // The corners at this sample's time and lens position.
+                  const PixelSample& ps = table[cellSample_[s]];
+                  const KeySpan span = moves ? spanAt(grid.keyTimes, ps.time) : KeySpan{0, 0};
+                  for (int c = 0; c < 4; ++c) {
+                    glm::vec3 r = moves ? vertexAt(grid, mp.k[c], span) : grid.raster[size_t(mp.k[c])];
+                    if (lens.active) {
+                      const glm::vec2 shift = ps.lens * lens.shift(r.z);
+                      r.x += shift.x, r.y += shift.y;
+                    }
+                    mp.r[c] = r;
+                  }
+                  if (!mp.setup(grid)) continue;
+                  const int part = mp.partHolding(p);
+                  if (part >= 0) sample(s, mp, part, grid);
+                }
+              }
+          }
+        }
+    }
 }
 
 float BucketHider::recomputePixelMaxZ(size_t pixel) {

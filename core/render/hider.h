@@ -37,6 +37,11 @@ class BucketHider {
     const Surface* surface;
     int next;  // index of the sample's next fragment, -1 at the end
   };
+  struct Micropolygon;  // hider.cpp
+  void rasterizeStill(const RasterGrid& grid, RenderStats& stats);
+  void rasterizeBlurred(const RasterGrid& grid, RenderStats& stats);
+  void sample(size_t s, const Micropolygon& mp, int part, const RasterGrid& grid);
+  void orderByTime(size_t pixels);
   void composite();
   void filterWithTaps(Tile& tile) const;
   void filterDirect(Tile& tile) const;
@@ -64,6 +69,11 @@ class BucketHider {
   std::unique_ptr<glm::vec2[]> position_;   // raster position of each sample
   std::unique_ptr<uint32_t[]> cellPixel_;   // the bucket pixel each sample lies in
   std::unique_ptr<uint32_t[]> cellSample_;  // which sample of the pattern table it is
+  // Motion blur and depth of field only: each pixel's samples by shutter
+  // interval; those of (pixel p, interval i) are timeOrder_[timeStart_[p *
+  // timeIntervals_ + i] ...] up to the next slot's start.
+  int timeIntervals_ = 1;
+  std::vector<uint32_t> timeStart_, timeOrder_;
   std::vector<float> nearestZ_;       // nearest opaque point (infinity: none)
   std::vector<glm::vec4> nearest_;    // its colour and alpha (0 for matte)
   std::vector<int> firstFragment_;    // -1: none

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/geometry/surface_motion.h"
+
 namespace reyes {
 
 namespace {
@@ -82,6 +84,10 @@ std::unique_ptr<Piece> Piece::make(const Surface& surface, const UvRect& uv, con
     minX = std::min(minX, r.x), maxX = std::max(maxX, r.x);
     minY = std::min(minY, r.y), maxY = std::max(maxY, r.y);
   }
+  if (frame.lens.active) {  // out of focus, the piece spreads over its circle of confusion
+    const glm::vec2 c = frame.lens.confusion(std::max(seen.min.z, camera.nearClip()), seen.max.z);
+    minX -= c.x, maxX += c.x, minY -= c.y, maxY += c.y;
+  }
   if (!std::isfinite(minX) || !std::isfinite(minY) || !std::isfinite(maxX) || !std::isfinite(maxY)) {
     // Projected beyond float range: the piece covers the whole frame as far as we know.
     const PixelRect& crop = frame.layout.crop();
@@ -97,7 +103,7 @@ std::unique_ptr<Piece> Piece::make(const Surface& surface, const UvRect& uv, con
 }
 
 std::unique_ptr<Piece> Piece::makeRoot(const Surface& surface, const FrameContext& frame) {
-  auto piece = make(surface, UvRect{}, surface.bound(UvRect{}), 0, frame);
+  auto piece = make(surface, UvRect{}, motionBound(surface, UvRect{}), 0, frame);
   if (piece) piece->needsOuterSeams_ = true;
   return piece;
 }
@@ -156,6 +162,11 @@ void Piece::decide(const FrameContext& frame, RenderStats& stats) {
     dzV = std::max(dzV, hiV - loV);
   }
 
+  // The micropolygon edge, chosen at the root and shared by every piece of
+  // the surface (its seams need one metric): a blurred primitive is shaded
+  // more coarsely (GeometricApproximation "motionfactor").
+  if (needsOuterSeams_)
+    edge_ = std::sqrt(std::max(surface_->attributes().shadingRate, 1e-4f) * blurShadingFactor(P, R, projectable, frame));
   const bool spansEyePlane = camera.perspective() ? bound_.min.z < nearClip : false;
   const int depth = splitDepth(uv_);
   const bool canSplitU = splittable(uv_.u0, uv_.u1, 0.5f), canSplitV = splittable(uv_.v0, uv_.v1, 0.5f);
@@ -174,7 +185,7 @@ void Piece::decide(const FrameContext& frame, RenderStats& stats) {
     stats.eyeSplits++;
     splitInto(eyeSplitU, eyeFraction, /*eyeSplit=*/true, frame);
   } else {
-    const float edge = std::sqrt(std::max(surface_->attributes().shadingRate, 1e-4f));
+    const float edge = edge_;
     int nuSeg = nearestPowerOfTwo(lenU / edge);
     int nvSeg = nearestPowerOfTwo(lenV / edge);
     bool fits = double(nuSeg) * double(nvSeg) <= double(frame.gridSize);
@@ -213,10 +224,46 @@ void Piece::decide(const FrameContext& frame, RenderStats& stats) {
   stats.splitDiceSeconds += std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+float Piece::blurShadingFactor(const glm::vec3* P, const glm::vec3* R, const bool* projectable,
+                               const FrameContext& frame) const {
+  // PRMan's GeometricApproximation "motionfactor": the shading rate grows by
+  // motionfactor times the blur in units of 16 pixels.
+  const float factor = surface_->attributes().motionFactor;
+  if (!(factor > 0)) return 1;
+  const SurfaceMotion* motion = surface_->motion();
+  float blur = 0;
+  if (motion && frame.motionBlur) {
+    float us[kLattice], vs[kLattice];
+    for (int k = 0; k < kLattice; ++k) {
+      us[k] = Surface::latticeValue(uv_.u0, uv_.u1, k, kLattice);
+      vs[k] = Surface::latticeValue(uv_.v0, uv_.v1, k, kLattice);
+    }
+    glm::vec3 Q[kLattice * kLattice];
+    for (const auto& key : motion->later) {
+      key->evaluateLatticePositions(us, kLattice, vs, kLattice, Q);
+      for (int k = 0; k < kLattice * kLattice; ++k) {
+        if (!projectable[k] || !(Q[k].z >= frame.camera.nearClip())) continue;
+        const glm::vec2 r(frame.camera.rasterFromCamera(Q[k]));
+        blur = std::max(blur, glm::length(r - glm::vec2(R[k])));  // how far the key moved it
+      }
+    }
+  }
+  if (frame.lens.active) {
+    float z0 = INFINITY, z1 = 0;
+    for (int k = 0; k < kLattice * kLattice; ++k)
+      if (projectable[k]) z0 = std::min(z0, P[k].z), z1 = std::max(z1, P[k].z);
+    if (z0 <= z1) {
+      const glm::vec2 c = frame.lens.confusion(z0, z1);
+      blur += 2 * std::max(c.x, c.y);
+    }
+  }
+  return 1 + factor * blur / 16;
+}
+
 void Piece::splitInto(bool alongU, float fraction, bool eyeSplit, const FrameContext& frame) {
   UvRect a = uv_, b = uv_;
   // The split line is a new seam; its ends lie on this piece's seams.
-  const SeamMetric metric{*surface_, frame.camera, std::sqrt(std::max(surface_->attributes().shadingRate, 1e-4f))};
+  const SeamMetric metric{*surface_, frame.camera, edge_};
   std::shared_ptr<const Seam> seamsA[4] = {seams_[0], seams_[1], seams_[2], seams_[3]};
   std::shared_ptr<const Seam> seamsB[4] = {seams_[0], seams_[1], seams_[2], seams_[3]};
   // Split along u at u = mid: the new seam runs in v, its ends lie on the
@@ -235,11 +282,12 @@ void Piece::splitInto(bool alongU, float fraction, bool eyeSplit, const FrameCon
   seamsB[alongU ? 2 : 0] = seam;
   for (int side = 0; side < 2; ++side) {
     const UvRect& r = side == 0 ? a : b;
-    const Bound3 childBound = surface_->bound(r).intersect(bound_);
+    const Bound3 childBound = motionBound(*surface_, r).intersect(bound_);
     auto child = make(*surface_, r, childBound, eyeSplits_ + (eyeSplit ? 1 : 0), frame);
     if (!child) continue;
     for (int k = 0; k < 4; ++k) child->seams_[k] = side == 0 ? seamsA[k] : seamsB[k];
     child->dyadic_ = dyadic_ && fraction == 0.5f;
+    child->edge_ = edge_;
     // A child touches no bucket its parent does not (bounds nest).
     child->bucketI0 = std::max(child->bucketI0, bucketI0);
     child->bucketJ0 = std::max(child->bucketJ0, bucketJ0);
@@ -255,7 +303,7 @@ void Piece::splitInto(bool alongU, float fraction, bool eyeSplit, const FrameCon
 }
 
 std::shared_ptr<const RasterGrid> Piece::grid(const FrameContext& frame, RenderStats& stats) {
-  gridMade_.call([&] { grid_ = makeRasterGrid(*surface_, uv_, nu_, nv_, seams_, !dyadic_, frame, stats); });
+  gridMade_.call([&] { grid_ = makeRasterGrid(*surface_, uv_, nu_, nv_, seams_, !dyadic_, edge_, frame, stats); });
   return grid_;
 }
 

@@ -51,6 +51,10 @@ class Piece {
   void decide(const FrameContext& frame, RenderStats& stats);
   // Splits at the parameter `fraction` of the way along u (or v).
   void splitInto(bool alongU, float fraction, bool eyeSplit, const FrameContext& frame);
+  // How much coarser a blurred piece is shaded (1: not at all), from its
+  // lattice P (camera space), R (raster) and which of them project.
+  float blurShadingFactor(const glm::vec3* P, const glm::vec3* R, const bool* projectable,
+                          const FrameContext& frame) const;
 
   const Surface* surface_;
   UvRect uv_;
@@ -60,6 +64,7 @@ class Piece {
   // seams is one of the seam's bisection intervals, so a grid diced at
   // Seam::segmentsNeeded() already has a vertex at every bisection point.
   bool dyadic_ = true;
+  float edge_ = 1;  // micropolygon edge in pixels (set at the root, inherited)
   // The seams the piece's edges lie on: v = v0, v = v1, u = u0, u = u1.
   std::shared_ptr<const Seam> seams_[4];
   bool needsOuterSeams_ = false;  // a root: decide() makes the surface's outer seams

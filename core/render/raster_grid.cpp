@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/geometry/surface_motion.h"
 #include "core/shading/shader.h"
 #include "core/util/quote.h"
 
@@ -39,9 +40,9 @@ float windingOf(const std::vector<glm::vec3>& r, int nu, int i, int j) {
 // Moves the grid's boundary vertices onto the piece's seams, so that grids
 // diced at different rates on either side of a seam meet without cracks.
 void placeOnSeams(const Surface& surface, const UvRect& uv, const std::shared_ptr<const Seam> seams[4], bool snap,
-                  const FrameContext& frame, ShadingGrid& grid) {
+                  float edge, const FrameContext& frame, ShadingGrid& grid) {
   const int nu = grid.nu, nv = grid.nv;
-  const SeamMetric metric{surface, frame.camera, std::sqrt(std::max(surface.attributes().shadingRate, 1e-4f))};
+  const SeamMetric metric{surface, frame.camera, edge};
   thread_local std::vector<float> ts;
   thread_local std::vector<glm::vec3> ps;
   auto place = [&](const Seam& seam, int count, float t0, float t1, auto index) {
@@ -76,19 +77,100 @@ const std::vector<std::shared_ptr<const LightShader>>& lightsReaching(
   return reaching;
 }
 
+// A moving surface's vertices: how far each key has moved each vertex from
+// where the first key put it (at the grid's (u, v), so the diced, seamed and
+// shaded vertices move with the surface). Offsets at the key times.
+struct MotionOffsets {
+  std::vector<double> times;                   // RIB times, one per key
+  std::vector<std::vector<glm::vec3>> offset;  // [key][vertex]; key 0 is zero
+  glm::vec3 at(double t, size_t v) const {
+    if (t <= times.front()) return offset.front()[v];
+    for (size_t k = 1; k < times.size(); ++k)
+      if (t <= times[k]) {
+        const float f = float((t - times[k - 1]) / (times[k] - times[k - 1]));
+        return offset[k - 1][v] + f * (offset[k][v] - offset[k - 1][v]);
+      }
+    return offset.back()[v];
+  }
+};
+
+MotionOffsets motionOffsets(const Surface& surface, const SurfaceMotion& motion, const UvRect& uv, int nu, int nv) {
+  std::vector<float> us(static_cast<size_t>(nu)), vs(static_cast<size_t>(nv));
+  for (int i = 0; i < nu; ++i) us[size_t(i)] = Surface::latticeValue(uv.u0, uv.u1, i, nu);
+  for (int j = 0; j < nv; ++j) vs[size_t(j)] = Surface::latticeValue(uv.v0, uv.v1, j, nv);
+  const size_t n = size_t(nu) * size_t(nv);
+  MotionOffsets out;
+  out.times.assign(motion.times.begin(), motion.times.end());
+  std::vector<glm::vec3> first(n), key(n);
+  surface.evaluateLatticePositions(us.data(), nu, vs.data(), nv, first.data());
+  out.offset.emplace_back(n, glm::vec3(0));
+  for (const auto& later : motion.later) {
+    later->evaluateLatticePositions(us.data(), nu, vs.data(), nv, key.data());
+    for (size_t v = 0; v < n; ++v) key[v] -= first[v];
+    out.offset.push_back(key);
+  }
+  return out;
+}
+
+// The grid's raster positions at its time keys over the shutter: its open
+// and close, and every key time between. grid.P is the position at shutter
+// open. Returns the number of vertices visible at every key.
+size_t projectMotion(const MotionOffsets& motion, const ShadingGrid& grid, const FrameContext& frame, RasterGrid& out) {
+  const double open = frame.options.shutterOpen, close = frame.options.shutterClose;
+  std::vector<double> times{open};
+  for (double t : motion.times)
+    if (t > open && t < close) times.push_back(t);
+  times.push_back(close);
+  const size_t n = grid.size();
+  const Camera& camera = frame.camera;
+  const float nearClip = camera.nearClip(), farClip = camera.farClip();
+  out.keyTimes.clear();
+  out.keyRaster.assign(times.size(), std::vector<glm::vec3>(n));
+  std::vector<uint8_t> clipped(n, 0);
+  for (size_t key = 0; key < times.size(); ++key) {
+    out.keyTimes.push_back(key + 1 == times.size() ? 1.0f : frame.shutterFraction(times[key]));
+    for (size_t k = 0; k < n; ++k) {
+      const glm::vec3 p = grid.P[k] + (motion.at(times[key], k) - motion.at(open, k));
+      if (!(p.z >= nearClip) || !(p.z <= farClip) || !finite(p)) {
+        clipped[k] = 1;
+        continue;
+      }
+      out.keyRaster[key][k] = camera.rasterFromCamera(p);
+    }
+  }
+  size_t visible = 0;
+  for (size_t k = 0; k < n; ++k) {
+    if (!clipped[k]) {
+      ++visible;
+      continue;
+    }
+    for (auto& r : out.keyRaster) r[k].x = std::numeric_limits<float>::quiet_NaN();
+    out.clipped = true;
+  }
+  out.raster = out.keyRaster[0];
+  return visible;
+}
+
 }  // namespace
 
 std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const UvRect& uv, int nu, int nv,
                                                  const std::shared_ptr<const Seam> seams[4], bool snapToSeams,
-                                                 const FrameContext& frame, RenderStats& stats) {
+                                                 float edge, const FrameContext& frame, RenderStats& stats) {
   const auto diceStart = Clock::now();
   const Attributes& attrs = surface.attributes();
   // One grid per thread, reused: dice() resets every variable it fills, and
   // reusing the arrays saves allocating and clearing them for every grid.
   thread_local ShadingGrid grid;
   surface.dice(uv, nu, nv, grid);
-  if (seams[0]) placeOnSeams(surface, uv, seams, snapToSeams, frame, grid);
+  if (seams[0]) placeOnSeams(surface, uv, seams, snapToSeams, edge, frame, grid);
   const size_t n = grid.size();
+  // A moving surface is shaded where it is when the shutter opens.
+  MotionOffsets motion;
+  if (surface.motion()) {
+    motion = motionOffsets(surface, *surface.motion(), uv, nu, nv);
+    const double open = frame.options.shutterOpen;
+    for (size_t k = 0; k < n; ++k) grid.P[k] += motion.at(open, k);
+  }
 
   auto out = std::make_shared<RasterGrid>();
   out->surface = &surface;
@@ -117,6 +199,7 @@ std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const U
     out->raster[k] = camera.rasterFromCamera(p);
     ++visible;
   }
+  if (surface.motion() && frame.motionBlur) visible = projectMotion(motion, grid, frame, *out);
   float outsideWinding;
   if (surface.closedConvex(&outsideWinding) && (!camera.perspective() || surface.eyeOutside(glm::dvec3(0.0)))) {
     out->cullHiddenBackFaces = true;
@@ -137,12 +220,17 @@ std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const U
   const float awaySign = out->cullBackFaces ? out->frontSign : out->outsideSign;
   if (cullFacingAway) {
     bool anyFront = false;
-    for (int j = 0; j + 1 < nv && !anyFront; ++j)
-      for (int i = 0; i + 1 < nu; ++i)
-        if (windingOf(out->raster, nu, i, j) * awaySign > 0) {
-          anyFront = true;
-          break;
-        }
+    // A moving grid may turn to face the eye during the shutter.
+    const std::vector<glm::vec3>* firstKey = &out->raster;
+    std::vector<const std::vector<glm::vec3>*> keys{firstKey};
+    for (size_t key = 1; key < out->keyRaster.size(); ++key) keys.push_back(&out->keyRaster[key]);
+    for (const std::vector<glm::vec3>* r : keys)
+      for (int j = 0; j + 1 < nv && !anyFront; ++j)
+        for (int i = 0; i + 1 < nu; ++i)
+          if (windingOf(*r, nu, i, j) * awaySign > 0) {
+            anyFront = true;
+            break;
+          }
     if (!anyFront) {
       stats.culled++;
       stats.splitDiceSeconds += secondsSince(diceStart);

@@ -28,15 +28,23 @@ struct RasterGrid {
   // its own front and are skipped.
   bool cullHiddenBackFaces = false;
   float outsideSign = 1;
+  // Motion blur: the vertices' raster positions at each time key, as
+  // fractions of the shutter (0 first, 1 last, increasing), linear between
+  // them; keyRaster[0] is raster. Empty while the grid does not move. A
+  // vertex clipped at any key is clipped at all (NaN x in every key).
+  std::vector<float> keyTimes;
+  std::vector<std::vector<glm::vec3>> keyRaster;
+  bool moving() const { return !keyTimes.empty(); }
 };
 
 // Dices piece `uv` of `surface` into an nu x nv grid, places its boundary on
 // the piece's seams (v = v0, v = v1, u = u0, u = u1; snapping its vertices to
-// their bisection points when the piece was cut off a midpoint), shades it
+// their bisection points when the piece was cut off a midpoint; `edge` is the
+// micropolygon edge the seams were made for), shades it
 // and projects it. Returns nullptr when nothing of it can be seen (all back-facing under
 // Sides 1, or all clipped).
 std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const UvRect& uv, int nu, int nv,
                                                  const std::shared_ptr<const Seam> seams[4], bool snapToSeams,
-                                                 const FrameContext& frame, RenderStats& stats);
+                                                 float edge, const FrameContext& frame, RenderStats& stats);
 
 }  // namespace reyes

@@ -162,6 +162,9 @@ PixelSample SamplePattern::generate(uint32_t pixelSeed, int k) const {
     // Stratified time, shuffled independently of position.
     const uint32_t st = permute(s, m * n, pixelSeed * 0x1b873593U);
     out.time = (float(st) + unitFloat(s ^ pixelSeed * 0xcc9e2d51U)) / float(m * n);
+    // Rounding may leave the time in a neighbouring stratum: step it back.
+    for (int guard = 0; guard < 64 && timeStratum(out.time, int(m * n)) != int(st); ++guard)
+      out.time = std::nextafter(out.time, timeStratum(out.time, int(m * n)) > int(st) ? 0.0f : 1.0f);
   }
   if (needLens_) {
     const uint32_t sl = permute(s, m * n, pixelSeed * 0xe6546b64U);

@@ -7,6 +7,7 @@
 // the frame and the sampling seed, so a sample's position never depends on a
 // running counter, a thread or the bucket being rendered. All of them are
 // precomputed into one table: the per-sample cost is the same for each.
+#include <algorithm>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <vector>
@@ -50,6 +51,12 @@ class SamplePattern {
   };
   Stratum stratum(uint32_t s) const { return strata_[s]; }
   const Stratum* strata() const { return strata_.data(); }  // stratum(s) is strata()[s]
+
+  // The time stratum, of `strata` equal intervals of the shutter, that a
+  // sample's time lies in. With time samples, each pixel has exactly one
+  // sample in each of its samplesPerPixel() strata (generate() makes sure of
+  // it with this very function), which the hider relies on.
+  static int timeStratum(float time, int strata) { return std::min(strata - 1, int(time * float(strata))); }
 
   // A pattern scrambled by `seed`, computed directly (the table holds these).
   PixelSample generate(uint32_t seed, int k) const;

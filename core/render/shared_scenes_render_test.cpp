@@ -19,11 +19,11 @@ const char* kSupported[] = {
     "aqsis/testing/regression/RIBs/Polygons/genpoly_test.rib",
     "aqsis/testing/regression/RIBs/RIBProcessing/readarchive.rib",
     "aqsis/examples/features/objectinstance/singlepolygon.rib",
+    "aqsis/testing/regression/RIBs/MotionBlur/mblur.rib",
+    "aqsis/testing/regression/RIBs/MotionBlur/cam_mb.rib",
+    "aqsis/testing/regression/RIBs/DepthOfField/dof.rib",
+    "openrender/examples/rib/camera-dof.rib",
     // Rendered without the feature they exercise (warned and ignored):
-    "aqsis/testing/regression/RIBs/MotionBlur/mblur.rib",        // first time sample
-    "aqsis/testing/regression/RIBs/MotionBlur/cam_mb.rib",       // first time sample
-    "aqsis/testing/regression/RIBs/DepthOfField/dof.rib",        // pinhole camera
-    "openrender/examples/rib/camera-dof.rib",                    // pinhole camera
     "aqsis/testing/regression/RIBs/SolidModeling/csg_test.rib",  // union of the solids
     "aqsis/testing/regression/RIBs/Misc/detail.rib",             // every detail level
 };

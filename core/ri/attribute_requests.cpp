@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/ri/context.h"
+#include "core/ri/number_format.h"
 #include "core/ri/request_args.h"
 #include "core/ri/transforms.h"
 #include "core/util/quote.h"
@@ -149,6 +150,21 @@ void RiContext::attribute(RequestArgs& args) {
     for (const Param& p : params.params()) p.used = true;
   }
   warnUnusedParams(params, args.name(), "Attribute " + quote(name), sink_);
+}
+
+// GeometricApproximation "motionfactor" value
+void RiContext::geometricApproximation(RequestArgs& args) {
+  const std::string type = args.string("type");
+  const double value = args.number();
+  args.expectEnd();
+  if (type != "motionfactor") {
+    sink_.warnOnce("GeometricApproximation " + type, args.loc(), args.name(),
+                   quote(type) + " is not supported; ignored (only \"motionfactor\" is)");
+    return;
+  }
+  if (!(value >= 0) || !std::isfinite(value))
+    args.fail("motionfactor must be zero or positive, got " + formatNumber(value) + "; ignored");
+  editAttributes().motionFactor = float(value);
 }
 
 }  // namespace reyes

@@ -43,6 +43,10 @@ struct Attributes {
   float displacementBound = 0.0f;           // Attribute "displacementbound" "sphere"
   std::string displacementBoundSpace = "object";
   std::string name;                         // Attribute "identifier" "name"
+  // GeometricApproximation "motionfactor": a primitive blurred over b pixels
+  // (motion or defocus) is shaded at 1 + motionFactor * b / 16 times its
+  // shading rate (0: not at all).
+  float motionFactor = 0;
 };
 
 }  // namespace reyes

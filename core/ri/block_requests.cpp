@@ -23,12 +23,14 @@ void RiContext::pushBlock(BlockKind kind, const FileLoc& loc) {
   b.loc = loc;
   b.attributes = attributes_;
   b.ctm = ctm_;
+  b.ctmMotion = ctmMotion_;
   if (kind == BlockKind::Frame || kind == BlockKind::World) {
     b.scoped = std::make_unique<Block::Scoped>();
     Block::Scoped& s = *b.scoped;
     if (kind == BlockKind::Frame) s.options = options_;
     s.frameNumber = frameNumber_;
     s.cameraFromWorld = cameraFromWorld_;
+    s.cameraFromWorldMotion = cameraFromWorldMotion_;
     s.lights = lights_;
     s.lightHandles = lightHandles_;
     s.objects = objects_;
@@ -39,12 +41,14 @@ void RiContext::pushBlock(BlockKind kind, const FileLoc& loc) {
 void RiContext::popBlock() {
   Block& b = blocks_.back();
   ctm_ = b.ctm;
+  ctmMotion_ = std::move(b.ctmMotion);
   if (b.kind != BlockKind::Transform) attributes_ = std::move(b.attributes);
   if (b.scoped) {
     Block::Scoped& s = *b.scoped;
     if (b.kind == BlockKind::Frame) options_ = std::move(s.options);
     frameNumber_ = s.frameNumber;
     cameraFromWorld_ = s.cameraFromWorld;
+    cameraFromWorldMotion_ = std::move(s.cameraFromWorldMotion);
     lights_ = std::move(s.lights);
     lightHandles_ = std::move(s.lightHandles);
     objects_ = std::move(s.objects);
@@ -109,6 +113,7 @@ void RiContext::worldBegin(RequestArgs& args) {
   }
   pushBlock(BlockKind::World, args.loc());
   cameraFromWorld_ = ctm_;
+  cameraFromWorldMotion_ = ctmMotion_;  // a motion block before WorldBegin moves the camera
   inWorld_ = true;
   surfaces_.clear();
   instancedRequests_ = 0;
@@ -161,6 +166,8 @@ void RiContext::finishWorld(const FileLoc& loc) {
   scene.frameNumber = frameNumber_;
   scene.cameraFromWorld = cameraFromWorld_;
   scene.surfaces = std::move(surfaces_);
+  for (const auto& s : scene.surfaces)
+    if (s->motion()) scene.options.motionBlocks = true;
   scene.lights = lights_;
   scene.worldEndLoc = loc;
   popBlock();

@@ -108,10 +108,10 @@ const RiContext::RequestEntry* RiContext::findRequest(const std::string& name) {
       {"Interior", {&RiContext::unsupported, K::Unsupported}},
       {"Exterior", {&RiContext::unsupported, K::Unsupported}},
       {"Imager", {&RiContext::unsupported, K::Unsupported}},
-      {"DepthOfField", {&RiContext::unsupported, K::Unsupported}},
+      {"DepthOfField", {&RiContext::depthOfField, K::Option}},
       {"PixelVariance", {&RiContext::unsupported, K::Unsupported}},
       {"ColorSamples", {&RiContext::unsupported, K::Unsupported}},
-      {"GeometricApproximation", {&RiContext::unsupported, K::Unsupported}},
+      {"GeometricApproximation", {&RiContext::geometricApproximation, K::Attribute}},
       {"TextureCoordinates", {&RiContext::unsupported, K::Unsupported}},
       {"Bound", {&RiContext::unsupported, K::Unsupported}},
       {"Detail", {&RiContext::unsupported, K::Unsupported}},
@@ -159,7 +159,14 @@ void RiContext::handle(Request& request) {
     record(request, *entry);
     return;
   }
-  if (motion_ && request.name != "MotionEnd" && !takeMotionSample(request, *entry)) return;
+  if (motion_ && request.name != "MotionEnd") {
+    runMotionSample(request, *entry);
+    return;
+  }
+  if (entry->kind == Kind::Transform && (ctmMotion_.moving() || cameraFromWorldMotion_.moving())) {
+    runUnderMovingTransform(request, *entry);
+    return;
+  }
   run(request, *entry);
 }
 

@@ -26,6 +26,7 @@
 
 #include "core/ri/attributes.h"
 #include "core/ri/declarations.h"
+#include "core/ri/moving_transform.h"
 #include "core/rib/request_handler.h"
 #include "core/scene/options.h"
 #include "core/scene/scene.h"
@@ -105,8 +106,14 @@ class RiContext : public RequestHandler {
   static const RequestEntry* findRequest(const std::string& name);
   void run(Request& request, const RequestEntry& entry);
   void record(Request& request, const RequestEntry& entry);
-  // Inside MotionBegin/End: true for the first time sample, which runs.
-  bool takeMotionSample(const Request& request, const RequestEntry& entry);
+  // Inside MotionBegin/End (motion_blocks.cpp): one request per time sample.
+  void runMotionSample(Request& request, const RequestEntry& entry);
+  // A transformation while ctm_ or the camera moves: applied at every key.
+  void runUnderMovingTransform(Request& request, const RequestEntry& entry);
+  // The primitive built at each time sample, zipped into moving surfaces.
+  void addMovingPrimitive(RequestArgs& args, const std::function<void(const PrimitiveSetup&, SurfaceList&)>& factory);
+  void addMovingSurfaces(const std::vector<double>& times, std::vector<SurfaceList>&& keys, const FileLoc& loc,
+                         const std::string& request);
 
   // Copy-on-write: the attributes primitives already hold never change.
   Attributes& editAttributes();
@@ -143,6 +150,8 @@ class RiContext : public RequestHandler {
   void projection(RequestArgs& args);
   void clipping(RequestArgs& args);
   void shutter(RequestArgs& args);
+  void depthOfField(RequestArgs& args);
+  void geometricApproximation(RequestArgs& args);
   void pixelSamples(RequestArgs& args);
   void pixelFilter(RequestArgs& args);
   void exposure(RequestArgs& args);
@@ -213,6 +222,9 @@ class RiContext : public RequestHandler {
   std::shared_ptr<const Attributes> attributes_;
   glm::dmat4 ctm_{1.0};
   glm::dmat4 cameraFromWorld_{1.0};
+  // Motion blur: ctm_ and cameraFromWorld_ at each time sample while they
+  // move (ctm_ and cameraFromWorld_ are then their first keys).
+  MovingTransform ctmMotion_, cameraFromWorldMotion_;
   std::map<std::string, glm::dmat4> coordinateSystems_;  // camera from the named space
 
   int frameNumber_ = 0;

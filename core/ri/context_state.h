@@ -16,12 +16,14 @@ struct RiContext::Block {
   FileLoc loc;  // of the begin request
   std::shared_ptr<const Attributes> attributes;
   glm::dmat4 ctm{1.0};
+  MovingTransform ctmMotion;
   // Frame and World blocks also scope these (kept apart so that the many
   // attribute blocks of a scene do not build and move them).
   struct Scoped {
     Options options;  // Frame only
     int frameNumber = 0;
     glm::dmat4 cameraFromWorld{1.0};
+    MovingTransform cameraFromWorldMotion;
     std::vector<std::shared_ptr<const LightShader>> lights;
     std::map<std::string, std::shared_ptr<const LightShader>> lightHandles;
     std::map<std::string, std::shared_ptr<const ObjectDefinition>> objects;
@@ -52,9 +54,15 @@ struct RiContext::ObjectRecording {
 
 struct RiContext::MotionBlock {
   FileLoc loc;
-  size_t timeSamples = 0;
+  std::vector<double> times;
   size_t requestsSeen = 0;
   std::string firstRequest;
+  // A transformation block: the transformation before it, and after each request.
+  glm::dmat4 ctmBefore{1.0};
+  MovingTransform ctmMotionBefore;
+  std::vector<glm::dmat4> transformKeys;
+  // A deformation block: the primitive built by each request.
+  std::vector<SurfaceList> shapes;
 };
 
 }  // namespace reyes

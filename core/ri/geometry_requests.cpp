@@ -45,6 +45,11 @@ bool singular(const glm::dmat4& m) {
 
 void RiContext::addPrimitive(RequestArgs& args, const ParamList& params,
                              const std::function<void(const PrimitiveSetup&, SurfaceList&)>& factory) {
+  if (motion_ || ctmMotion_.moving()) {  // motion blur: motion_blocks.cpp
+    addMovingPrimitive(args, factory);
+    warnUnusedParams(params, args.name(), args.name(), sink_);
+    return;
+  }
   PrimitiveSetup setup = setupFor(args, attributes_, ctm_);
   int degenerateFaces = 0;
   setup.degenerateFaces = &degenerateFaces;

@@ -2,32 +2,102 @@
 
 #include "core/ri/test_harness.h"
 #include "core/ri/transforms.h"
+#include "core/geometry/surface_motion.h"
+
+#include <cmath>
 
 namespace reyes {
 namespace {
 
 using testing::RiRun;
 
-TEST(MotionBlocks, TheFirstTimeSampleIsUsed) {
+TEST(MotionBlocks, EveryTimeSampleIsKept) {
   RiRun run(
       "Shutter 0 1\nWorldBegin\nMotionBegin [0 1]\nTranslate 1 0 0\nTranslate 0 100 0\nMotionEnd\n"
       "MotionBegin [0 0.5 1]\nSphere 1 -1 1 360\nSphere 2 -2 2 360\nSphere 3 -3 3 360\nMotionEnd\nWorldEnd\n");
   EXPECT_TRUE(run.errors().empty()) << run.firstError();
-  EXPECT_EQ(run.warnings(), std::vector<std::string>{"t.rib:3:1: warning: MotionBegin: motion blur is not supported "
-                                                     "yet; the first time sample of each motion block is used"});
+  EXPECT_TRUE(run.warnings().empty());
   ASSERT_EQ(run.scenes.size(), 1u);
   EXPECT_EQ(run.scenes[0].options.shutterClose, 1.0f);
+  EXPECT_TRUE(run.scenes[0].options.motionBlocks);
   ASSERT_EQ(run.scenes[0].surfaces.size(), 1u);
-  Bound3 b = run.scenes[0].surfaces[0]->bound(UvRect{});
-  EXPECT_NEAR((b.min.x + b.max.x) / 2, 1, 0.05);
-  EXPECT_NEAR(b.max.y - b.min.y, 2, 0.2) << "the radius-1 sample";
+  const Surface& sphere = *run.scenes[0].surfaces[0];
+  ASSERT_NE(sphere.motion(), nullptr);
+  EXPECT_EQ(sphere.motion()->times, (std::vector<float>{0, 0.5f, 1}));
+  ASSERT_EQ(sphere.motion()->later.size(), 2u);
+  // Each deformation sample under the moving transformation at its own time
+  // (linear between the transformation's keys).
+  const Bound3 keys[3] = {sphere.bound(UvRect{}), sphere.motion()->later[0]->bound(UvRect{}),
+                          sphere.motion()->later[1]->bound(UvRect{})};
+  const float radius[3] = {1, 2, 3};
+  const glm::vec2 centre[3] = {{1, 0}, {0.5f, 50}, {0, 100}};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR((keys[k].min.x + keys[k].max.x) / 2, centre[k].x, 0.05) << k;
+    EXPECT_NEAR((keys[k].min.y + keys[k].max.y) / 2, centre[k].y, 0.05) << k;
+    EXPECT_NEAR(keys[k].max.y - keys[k].min.y, 2 * radius[k], 0.2 * radius[k]) << k;
+  }
+}
+
+TEST(MotionBlocks, AMovingTransformationMovesWhatFollows) {
+  RiRun run(
+      "Shutter 0 1\nWorldBegin\nMotionBegin [0 1]\nTranslate 0 0 0\nTranslate 10 0 0\nMotionEnd\n"
+      "Scale 2 2 2\nAttributeBegin\nTranslate 0 1 0\nSphere 1 -1 1 360\nAttributeEnd\nSphere 1 -1 1 360\n"
+      "Identity\nSphere 1 -1 1 360\nWorldEnd\n");
+  EXPECT_TRUE(run.errors().empty()) << run.firstError();
+  ASSERT_EQ(run.scenes.size(), 1u);
+  ASSERT_EQ(run.scenes[0].surfaces.size(), 3u);
+  const auto& s = run.scenes[0].surfaces;
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_NE(s[k]->motion(), nullptr) << k;
+    const Bound3 b0 = s[k]->bound(UvRect{}), b1 = s[k]->motion()->later.at(0)->bound(UvRect{});
+    EXPECT_NEAR(b1.min.x - b0.min.x, 10, 1e-3) << k;
+    EXPECT_NEAR(b1.max.y - b1.min.y, 4, 0.2) << "scaled after the motion block";
+  }
+  EXPECT_NEAR(s[0]->bound(UvRect{}).min.y, 0, 0.1) << "Translate 0 1 0 in the scaled space";
+  EXPECT_EQ(s[2]->motion(), nullptr) << "Identity: the world's own transformation, which does not move";
 }
 
 TEST(MotionBlocks, CameraMotionBeforeTheWorld) {
-  RiRun run("MotionBegin [0 1]\nTranslate 1 10 -440\nTranslate 50 10 -440\nMotionEnd\nWorldBegin\nWorldEnd\n");
+  RiRun run("MotionBegin [0 1]\nTranslate 1 10 -440\nTranslate 50 10 -440\nMotionEnd\nWorldBegin\n"
+            "Sphere 1 -1 1 360\nWorldEnd\n");
   EXPECT_TRUE(run.errors().empty()) << run.firstError();
   ASSERT_EQ(run.scenes.size(), 1u);
   EXPECT_EQ(run.scenes[0].cameraFromWorld, translation({1, 10, -440}));
+  ASSERT_EQ(run.scenes[0].surfaces.size(), 1u);
+  const Surface& sphere = *run.scenes[0].surfaces[0];
+  ASSERT_NE(sphere.motion(), nullptr);
+  EXPECT_NEAR(sphere.motion()->later.at(0)->bound(UvRect{}).min.x - sphere.bound(UvRect{}).min.x, 49, 1e-3);
+}
+
+TEST(MotionBlocks, DeformationNeedsTheSamePrimitive) {
+  RiRun run(
+      "WorldBegin\nMotionBegin [0 1]\nSphere 1 -1 1 360\nCylinder 1 -1 1 360\nMotionEnd\n"
+      "MotionBegin [0 1]\nSphere 1 -1 1 360\nSphere 1 -1 1 360\nMotionEnd\n"
+      "MotionBegin [0 1]\nColor [1 0 0]\nColor [0 1 0]\nMotionEnd\nWorldEnd\n");
+  EXPECT_EQ(run.errors(), (std::vector<std::string>{
+                              "t.rib:4:1: error: Cylinder: a motion block holds one kind of request (this one "
+                              "began with Sphere)",
+                              "t.rib:5:1: error: MotionEnd: the motion block begun at t.rib:2:1 has 2 time samples "
+                              "but 1 request",
+                          }));
+  EXPECT_EQ(run.warnings(), std::vector<std::string>{"t.rib:12:1: warning: Color: only transformations and "
+                                                     "primitives move; the first time sample is used"});
+  ASSERT_EQ(run.scenes.size(), 1u);
+  ASSERT_EQ(run.scenes[0].surfaces.size(), 1u) << "the failed block adds nothing";
+  EXPECT_NE(run.scenes[0].surfaces[0]->motion(), nullptr);
+}
+
+TEST(MotionBlocks, DepthOfFieldAndMotionFactor) {
+  RiRun run("DepthOfField 2.8 0.05 3\nWorldBegin\nGeometricApproximation \"motionfactor\" 2\n"
+            "Sphere 1 -1 1 360\nWorldEnd\nDepthOfField -1 1 1\nDepthOfField\nWorldBegin\nWorldEnd\n");
+  EXPECT_EQ(run.errors(), std::vector<std::string>{"t.rib:6:1: error: DepthOfField: the f-stop must be positive, "
+                                                   "got -1; ignored"});
+  ASSERT_EQ(run.scenes.size(), 2u);
+  EXPECT_EQ(run.scenes[0].options.fStop, 2.8f);
+  EXPECT_EQ(run.scenes[0].options.focalLength, 0.05f);
+  EXPECT_EQ(run.scenes[0].options.focalDistance, 3.0f);
+  EXPECT_EQ(run.scenes[0].surfaces.at(0)->attributes().motionFactor, 2.0f);
+  EXPECT_TRUE(std::isinf(run.scenes[1].options.fStop)) << "no arguments: a pinhole";
 }
 
 TEST(MotionBlocks, Errors) {

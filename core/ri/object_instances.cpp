@@ -105,12 +105,14 @@ void RiContext::instantiate(const std::shared_ptr<const ObjectDefinition>& objec
     RiContext& c;
     std::shared_ptr<const Attributes> attributes = c.attributes_;
     glm::dmat4 ctm = c.ctm_;
+    MovingTransform ctmMotion = c.ctmMotion_;
     size_t blocks = c.blocks_.size();
     std::unique_ptr<MotionBlock> outerMotion = std::move(c.motion_);
     ~Restore() {
       while (c.blocks_.size() > blocks) c.popBlock();
       c.attributes_ = std::move(attributes);
       c.ctm_ = ctm;
+      c.ctmMotion_ = std::move(ctmMotion);
       c.motion_ = std::move(outerMotion);
       --c.instanceDepth_;
     }

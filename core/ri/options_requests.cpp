@@ -81,6 +81,7 @@ void RiContext::projection(RequestArgs& args) {
     sink_.warning(args.loc(), args.name(),
                   "the transformation given before Projection is dropped (write camera transformations after it)");
   ctm_ = glm::dmat4(1.0);
+  ctmMotion_ = {};
 }
 
 // Clipping near far
@@ -100,6 +101,24 @@ void RiContext::shutter(RequestArgs& args) {
   if (v[1] < v[0]) args.fail("the shutter closes before it opens; ignored");
   options_.shutterOpen = toFloat(v[0]);
   options_.shutterClose = toFloat(v[1]);
+}
+
+// DepthOfField fstop focallength focaldistance, or no arguments: a pinhole.
+void RiContext::depthOfField(RequestArgs& args) {
+  if (args.atEnd()) {
+    options_.fStop = INFINITY;
+    return;
+  }
+  const auto v = args.numbers<3>();
+  args.expectEnd();
+  if (!(v[0] > 0)) args.fail("the f-stop must be positive, got " + formatNumber(v[0]) + "; ignored");
+  if (!(v[1] > 0) || !std::isfinite(v[1]))
+    args.fail("the focal length must be positive, got " + formatNumber(v[1]) + "; ignored");
+  if (!(v[2] > 0) || !std::isfinite(v[2]))
+    args.fail("the focal distance must be positive, got " + formatNumber(v[2]) + "; ignored");
+  options_.fStop = toFloat(v[0]);
+  options_.focalLength = toFloat(v[1]);
+  options_.focalDistance = toFloat(v[2]);
 }
 
 // PixelSamples xsamples ysamples

@@ -42,6 +42,10 @@ class Camera {
     return {sx * xScale_ + xOffset_, sy * yScale_ + yOffset_, p.z};
   }
 
+  // Raster pixels per unit of screen x and y (for perspective, per unit of x/z).
+  float xScale() const { return xScale_; }
+  float yScale() const { return yScale_; }
+
   // The screen window actually used (left, right, bottom, top).
   const float* screenWindow() const { return screen_; }
 

@@ -1,5 +1,6 @@
 #pragma once
 // Frame options (RiFormat, RiProjection, RiPixelSamples, RiDisplay, ...).
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -33,6 +34,12 @@ struct Options {
   float fov = 90;                            // degrees, perspective only
   float nearClip = 1e-10f, farClip = 1e30f;  // RI_EPSILON, RI_INFINITY
   float shutterOpen = 0, shutterClose = 0;
+  // DepthOfField fstop focallength focaldistance; an infinite f-stop (the
+  // default, and DepthOfField with no arguments) is a pinhole.
+  float fStop = INFINITY, focalLength = 0, focalDistance = 0;
+  // Set at WorldEnd: some primitive of the world moves (a motion block or a
+  // moving transformation). Without it a frame takes no time samples.
+  bool motionBlocks = false;
 
   int xSamples = 2, ySamples = 2;
   // Option "sampling" "pattern" and "seed": which pattern places the samples,

@@ -52,6 +52,42 @@ AttributeEnd
 WorldEnd
 """
 
+# Motion blur (a moving transformation, a deformation and a moving camera)
+# and depth of field, with small buckets: the time and lens of every sample
+# come from its pixel, whichever server renders it.
+BLURRED = """Format 96 72 1
+PixelSamples 3 3
+Option "limits" "bucketsize" [8 8]
+Shutter 0 1
+DepthOfField 2 1 6
+Projection "perspective" "fov" [40]
+Display "blurred.exr" "openexr" "rgba"
+MotionBegin [0 1]
+  Translate 0 0 6
+  Translate 0.3 0 6
+MotionEnd
+WorldBegin
+LightSource "ambientlight" 1 "intensity" [0.2]
+LightSource "distantlight" 2 "from" [-1 1 -1] "to" [0 0 0]
+AttributeBegin
+  Color [0.9 0.3 0.2] Surface "plastic"
+  MotionBegin [0 0.5 1]
+    Translate -1 0 0.5
+    Translate 0 0.4 0.5
+    Translate 1 0 0.5
+  MotionEnd
+  Sphere 0.8 -0.8 0.8 360
+AttributeEnd
+AttributeBegin
+  Color [0.2 0.5 0.9] Opacity [0.5 0.5 0.5] Surface "matte"
+  MotionBegin [0 1]
+    Polygon "P" [-2 -1.2 1  2 -1.2 1  2 -1.2 -2  -2 -1.2 -2]
+    Polygon "P" [-2 -1.0 1  2 -1.4 1  2 -1.4 -2  -2 -1.0 -2]
+  MotionEnd
+AttributeEnd
+WorldEnd
+"""
+
 # Three frames; the geometry comes from an archive (shipped with the scene).
 ARCHIVE = """AttributeBegin
   Color [0.3 0.8 0.4] Surface "plastic"
@@ -225,6 +261,17 @@ class Images(FarmCase):
             self.assertEqual(len(s["servers"]), n)
             self.assertEqual(s["totals"]["buckets"], s["frames"][0]["buckets"])
             self.assertFalse(os.path.exists(out + ".journal"), "journal removed once the image is written")
+
+    def test_motion_blur_and_depth_of_field_give_the_reyes_image(self):
+        rib = self.write("blurred.rib", BLURRED)
+        ref = os.path.join(self.tmp, "ref.exr")
+        self.reyes(rib, ref)
+        for n in (1, 3):
+            out = os.path.join(self.tmp, f"farm{n}.exr")
+            r = subprocess.run([tool("reyes-dispatch"), rib, "-o", out, "--local", str(n), "-q"],
+                               capture_output=True, text=True, timeout=120)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            same_pixels(self, ref, out)
 
     def test_stats_have_the_agreed_keys(self):
         rib = self.write("wide.rib", WIDE)
