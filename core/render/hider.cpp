@@ -198,8 +198,11 @@ struct BucketHider::Micropolygon {
   glm::vec4 flatOpaque{0};       // flatC with alpha 1, or 0 for matte
 
   // Sets up the point tests; false when nothing of it is drawn (no area, or
-  // a back face that is culled).
-  bool setup(const RasterGrid& grid) {
+  // a back face that is culled). `forOnePoint`: a moving micropolygon set up
+  // for one sample: a convex one gets only its edges (tested one by one with
+  // inside(), the same answers as the packed test), and its triangles only
+  // once the sample is inside (setTriangles()).
+  bool setup(const RasterGrid& grid, bool forOnePoint = false) {
     const glm::vec2 a(r[0]), b(r[1]), c(r[2]), d(r[3]);
     // Twice the signed area, from differences: raster coordinates are
     // large and a micropolygon small, so the shoelace sum of absolute
@@ -226,9 +229,9 @@ struct BucketHider::Micropolygon {
       if (i + 2 == grid.nu) parts[0].edges[1].widen(kSeamSlack);
       if (j + 2 == grid.nv) parts[0].edges[2].widen(kSeamSlack);
       if (i == 0) parts[0].edges[3].widen(kSeamSlack);
+      if (forOnePoint) return true;
       parts[0].pack();
-      tris[0].set(k[0], k[1], k[2], r[0], r[1], r[2]);
-      tris[1].set(k[0], k[2], k[3], r[0], r[2], r[3]);
+      setTriangles();
       return true;
     }
     partCount = 2;
@@ -250,6 +253,24 @@ struct BucketHider::Micropolygon {
       parts[t].pack();
     }
     return true;
+  }
+
+  // A convex micropolygon's interpolation triangles: split at a to c.
+  void setTriangles() {
+    tris[0].set(k[0], k[1], k[2], r[0], r[1], r[2]);
+    tris[1].set(k[0], k[2], k[3], r[0], r[2], r[3]);
+  }
+
+  // Whether p is inside, part by part, with the scalar edge tests (after
+  // setup(grid, true)): the part holding it, or -1.
+  int partHoldingOnePoint(const glm::vec2& p) const {
+    for (int t = 0; t < partCount; ++t) {
+      if (partCount > 1 && parts[t].empty) continue;
+      const EdgeFunction* e = parts[t].edges;
+      if (e[0].inside(p.x, p.y) && e[1].inside(p.x, p.y) && e[2].inside(p.x, p.y) && e[3].inside(p.x, p.y))
+        return t;
+    }
+    return -1;
   }
 
   void setFlatColor(const RasterGrid& grid) {
@@ -495,6 +516,13 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
   };
   // Rounding may put a point at a sample's time a hair outside its interval's bound.
   constexpr float kPad = 1e-3f;
+  // Locals, not members, in the sample loop: stores through the hider's
+  // arrays would otherwise make the compiler reload every member.
+  const uint32_t* const timeStart = timeStart_.data();
+  const uint32_t* const timeOrder = timeOrder_.data();
+  const uint32_t* const cellSample = cellSample_.get();
+  const glm::vec2* const position = position_.get();
+  const float* const nearestZ = nearestZ_.data();
 
   constexpr int kBlock = 4;
   for (int bj = 0; bj + 1 < nv; bj += kBlock)
@@ -524,24 +552,39 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             for (int c = 0; c < 4; ++c) clipped = clipped || std::isnan(grid.raster[size_t(mp.k[c])].x);
             if (clipped) continue;
           }
+          // The micropolygon over the whole shutter and lens: most of a
+          // block's micropolygons miss a bucket the block touches.
+          Box whole;
+          for (int c = 0; c < 4; ++c)
+            for (size_t key = 0; key < keys; ++key) whole.add(keyVertex(key, mp.k[c]));
+          whole.defocus(lens, kPad);
+          if (whole.maxX < bx0 || whole.minX >= bx1 || whole.maxY < by0 || whole.minY >= by1) continue;
           if (!grid.smooth) mp.setFlatColor(grid);
+          // The corners at the start of the interval (the end of the last).
+          glm::vec3 start[4];
+          KeySpan startSpan{0, 0};
+          if (moves)
+            for (int c = 0; c < 4; ++c) start[c] = vertexAt(grid, mp.k[c], startSpan);
           for (int interval = 0; interval < intervals; ++interval) {
             // The micropolygon's bound over the interval: linear motion
             // between keys stays inside the bound of its ends and the keys
             // between them.
             Box box;
             if (moves) {
-              const float t0 = float(interval) / float(intervals), t1 = float(interval + 1) / float(intervals);
-              const KeySpan s0 = spanAt(grid.keyTimes, t0), s1 = spanAt(grid.keyTimes, t1);
+              const KeySpan endSpan = spanAt(grid.keyTimes, float(interval + 1) / float(intervals));
               for (int c = 0; c < 4; ++c) {
-                box.add(vertexAt(grid, mp.k[c], s0));
-                box.add(vertexAt(grid, mp.k[c], s1));
-                for (int key = s0.key + 1; key <= s1.key; ++key) box.add(grid.keyRaster[size_t(key)][size_t(mp.k[c])]);
+                const glm::vec3 end = vertexAt(grid, mp.k[c], endSpan);
+                box.add(start[c]);
+                box.add(end);
+                for (int key = startSpan.key + 1; key <= endSpan.key; ++key)
+                  box.add(grid.keyRaster[size_t(key)][size_t(mp.k[c])]);
+                start[c] = end;
               }
+              startSpan = endSpan;
             } else {
-              for (int c = 0; c < 4; ++c) box.add(grid.raster[size_t(mp.k[c])]);
+              box = whole;
             }
-            box.defocus(lens, kPad);
+            if (moves) box.defocus(lens, kPad);
             if (box.maxX < bx0 || box.minX >= bx1 || box.maxY < by0 || box.minY >= by1) continue;
             const int px0 = std::max(rect_.x0, int(std::floor(box.minX)));
             const int px1 = std::min(rect_.x1 - 1, int(std::floor(box.maxX)));
@@ -549,18 +592,19 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             const int py1 = std::min(rect_.y1 - 1, int(std::floor(box.maxY)));
             for (int py = py0; py <= py1; ++py)
               for (int px = px0; px <= px1; ++px) {
-                // The pixel's samples in this interval (a still grid: all of them).
+                // The pixel's samples in this interval: exactly one when the
+                // grid moves, all of them when it does not.
                 const size_t slot =
                     (size_t(py - rect_.y0) * size_t(width) + size_t(px - rect_.x0)) * size_t(timeIntervals_);
-                const uint32_t o0 = timeStart_[slot + (moves ? size_t(interval) : 0)];
-                const uint32_t o1 = timeStart_[slot + (moves ? size_t(interval) + 1 : size_t(timeIntervals_))];
+                const uint32_t o0 = moves ? uint32_t(slot) + uint32_t(interval) : timeStart[slot];
+                const uint32_t o1 = moves ? o0 + 1 : timeStart[slot + size_t(timeIntervals_)];
                 for (uint32_t o = o0; o < o1; ++o) {
-                  const size_t s = timeOrder_[o];
-                  if (opaque && box.minZ >= nearestZ_[s]) continue;
-                  const glm::vec2 p = position_[s];
+                  const size_t s = timeOrder[o];
+                  if (opaque && box.minZ >= nearestZ[s]) continue;
+                  const glm::vec2 p = position[s];
                   if (p.x < box.minX || p.x > box.maxX || p.y < box.minY || p.y > box.maxY) continue;
                   // The corners at this sample's time and lens position.
-                  const PixelSample& ps = table[cellSample_[s]];
+                  const PixelSample& ps = table[cellSample[s]];
                   const KeySpan span = moves ? spanAt(grid.keyTimes, ps.time) : KeySpan{0, 0};
                   for (int c = 0; c < 4; ++c) {
                     glm::vec3 r = moves ? vertexAt(grid, mp.k[c], span) : grid.raster[size_t(mp.k[c])];
@@ -570,9 +614,17 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
                     }
                     mp.r[c] = r;
                   }
-                  if (!mp.setup(grid)) continue;
-                  const int part = mp.partHolding(p);
-                  if (part >= 0) sample(s, mp, part, grid);
+                  // Its bound at the sample's time, then its edges, then its triangles.
+                  if (p.x < std::min(std::min(mp.r[0].x, mp.r[1].x), std::min(mp.r[2].x, mp.r[3].x)) ||
+                      p.x > std::max(std::max(mp.r[0].x, mp.r[1].x), std::max(mp.r[2].x, mp.r[3].x)) ||
+                      p.y < std::min(std::min(mp.r[0].y, mp.r[1].y), std::min(mp.r[2].y, mp.r[3].y)) ||
+                      p.y > std::max(std::max(mp.r[0].y, mp.r[1].y), std::max(mp.r[2].y, mp.r[3].y)))
+                    continue;
+                  if (!mp.setup(grid, /*forOnePoint=*/true)) continue;
+                  const int part = mp.partHoldingOnePoint(p);
+                  if (part < 0) continue;
+                  if (mp.convex) mp.setTriangles();
+                  sample(s, mp, part, grid);
                 }
               }
           }
