@@ -201,3 +201,32 @@ TEST(SamplePattern, KnowsWhetherItIsStratifiedOnTheGrid) {
 
 }  // namespace
 }  // namespace reyes
+
+namespace reyes {
+namespace {
+
+// The hider cuts the shutter into samplesPerPixel() intervals and looks up
+// one sample per pixel and interval: every pattern kind must put exactly one
+// sample of each pixel in each (by timeStratum(), the hider's own rule).
+TEST(SamplePattern, EachPixelHasOneSamplePerTimeStratum) {
+  for (SampleKind kind :
+       {SampleKind::CorrelatedMultiJitter, SampleKind::Jittered, SampleKind::Random, SampleKind::SobolOwen})
+    for (auto [nx, ny] : {std::pair{1, 1}, std::pair{2, 3}, std::pair{4, 4}, std::pair{8, 8}}) {
+      SamplePattern p(nx, ny, 3, true, true, kind);
+      const int spp = nx * ny;
+      for (int py = 0; py < 12; ++py)
+        for (int px = 0; px < 12; ++px) {
+          std::vector<int> count(size_t(spp), 0);
+          for (int k = 0; k < spp; ++k) {
+            const float t = p.sample(px, py, k).time;
+            ASSERT_GE(t, 0.0f);
+            ASSERT_LT(t, 1.0f);
+            ++count[size_t(SamplePattern::timeStratum(t, spp))];
+          }
+          for (int c : count) ASSERT_EQ(c, 1) << nx << "x" << ny << " pixel " << px << "," << py;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace reyes
