@@ -24,6 +24,11 @@ void RiContext::motionBegin(RequestArgs& args) {
     times.insert(times.end(), more.begin(), more.end());
   }
   if (times.empty()) args.fail("expected time samples");
+  // Every primitive under a moving transformation is made once per time
+  // sample: a bound keeps a short scene from multiplying into a huge one.
+  constexpr size_t kMaxTimeSamples = 64;
+  if (times.size() > kMaxTimeSamples)
+    args.fail("at most " + std::to_string(kMaxTimeSamples) + " time samples, got " + std::to_string(times.size()));
   for (size_t i = 1; i < times.size(); ++i)
     if (!(times[i] > times[i - 1])) args.fail(args.request().values[0].loc, "time samples must increase");
   for (double t : times)

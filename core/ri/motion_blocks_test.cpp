@@ -87,6 +87,14 @@ TEST(MotionBlocks, DeformationNeedsTheSamePrimitive) {
   EXPECT_NE(run.scenes[0].surfaces[0]->motion(), nullptr);
 }
 
+TEST(MotionBlocks, TimeSamplesAreBounded) {
+  std::string times;
+  for (int k = 0; k < 65; ++k) times += std::to_string(k) + " ";
+  RiRun run("MotionBegin [" + times + "]\n");
+  ASSERT_FALSE(run.errors().empty());
+  EXPECT_EQ(run.errors().front(), "t.rib:1:1: error: MotionBegin: at most 64 time samples, got 65");
+}
+
 TEST(MotionBlocks, DepthOfFieldAndMotionFactor) {
   RiRun run("DepthOfField 2.8 0.05 3\nWorldBegin\nGeometricApproximation \"motionfactor\" 2\n"
             "Sphere 1 -1 1 360\nWorldEnd\nDepthOfField -1 1 1\nDepthOfField\nWorldBegin\nWorldEnd\n");
