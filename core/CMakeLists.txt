@@ -29,7 +29,9 @@ endfunction()
 reyes_layer(reyes_base util ri/params.cpp)
 # The RIB lexer and parser: tokens to requests, no graphics state.
 reyes_layer(reyes_rib rib)
-target_link_libraries(reyes_rib PUBLIC reyes_base)
+# zlib inflates gzip-compressed RIB.
+find_package(ZLIB REQUIRED)
+target_link_libraries(reyes_rib PUBLIC reyes_base PRIVATE ZLIB::ZLIB)
 # Primitives, bounds, dicing.
 reyes_layer(reyes_geometry geometry)
 target_link_libraries(reyes_geometry PUBLIC reyes_base)

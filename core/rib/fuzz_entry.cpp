@@ -12,6 +12,7 @@ ParseLimits fuzzParseLimits() {
   limits.maxArrayBytes = limits.maxStringBytes = size_t(1) << 20;
   limits.maxArchiveDepth = 8;
   limits.maxArchiveReads = 64;
+  limits.maxInflatedBytes = size_t(4) << 20;
   return limits;
 }
 

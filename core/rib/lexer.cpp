@@ -16,8 +16,10 @@ bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' ||
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 bool isIdentifierStart(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
 bool isIdentifierChar(char c) { return isIdentifierStart(c) || isDigit(c); }
-// What may follow a number or a name without a space.
-bool isDelimiter(char c) { return c == '\0' || isSpace(c) || c == '[' || c == ']' || c == '"' || c == '#'; }
+// What may follow a number or a name without a space (a binary token too).
+bool isDelimiter(char c) {
+  return c == '\0' || isSpace(c) || c == '[' || c == ']' || c == '"' || c == '#' || static_cast<unsigned char>(c) >= 0x80;
+}
 
 bool equalsIgnoringCase(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
@@ -137,14 +139,20 @@ void Lexer::next(Token& t) {
   t.number = 0;
   t.text.clear();
   t.problem.clear();
-  if (!failed_) skipSpaceAndComments();
-  setLocHere(t.loc);
-  if (failed_) return fail(t, t.loc, "the text cannot be read past an earlier error");
-  if (atEnd()) {
-    t.kind = Token::Kind::End;
-    return;
+  if (inBinaryArray_ && !failed_) return nextInBinaryArray(t);
+  char c;
+  while (true) {
+    if (!failed_) skipSpaceAndComments();
+    setLocHere(t.loc);
+    if (failed_) return fail(t, t.loc, "the text cannot be read past an earlier error");
+    if (atEnd()) {
+      t.kind = Token::Kind::End;
+      return;
+    }
+    c = peek();
+    if (static_cast<unsigned char>(c) < 0x80) break;
+    if (lexBinary(t)) return;  // else a definition: read on
   }
-  char c = peek();
   if (c == '"') return lexString(t);
   if (c == '[' || c == ']') {
     t.kind = c == '[' ? Token::Kind::ArrayBegin : Token::Kind::ArrayEnd;
@@ -153,16 +161,15 @@ void Lexer::next(Token& t) {
   }
   if (isDigit(c) || c == '.' || c == '+' || c == '-') return lexNumber(t);
   if (isIdentifierStart(c)) return lexIdentifier(t);
-  if (static_cast<unsigned char>(c) >= 0x80)
-    fail(t, t.loc, "binary RIB is not supported (" + describeByte(c) + " where a token should start)");
-  else
-    fail(t, t.loc, "unexpected character " + describeByte(c));
+  fail(t, t.loc, "unexpected character " + describeByte(c));
 }
 
 size_t Lexer::bytesBefore(char c) const {
   const size_t at = text_.find(c, pos_);
   return (at == std::string_view::npos ? text_.size() : at) - std::min(pos_, text_.size());
 }
+
+size_t Lexer::arrayCapacityHint() const { return inBinaryArray_ ? binaryArrayLeft_ : bytesBefore(']') / 2 + 1; }
 
 void Lexer::lexString(Token& t) {
   t.kind = Token::Kind::String;

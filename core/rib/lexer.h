@@ -1,10 +1,13 @@
 #pragma once
-// ASCII RIB tokenizer: comments, strings with C escapes, arrays, numbers and
-// request names. Binary RIB is recognised and refused.
+// RIB tokenizer: ASCII (comments, strings with C escapes, arrays, numbers
+// and request names) and the binary encoding of RISpec 3.2 Appendix C
+// (lexer_binary.cpp), mixed freely in one stream.
+#include <array>
 #include <cstddef>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 
 #include "core/rib/token.h"
 
@@ -25,6 +28,10 @@ class Lexer {
   void next(Token& t);
   // Bytes from here to the next `c` (or to the end of the text).
   size_t bytesBefore(char c) const;
+  // After an ArrayBegin: at most how many values the array can hold (a
+  // binary array says; an ASCII one's text up to its ']' holds at most one
+  // number per two bytes).
+  size_t arrayCapacityHint() const;
 
  private:
   FileLoc locHere() const;
@@ -40,6 +47,26 @@ class Lexer {
   void lexString(Token& t);
   void lexNumber(Token& t);
   void lexIdentifier(Token& t);
+
+  // Binary RIB (lexer_binary.cpp). lexBinary reads one encoded token at a
+  // byte >= 0x80; it returns false after a definition, which yields no token.
+  bool lexBinary(Token& t);
+  void nextInBinaryArray(Token& t);
+  // Reads `bytes` bytes as a big-endian unsigned integer; false if truncated.
+  bool readUnsigned(Token& t, size_t bytes, const char* what, uint64_t& value);
+  bool readBinaryString(Token& t, size_t length);
+  // The string operand of a definition: ASCII, binary or a defined string.
+  bool readDefinitionString(Token& t, const char* what);
+  void failBinary(Token& t, size_t at, const std::string& message);
+  void setNumber(Token& t, double value, const char* what);
+
+  // Binary RIB state: defined requests and strings, and the floats left in
+  // the binary array being read.
+  std::array<std::string, 256> encodedRequests_;
+  std::unordered_map<uint32_t, std::string> encodedStrings_;
+  size_t encodedStringBytes_ = 0;
+  bool inBinaryArray_ = false;
+  size_t binaryArrayLeft_ = 0;
 
   std::string_view text_;
   std::shared_ptr<const std::string> file_;

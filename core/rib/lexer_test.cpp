@@ -133,11 +133,11 @@ TEST(Lexer, UnexpectedCharacters) {
   EXPECT_EQ(t.back().text, "unexpected character '{'");
 }
 
-TEST(Lexer, BinaryRibIsRefused) {
+TEST(Lexer, TruncatedBinaryRibIsAnError) {
   auto t = lexAll("WorldBegin\n\x81\x02");
   EXPECT_EQ(t.back().kind, Token::Kind::Error);
   EXPECT_EQ(t.back().loc.toString(), "t.rib:2:1");
-  EXPECT_NE(t.back().text.find("binary RIB"), std::string::npos);
+  EXPECT_NE(t.back().text.find("binary RIB: truncated integer"), std::string::npos);
 }
 
 TEST(Lexer, AfterAnErrorOnlyErrors) {

@@ -3,6 +3,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/rib/gzip.h"
 #include "core/rib/lexer.h"
 #include "core/util/quote.h"
 
@@ -16,6 +17,7 @@ class RibParser {
       : handler_(handler), sink_(sink), files_(files), limits_(limits) {}
 
   // Parses one file's text. Returns false after reporting a syntax error.
+  // gzip-compressed text is inflated first.
   bool parseText(std::string_view text, const std::string& name, std::shared_ptr<const FileLoc> includedFrom,
                  int depth, FileLoc* endLoc);
 
@@ -27,6 +29,8 @@ class RibParser {
   };
 
   // Reads from the '[' in `token` to its ']', reading into `token`.
+  bool parsePlainText(std::string_view text, const std::string& name, std::shared_ptr<const FileLoc> includedFrom,
+                      int depth, FileLoc* endLoc);
   bool readArray(Lexer& lexer, Token& token, Request& request, size_t& bytes, std::optional<Refusal>& refusal);
   bool dispatch(Request& request, int depth);
   bool readArchive(const Request& request, int depth);
@@ -62,6 +66,21 @@ RibParser::Refusal RibParser::tooBig(const Request& request) const {
 
 bool RibParser::parseText(std::string_view text, const std::string& name, std::shared_ptr<const FileLoc> includedFrom,
                           int depth, FileLoc* endLoc) {
+  if (!isGzip(text)) return parsePlainText(text, name, std::move(includedFrom), depth, endLoc);
+  InflateResult inflated = inflateGzip(text, limits_.maxInflatedBytes);
+  if (!inflated.error.empty()) {
+    FileLoc loc;
+    loc.file = std::make_shared<const std::string>(name);
+    loc.line = loc.column = 1;
+    loc.includedFrom = std::move(includedFrom);
+    syntaxError(loc, inflated.error);
+    return false;
+  }
+  return parsePlainText(inflated.text, name, std::move(includedFrom), depth, endLoc);
+}
+
+bool RibParser::parsePlainText(std::string_view text, const std::string& name,
+                               std::shared_ptr<const FileLoc> includedFrom, int depth, FileLoc* endLoc) {
   Lexer lexer(text, std::make_shared<const std::string>(name), std::move(includedFrom), limits_.maxStringBytes);
   // One token and one request object for all: they keep their buffers from one to the next.
   Token token;
@@ -140,11 +159,11 @@ bool RibParser::readArray(Lexer& lexer, Token& token, Request& request, size_t& 
     array.numbers.clear();
     spareNumbers_.pop_back();
   }
-  // A number takes two bytes of text at least ("0 "). Reserving what the
-  // text up to the next ']' can hold lets a 30-million-number array grow in
+  // A number takes two bytes of text at least ("0 "), and a binary array
+  // says its length. Reserving what the array can hold lets a 30-million-number array grow in
   // place, never copied as it doubles; capacity it does not fill is address
   // space, not memory (its pages are never touched).
-  array.numbers.reserve(std::min(lexer.bytesBefore(']') / 2 + 1, limits_.maxArrayBytes / sizeof(double) + 1));
+  array.numbers.reserve(std::min(lexer.arrayCapacityHint(), limits_.maxArrayBytes / sizeof(double) + 1));
   countBytes(bytes, sizeof(Value), request, refusal);
   bool sawNumber = false, sawString = false;
   for (lexer.next(token);; lexer.next(token)) {

@@ -9,7 +9,7 @@
 // number, an array mixing numbers and strings, a value over the size limits).
 // A syntax error that leaves the text unreadable (unterminated string or
 // array, stray ']', unexpected character, values before any request, binary
-// RIB) is reported with its file:line:col and ends the parse: the functions
+// RIB, corrupt gzip) is reported with its file:line:col and ends the parse: the functions
 // return false. Nothing is printed or thrown.
 #include <cstddef>
 #include <string>
@@ -30,6 +30,7 @@ struct ParseLimits {
   size_t maxStringBytes = size_t(64) << 20;  // bytes in one string
   int maxArchiveDepth = 64;                  // ReadArchive nesting
   size_t maxArchiveReads = size_t(1) << 20;  // ReadArchive requests in one parse
+  size_t maxInflatedBytes = size_t(4) << 30;  // one gzip-compressed file, decompressed
 };
 
 // Parses the file at `path`, read through `files`.

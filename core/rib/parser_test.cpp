@@ -139,7 +139,7 @@ TEST(Parser, SyntaxErrorsStopTheParseWithTheirLocation) {
       {"Basis [1 [2]]", "t.rib:1:10: error: arrays cannot be nested"},
       {"WorldBegin\n  @", "t.rib:2:3: error: unexpected character '@'"},
       {"Sphere 1 2 3x", "t.rib:1:12: error: malformed number \"3x\""},
-      {"WorldBegin \x80\x81", "t.rib:1:12: error: binary RIB is not supported (byte 0x80 where a token should start)"},
+      {"WorldBegin \x80", "t.rib:1:12: error: binary RIB: truncated integer: needs 1 byte, 0 remain (at byte 12)"},
   };
   for (const SyntaxCase& c : cases) {
     Parsed p = parse(c.text);

@@ -13,6 +13,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 get_filename_component(NETREYES_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 find_package(glm REQUIRED)
+find_package(ZLIB REQUIRED)  # gzip-compressed RIB
 
 # Sanitizers on everything; the fuzzer's main only on the executables.
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
@@ -42,6 +43,7 @@ foreach(lib fuzz_parser fuzz_ri)
   target_link_libraries(${lib} PUBLIC glm::glm)
 endforeach()
 target_link_libraries(fuzz_ri PUBLIC fuzz_parser)
+target_link_libraries(fuzz_parser PUBLIC ZLIB::ZLIB)
 
 add_executable(rib_fuzzer rib_fuzzer.cpp)
 target_link_libraries(rib_fuzzer PRIVATE fuzz_parser)
