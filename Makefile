@@ -3,7 +3,7 @@
 # missing (deploy/install-deps.sh, Debian packages) and builds with CMake.
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build test demo bench bench-startup bench-render bench-farm bench-error bench-skip clean
+.PHONY: all deps configure build test demo bench bench-startup bench-render bench-farm bench-error bench-skip bench-primitives clean
 
 all: build
 
@@ -26,7 +26,7 @@ test: build
 demo: build
 	python3 tests/bench/farm_demo.py --build build
 
-bench: bench-startup bench-render bench-farm bench-error bench-skip
+bench: bench-startup bench-render bench-farm bench-error bench-skip bench-primitives
 
 # Small frames, whole process on one core: out/bench/startup_benchmark.md.
 bench-startup: build
@@ -48,6 +48,11 @@ bench-error: build
 # What a scene doesn't need costs nothing: out/bench/skip_unneeded.md.
 bench-skip: build
 	python3 tests/bench/skip_unneeded.py
+
+# A million points and 100,000 cubic hairs: time and peak memory at two
+# image sizes (out/bench/primitives_benchmark.md).
+bench-primitives: build
+	python3 tests/bench/primitives_benchmark.py
 
 clean:
 	rm -rf build out

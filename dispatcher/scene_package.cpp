@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/ri/context.h"
+#include "core/ri/procedurals.h"
 #include "core/rib/filesystem.h"
 #include "core/rib/parser.h"
 #include "farm/content_hash.h"
@@ -34,10 +35,19 @@ class RecordingFileSystem : public FileSystem {
 ScenePackage packageScene(const std::string& path, DiagnosticSink& sink, const ParseLimits& limits) {
   ScenePackage package;
   RecordingFileSystem files;
-  RiContext ri(sink, [&package](Scene& scene) {
-    // Only the options are needed here; the servers build the geometry.
+  std::string refusal;
+  RiContext ri(sink, [&](Scene& scene) {
+    // Only the options are needed here; the servers build the geometry. But
+    // the files DelayedReadArchive procedurals read travel with the scene:
+    // expanding them here reads (and records) them.
+    try {
+      expandForShipping(scene.surfaces, sink);
+    } catch (const RibError& e) {
+      if (refusal.empty()) refusal = e.diagnostic().format();
+    }
     package.frames.push_back({uint32_t(package.frames.size()), scene.frameNumber, scene.options, scene.worldEndLoc});
   });
+  ri.setProceduralInput(std::shared_ptr<FileSystem>(&files, [](FileSystem*) {}), limits);
   std::string mainPath = path;
   if (path == "-") {
     mainPath = "<stdin>";
@@ -48,6 +58,7 @@ ScenePackage packageScene(const std::string& path, DiagnosticSink& sink, const P
     if (!files.read(path)) throw std::runtime_error("cannot read " + path);
     package.readable = parseRibFile(path, ri, sink, files, limits);
   }
+  if (!refusal.empty()) throw std::runtime_error(refusal);
   package.scene.set_main_path(mainPath);
   for (auto& [name, contents] : files.files) {
     auto* file = package.scene.add_files();

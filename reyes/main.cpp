@@ -121,7 +121,10 @@ int main(int argc, char** argv) {
   };
 
   reyes::RiContext ri(sink, renderOne);
-  reyes::LocalFileSystem files;
+  // Procedurals read archives when a bucket first reaches them, while the frame renders.
+  const auto disk = std::make_shared<reyes::LocalFileSystem>();
+  reyes::LocalFileSystem& files = *disk;
+  ri.setProceduralInput(disk, limits);
   const auto parseStart = Clock::now();
   bool readable;
   if (input == "-") {

@@ -32,7 +32,9 @@ FrameFeed::~FrameFeed() {
 
 void FrameFeed::parse(wire::Scene files, const ParseLimits& limits, DiagnosticSink::Handler report) {
   const double start = threadCpuSeconds();
-  MemoryFileSystem fs;
+  // Shared with the scene's procedurals, which read it while frames render.
+  const auto shipped = std::make_shared<MemoryFileSystem>();
+  MemoryFileSystem& fs = *shipped;
   std::string mainText;
   for (const auto& f : files.files()) {
     fs.add(f.path(), f.contents());
@@ -50,6 +52,7 @@ void FrameFeed::parse(wire::Scene files, const ParseLimits& limits, DiagnosticSi
     changed_.wait(lock, [&] { return stop_ || parsed_ <= wanted_ + kAhead; });
     if (stop_) throw StopParsing{};
   });
+  ri.setProceduralInput(shipped, limits);
   try {
     parseRibString(mainText, files.main_path(), ri, sink, fs, limits);
   } catch (const StopParsing&) {

@@ -29,6 +29,10 @@ reyes_layer_tests(render_tests reyes_core scene render film io)
 # OpenEXR's thread count.
 find_package(OpenEXR CONFIG REQUIRED)
 target_link_libraries(render_tests PRIVATE PkgConfig::OIIO OpenEXR::OpenEXR)
+# The gzip tests compress their input with zlib.
+find_package(ZLIB REQUIRED)
+target_link_libraries(rib_tests PRIVATE ZLIB::ZLIB)
+target_link_libraries(render_tests PRIVATE ZLIB::ZLIB)
 
 # The reyes command end to end.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

@@ -30,6 +30,9 @@ struct PrimitiveSetup {
   // Optional: incremented once per polygon face dropped for having no area
   // (collinear or repeated points, fewer than 3 vertices in PointsPolygons).
   int* degenerateFaces = nullptr;
+  // The camera's projection, for primitives that face the camera (Curves
+  // without "N"): towards the eye at the origin, or along -z.
+  bool orthographic = false;
 };
 
 // Quadrics (angles in degrees, as in RIB).
@@ -63,5 +66,14 @@ void makePointsPolygons(const PrimitiveSetup& setup, const std::vector<int>& nve
 void makePointsGeneralPolygons(const PrimitiveSetup& setup, const std::vector<int>& nloops,
                                const std::vector<int>& nvertices, const std::vector<int>& vertices,
                                const ParamList& params, SurfaceList& out);
+
+// Points: one camera-facing disc per point (points.cpp).
+void makePoints(const PrimitiveSetup& setup, const ParamList& params, SurfaceList& out);
+// Curves: linear or cubic ribbons (curves.cpp); type "linear" or "cubic",
+// wrap "periodic" or "nonperiodic", cubic ones in the attributes' v basis.
+void makeCurves(const PrimitiveSetup& setup, const std::string& type, const std::vector<int>& nvertices,
+                const std::string& wrap, const ParamList& params, SurfaceList& out);
+// How many positions "P" (or "Pw") holds; throws when there is neither.
+size_t positionCount(const PrimitiveSetup& setup, const ParamList& params);
 
 }  // namespace reyes

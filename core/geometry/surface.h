@@ -17,6 +17,8 @@
 
 namespace reyes {
 
+class DiagnosticSink;
+
 struct UvRect {
   float u0 = 0, u1 = 1, v0 = 0, v1 = 1;
 };
@@ -68,6 +70,14 @@ class Surface {
   // point `eye` is outside the surface.
   virtual bool closedConvex(float* outsideWinding) const { return false; }
   virtual bool eyeOutside(const glm::dvec3& eye) const { return false; }
+
+  // A procedural primitive (RiProcedural, core/ri/procedurals.cpp) stands
+  // for the surfaces it makes when first expanded (once; it keeps them).
+  // `detail` is the raster area of its bound in pixels. Null for every other
+  // surface.
+  virtual const std::vector<std::unique_ptr<Surface>>* expand(double detail, DiagnosticSink& sink) const {
+    return nullptr;
+  }
 
   // A conservative camera-space bound of the piece r. The default samples the
   // piece on a lattice and pads by the measured deviation from flatness.

@@ -109,6 +109,13 @@ Piece::Action Piece::action(const FrameContext& frame, RenderStats& stats) {
 
 void Piece::decide(const FrameContext& frame, RenderStats& stats) {
   const auto start = Clock::now();
+  const double detail = double(rasterMaxX - rasterMinX) * double(rasterMaxY - rasterMinY);
+  if (const auto* expanded = surface_->expand(detail, frame.diagnostics)) {
+    action_ = Action::Split;
+    adoptExpansion(*expanded, frame);
+    stats.splitDiceSeconds += std::chrono::duration<double>(Clock::now() - start).count();
+    return;
+  }
   // Made here rather than in makeRoot: only the process that renders the
   // piece pays for them, and every use of the seams comes after decide().
   if (needsOuterSeams_) Seam::ofSurface(*surface_, seams_);
@@ -252,6 +259,26 @@ void Piece::splitInto(bool alongU, float fraction, bool eyeSplit, const FrameCon
   // Nearest first, so occlusion culling sees the front pieces first.
   std::sort(children_.begin(), children_.end(),
             [](const std::unique_ptr<Piece>& x, const std::unique_ptr<Piece>& y) { return x->zMin() < y->zMin(); });
+}
+
+void Piece::adoptExpansion(const std::vector<std::unique_ptr<Surface>>& surfaces, const FrameContext& frame) {
+  for (const auto& surface : surfaces) {
+    auto child = makeRoot(*surface, frame);
+    if (!child) continue;
+    // Only the buckets that listed the procedural visit its surfaces (its
+    // bound is the user's promise that they lie within it).
+    child->bucketI0 = std::max(child->bucketI0, bucketI0);
+    child->bucketJ0 = std::max(child->bucketJ0, bucketJ0);
+    child->bucketI1 = std::min(child->bucketI1, bucketI1);
+    child->bucketJ1 = std::min(child->bucketJ1, bucketJ1);
+    if (child->bucketI0 > child->bucketI1 || child->bucketJ0 > child->bucketJ1) continue;
+    child->pendingBuckets_.store((child->bucketI1 - child->bucketI0 + 1) * (child->bucketJ1 - child->bucketJ0 + 1));
+    children_.push_back(std::move(child));
+  }
+  // Nearest first; ties keep the procedural's order, in every process alike.
+  std::stable_sort(
+      children_.begin(), children_.end(),
+      [](const std::unique_ptr<Piece>& x, const std::unique_ptr<Piece>& y) { return x->zMin() < y->zMin(); });
 }
 
 std::shared_ptr<const RasterGrid> Piece::grid(const FrameContext& frame, RenderStats& stats) {

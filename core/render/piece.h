@@ -49,6 +49,8 @@ class Piece {
   Piece(const Surface& surface, const UvRect& uv, const Bound3& bound, int eyeSplits)
       : surface_(&surface), uv_(uv), bound_(bound), eyeSplits_(eyeSplits) {}
   void decide(const FrameContext& frame, RenderStats& stats);
+  // A procedural's surfaces become its children (as roots of their own).
+  void adoptExpansion(const std::vector<std::unique_ptr<Surface>>& surfaces, const FrameContext& frame);
   // Splits at the parameter `fraction` of the way along u (or v).
   void splitInto(bool alongU, float fraction, bool eyeSplit, const FrameContext& frame);
 

@@ -22,8 +22,9 @@ RibRenderResult render(DiagnosticSink& sink, int threads, int bucketSize, Parse 
     rendered.image = renderFrame(scene, frame, settings, rendered.stats);
     result.frames.push_back(std::move(rendered));
   });
-  LocalFileSystem files;
-  result.readable = parse(ri, files);
+  auto files = std::make_shared<LocalFileSystem>();
+  ri.setProceduralInput(files, ParseLimits{});
+  result.readable = parse(ri, *files);
   return result;
 }
 

@@ -26,6 +26,8 @@
 
 #include "core/ri/attributes.h"
 #include "core/ri/declarations.h"
+#include "core/rib/filesystem.h"
+#include "core/rib/parser.h"
 #include "core/rib/request_handler.h"
 #include "core/scene/options.h"
 #include "core/scene/scene.h"
@@ -42,6 +44,8 @@ struct RiLimits {
   // Requests replayed by object instances in one world: instancing multiplies,
   // and a few lines of RIB must not keep a server busy for ever.
   size_t maxInstancedRequests = size_t(1) << 24;
+  int maxProceduralDepth = 64;    // procedurals that make procedurals
+  double runProgramSeconds = 60;  // a RunProgram's time to answer
 };
 
 class RiContext : public RequestHandler {
@@ -53,6 +57,12 @@ class RiContext : public RequestHandler {
   ~RiContext() override;
   RiContext(const RiContext&) = delete;
   RiContext& operator=(const RiContext&) = delete;
+
+  // Where procedurals read their archives, and the limits they parse under
+  // (the renderer's, the server's shipped files). Without it a procedural
+  // that reads a file is an error when it is expanded. Kept by every
+  // procedural made: it must serve reads from any thread for as long.
+  void setProceduralInput(std::shared_ptr<FileSystem> files, const ParseLimits& limits);
 
   void handle(Request& request) override;
   // Warns about blocks still open at the end of the input and closes them
@@ -102,6 +112,16 @@ class RiContext : public RequestHandler {
   struct ObjectRecording;
   struct MotionBlock;
 
+ public:
+  // The state a Procedural request was made in, kept by the procedural
+  // (procedurals.cpp) and restored to expand it.
+  struct ProceduralState;
+  // Runs the requests `parse` feeds a context in that state (inside a world
+  // block) and returns the surfaces they made.
+  static SurfaceList expandInState(const ProceduralState& state, DiagnosticSink& sink,
+                                   const std::function<void(RiContext&)>& parse);
+
+ private:
   static const RequestEntry* findRequest(const std::string& name);
   void run(Request& request, const RequestEntry& entry);
   void record(Request& request, const RequestEntry& entry);
@@ -191,6 +211,11 @@ class RiContext : public RequestHandler {
   void generalPolygon(RequestArgs& args);
   void pointsPolygons(RequestArgs& args);
   void pointsGeneralPolygons(RequestArgs& args);
+  void points(RequestArgs& args);
+  void curves(RequestArgs& args);
+  // procedurals.cpp
+  void procedural(RequestArgs& args);
+  std::shared_ptr<const ProceduralState> proceduralState() const;
   // object_instances.cpp
   void objectBegin(RequestArgs& args);
   void objectEnd(RequestArgs& args);
@@ -232,6 +257,9 @@ class RiContext : public RequestHandler {
   size_t instancedRequests_ = 0;  // in the current world
   bool instancingStopped_ = false;
   std::set<std::string> infoReported_;
+  std::shared_ptr<FileSystem> proceduralFiles_;
+  ParseLimits proceduralLimits_;
+  int proceduralDepth_ = 0;  // of the procedural this context expands
 };
 
 }  // namespace reyes

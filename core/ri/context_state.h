@@ -50,6 +50,22 @@ struct RiContext::ObjectRecording {
   std::vector<std::pair<std::string, FileLoc>> open;
 };
 
+struct RiContext::ProceduralState {
+  RiLimits limits;
+  DeclarationTable declarations;
+  Options options;
+  std::shared_ptr<const Attributes> attributes;
+  glm::dmat4 ctm{1.0};
+  glm::dmat4 cameraFromWorld{1.0};
+  std::map<std::string, glm::dmat4> coordinateSystems;
+  std::vector<std::shared_ptr<const LightShader>> lights;
+  std::map<std::string, std::shared_ptr<const LightShader>> lightHandles;
+  std::map<std::string, std::shared_ptr<const ObjectDefinition>> objects;
+  std::shared_ptr<FileSystem> files;
+  ParseLimits parseLimits;
+  int depth = 0;  // 1 for a procedural of the main scene
+};
+
 struct RiContext::MotionBlock {
   FileLoc loc;
   size_t timeSamples = 0;

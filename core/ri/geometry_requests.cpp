@@ -1,4 +1,4 @@
-// Geometric primitives: quadrics, patches and polygons, built by the factories
+// Geometric primitives: quadrics, patches, polygons, points and curves, built by the factories
 // of core/geometry/primitives.h under the current attributes and
 // transformation (cameraFromObject = the current transformation).
 #include <algorithm>
@@ -46,6 +46,7 @@ bool singular(const glm::dmat4& m) {
 void RiContext::addPrimitive(RequestArgs& args, const ParamList& params,
                              const std::function<void(const PrimitiveSetup&, SurfaceList&)>& factory) {
   PrimitiveSetup setup = setupFor(args, attributes_, ctm_);
+  setup.orthographic = options_.projection != "perspective";
   int degenerateFaces = 0;
   setup.degenerateFaces = &degenerateFaces;
   SurfaceList built;
@@ -186,6 +187,24 @@ void RiContext::pointsGeneralPolygons(RequestArgs& args) {
   ParamList params = args.params();
   addPrimitive(args, params, [&](const PrimitiveSetup& setup, SurfaceList& built) {
     makePointsGeneralPolygons(setup, nloops, nvertices, vertices, params, built);
+  });
+}
+
+// Points ...parameterlist... ("P" required; "width" or "constantwidth")
+void RiContext::points(RequestArgs& args) {
+  ParamList params = args.params();
+  addPrimitive(args, params,
+               [&](const PrimitiveSetup& setup, SurfaceList& built) { makePoints(setup, params, built); });
+}
+
+// Curves type [nvertices] wrap ...parameterlist...
+void RiContext::curves(RequestArgs& args) {
+  std::string type = args.choice("curve type", {"linear", "cubic"});
+  std::vector<int> nvertices = counts(args, "the vertex counts", 1);
+  std::string wrap = args.choice("wrap", {"periodic", "nonperiodic"});
+  ParamList params = args.params();
+  addPrimitive(args, params, [&](const PrimitiveSetup& setup, SurfaceList& built) {
+    makeCurves(setup, type, nvertices, wrap, params, built);
   });
 }
 

@@ -122,3 +122,52 @@ TEST(GeometryRequests, PrimitivesUseTheCurrentTransformationAndAttributes) {
 
 }  // namespace
 }  // namespace reyes
+
+namespace reyes {
+namespace {
+
+size_t surfacesOf(const std::string& geometry, std::string* error = nullptr) {
+  testing::RiRun run("WorldBegin\n" + geometry + "\nWorldEnd\n");
+  if (error) *error = run.firstError();
+  EXPECT_TRUE(run.warnings().empty()) << run.firstWarning();
+  return run.scenes.empty() ? 0 : run.scenes[0].surfaces.size();
+}
+
+TEST(PointsRequest, OneDiscPerPointOfWidth) {
+  EXPECT_EQ(surfacesOf("Points \"P\" [0 0 0  1 0 0  2 0 0]"), 3u);
+  EXPECT_EQ(surfacesOf("Points \"P\" [0 0 0  1 0 0] \"width\" [0 1]"), 1u) << "a point of no width has no area";
+  std::string error;
+  EXPECT_EQ(surfacesOf("Points \"P\" [0 0 0  1 0 0] \"width\" [1]", &error), 0u);
+  EXPECT_NE(error.find("width"), std::string::npos) << error;
+  EXPECT_EQ(surfacesOf("Points \"P\" [0 0 0] \"width\" [-1]", &error), 0u);
+  EXPECT_NE(error.find("widths are positive"), std::string::npos) << error;
+  EXPECT_EQ(surfacesOf("Points \"Cs\" [1 0 0]", &error), 0u);
+  EXPECT_NE(error.find("no \"P\" given"), std::string::npos) << error;
+}
+
+TEST(CurvesRequest, SegmentsPerTheSpecification) {
+  // Linear: n - 1 segments, n when periodic.
+  EXPECT_EQ(surfacesOf("Curves \"linear\" [3 2] \"nonperiodic\" \"P\" [0 0 0 1 0 0 2 0 0  0 1 0 1 1 0]"), 3u);
+  EXPECT_EQ(surfacesOf("Curves \"linear\" [3] \"periodic\" \"P\" [0 0 0 1 0 0 2 1 0]"), 3u);
+  // Cubic bezier (step 3): (n - 4) / 3 + 1; b-spline (step 1) periodic: n.
+  EXPECT_EQ(surfacesOf("Curves \"cubic\" [7] \"nonperiodic\" \"P\" [0 0 0 1 0 0 2 0 0 3 0 0 4 0 0 5 0 0 6 0 0] "
+                       "\"width\" [1 1 1]"),
+            2u);
+  EXPECT_EQ(surfacesOf("Basis \"b-spline\" 1 \"b-spline\" 1\nCurves \"cubic\" [5] \"periodic\" \"P\" "
+                       "[0 0 0 1 0 0 2 1 0 1 2 0 0 1 0] \"width\" [1 1 1 1 1]"),
+            5u);
+  std::string error;
+  EXPECT_EQ(surfacesOf("Curves \"cubic\" [5] \"nonperiodic\" \"P\" [0 0 0 1 0 0 2 0 0 3 0 0 4 0 0]", &error), 0u);
+  EXPECT_NE(error.find("curve 0 has 5 vertices, which make no whole cubic segments with a v step of 3"),
+            std::string::npos)
+      << error;
+  // Varying: segments + 1 values per nonperiodic cubic curve.
+  EXPECT_EQ(
+      surfacesOf("Curves \"cubic\" [4] \"nonperiodic\" \"P\" [0 0 0 1 0 0 2 0 0 3 0 0] \"width\" [1 1 1]", &error), 0u);
+  EXPECT_NE(error.find("width"), std::string::npos) << error;
+  EXPECT_EQ(surfacesOf("Curves \"spline\" [4] \"nonperiodic\" \"P\" [0 0 0 1 0 0 2 0 0 3 0 0]", &error), 0u);
+  EXPECT_NE(error.find("curve type"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace reyes

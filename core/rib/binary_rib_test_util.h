@@ -29,7 +29,8 @@ class BinaryRibWriter {
   }
   // A number, as the shortest exact encoding: integer, fixed point or float.
   BinaryRibWriter& number(double value) {
-    ascii_ += " " + asciiNumber(value);
+    ascii_ += ' ';  // (not " " + ...: GCC 12 warns falsely about that, -Wrestrict)
+    ascii_ += asciiNumber(value);
     for (int fraction = 0; fraction <= 2; ++fraction) {
       const double scaled = std::ldexp(value, 8 * fraction);
       if (scaled != std::floor(scaled)) continue;
@@ -48,7 +49,8 @@ class BinaryRibWriter {
   }
   // A number as a 64-bit IEEE double (0245).
   BinaryRibWriter& doubleNumber(double value) {
-    ascii_ += " " + asciiNumber(value);
+    ascii_ += ' ';  // (not " " + ...: GCC 12 warns falsely about that, -Wrestrict)
+    ascii_ += asciiNumber(value);
     binary_ += char(0245);
     bigEndian(std::bit_cast<uint64_t>(value), 8);
     return *this;
@@ -78,7 +80,10 @@ class BinaryRibWriter {
   // A float array (0310 + l).
   BinaryRibWriter& floats(const std::vector<double>& values) {
     ascii_ += " [";
-    for (double v : values) ascii_ += " " + asciiNumber(v);
+    for (double v : values) {
+      ascii_ += ' ';
+      ascii_ += asciiNumber(v);
+    }
     ascii_ += " ]";
     const size_t n = values.size();
     const int lengthBytes = n < 256 ? 1 : n < 65536 ? 2 : 4;

@@ -332,6 +332,52 @@ class Images(FarmCase):
         self.assertEqual(again.text().count("received scene"), 1)
 
 
+    def test_procedurals_gzip_binary_points_and_curves_give_the_reyes_image(self):
+        # A DelayedReadArchive (expanded on each server from the shipped
+        # file, which is gzip-compressed and nests another), binary RIB in
+        # the main file, Points and Curves: the image is reyes's, bit for bit.
+        import gzip
+        import struct
+        inner = 'Points "P" [-0.5 0.8 0  0 0.9 0  0.5 0.8 0] "constantwidth" [0.2] "Cs" [1 0 0  0 1 0  0 0 1]\n'
+        with open(os.path.join(self.tmp, "inner.rib"), "w") as f:
+            f.write(inner)
+        outer = ('Sphere 0.6 -0.6 0.6 360\n'
+                 'Procedural "DelayedReadArchive" ["inner.rib"] [-1 1 0.5 1.2 -0.3 0.3]\n')
+        with open(os.path.join(self.tmp, "outer.rib.gz"), "wb") as f:
+            f.write(gzip.compress(outer.encode(), mtime=0))
+        # "Translate 0 0 5" as binary RIB: request 0314 defined, 0246 used, 1-byte integers.
+        binary = bytes([0o314, 1, 0o220 + 9]) + b"Translate" + bytes([0o246, 1, 0o200, 0, 0o200, 0, 0o200, 5])
+        head = ('Format 96 72 1\nPixelSamples 3 3\nPixelFilter "catmull-rom" 2 2\nOption "limits" "bucketsize" [8 8]\n'
+                'Projection "perspective" "fov" [40]\n').encode() + binary + (
+                '\nWorldBegin\nLightSource "distantlight" 1 "from" [-1 1 -1] "to" [0 0 0]\nSurface "plastic"\n'
+                'Procedural "DelayedReadArchive" ["outer.rib.gz"] [-1.2 1.2 -1.2 1.2 -1 1]\n'
+                'Curves "cubic" [4 4] "nonperiodic" "P" [-1.5 -1 0  -0.5 0 0.5  0.5 -2 0  1.5 -1 0'
+                '  -1.5 -1.3 0  -0.5 -0.3 0  0.5 -2.3 0  1.5 -1.3 0] "width" [0.08 0.02 0.05 0.01]\n'
+                'Curves "linear" [3] "periodic" "P" [1.3 1 0  1.8 1 0  1.5 1.4 0] "constantwidth" [0.03]\n'
+                'WorldEnd\n').encode()
+        rib = os.path.join(self.tmp, "proc.rib")
+        with open(rib, "wb") as f:
+            f.write(head)
+        ref = os.path.join(self.tmp, "ref.exr")
+        r = subprocess.run([tool("reyes"), rib, "-o", ref, "--threads", "2"], capture_output=True, text=True,
+                           timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("warning", r.stderr)
+        self.assertNotIn("error", r.stderr)
+        for n in (1, 3):
+            out = os.path.join(self.tmp, f"proc{n}.exr")
+            r = subprocess.run([tool("reyes-dispatch"), rib, "-o", out, "--local", str(n), "-q"],
+                               capture_output=True, text=True, timeout=120)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            same_pixels(self, ref, out)
+
+    def test_run_program_is_refused_by_the_dispatcher(self):
+        rib = self.write("prog.rib", 'WorldBegin\nProcedural "RunProgram" ["gen.sh" ""] [0 1 0 1 0 1]\nWorldEnd\n')
+        r = subprocess.run([tool("reyes-dispatch"), rib, "-o", os.path.join(self.tmp, "p.exr"), "--local", "1", "-q"],
+                           capture_output=True, text=True, timeout=60)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn('prog.rib:2:1: error: Procedural: RunProgram "gen.sh" cannot run on the render farm', r.stderr)
+
     def test_only_a_jpeg_needs_openimageio(self):
         # Installed without OpenImageIO's module: EXR, TIFF and PNG are
         # written by their own modules; a JPEG is refused before any bucket.

@@ -1,0 +1,206 @@
+// Procedural "DelayedReadArchive" [path] [bound] and "RunProgram" [program
+// data] [bound] (RISpec 3.2, 5.7); "DynamicLoad" is refused for now.
+// Each becomes one ProceduralSurface, which holds the graphics state of the
+// request; the renderer culls it by its bound like any surface and expands
+// it (once) when a bucket that is not culled first reaches it. Expanding
+// runs the archive's, the program's or the object's requests in that state
+// and keeps the surfaces they make, which the renderer then splits and dices.
+#include "core/ri/procedurals.h"
+
+#include <mutex>
+
+#include "core/ri/context_state.h"
+#include "core/ri/request_args.h"
+#include "core/ri/run_program.h"
+#include "core/util/quote.h"
+
+namespace reyes {
+
+namespace {
+
+enum class ProceduralKind { DelayedReadArchive, RunProgram };
+
+class ProceduralSurface final : public Surface {
+ public:
+  ProceduralSurface(std::shared_ptr<const RiContext::ProceduralState> state, FileLoc loc, ProceduralKind kind,
+                    std::vector<std::string> args, const Bound3& bound)
+      : Surface(state->attributes, std::move(loc), "Procedural"),
+        state_(std::move(state)),
+        kind_(kind),
+        args_(std::move(args)),
+        bound_(bound) {}
+
+  ProceduralKind kind() const { return kind_; }
+  const std::vector<std::string>& args() const { return args_; }
+
+  // Never diced: the renderer expands it instead. Positions are the bound's centre.
+  void evaluate(const float*, const float*, size_t n, SurfaceSamples& out) const override {
+    for (size_t k = 0; k < n; ++k) {
+      out.P[k] = 0.5f * (bound_.min + bound_.max);
+      out.dPdu[k] = out.dPdv[k] = glm::vec3(0);
+    }
+  }
+  Bound3 bound(const UvRect&) const override { return bound_; }
+
+  const SurfaceList* expand(double detail, DiagnosticSink& sink) const override {
+    std::call_once(expanded_, [&] { made_ = expandNow(detail, sink); });
+    return &made_;
+  }
+
+ private:
+  SurfaceList expandNow(double detail, DiagnosticSink& sink) const;
+
+  std::shared_ptr<const RiContext::ProceduralState> state_;
+  ProceduralKind kind_;
+  std::vector<std::string> args_;
+  Bound3 bound_;
+  mutable std::once_flag expanded_;
+  mutable SurfaceList made_;
+};
+
+SurfaceList ProceduralSurface::expandNow(double detail, DiagnosticSink& sink) const {
+  const RiContext::ProceduralState& state = *state_;
+  const std::string request =
+      kind_ == ProceduralKind::DelayedReadArchive ? "Procedural \"DelayedReadArchive\"" : "Procedural \"RunProgram\"";
+  auto fail = [&](const std::string& message) {
+    sink.error(loc(), request, message);
+    return SurfaceList{};
+  };
+  if (state.depth > state.limits.maxProceduralDepth)
+    return fail("procedurals nested deeper than " + std::to_string(state.limits.maxProceduralDepth) +
+                " levels (does an archive load itself?); not expanded");
+  switch (kind_) {
+    case ProceduralKind::DelayedReadArchive: {
+      if (!state.files) return fail("no file system to read " + quote(args_[0]) + " from");
+      const std::string path = resolveArchivePath(loc().file ? *loc().file : std::string(), args_[0]);
+      std::optional<std::string> text = state.files->read(path);
+      if (!text) return fail("cannot read archive " + quote(path));
+      return RiContext::expandInState(state, sink, [&](RiContext& ri) {
+        // Locations in the archive lead back to this request.
+        FileSystem& files = *state.files;
+        parseRibString(*text, path, ri, sink, files, state.parseLimits);
+      });
+    }
+    case ProceduralKind::RunProgram: {
+      ProgramOutput out = runProgram(args_[0], args_[1], detail, loc().file ? *loc().file : std::string(),
+                                     state.limits.runProgramSeconds, state.parseLimits.maxInflatedBytes);
+      if (!out.error.empty()) return fail(out.error);
+      const std::string name = args_[0] + " (RunProgram at " + loc().toString() + ")";
+      return RiContext::expandInState(state, sink, [&](RiContext& ri) {
+        FileSystem* files = state.files.get();
+        LocalFileSystem none;
+        parseRibString(out.rib, name, ri, sink, files ? *files : none, state.parseLimits);
+      });
+    }
+  }
+  return {};
+}
+
+// The camera-space box of the object-space bound [xmin xmax ymin ymax zmin zmax].
+Bound3 cameraBound(const glm::dmat4& cameraFromObject, const std::vector<double>& b) {
+  Bound3 out;
+  for (int c = 0; c < 8; ++c) {
+    const glm::dvec4 p = cameraFromObject * glm::dvec4(b[(c & 1) ? 1 : 0], b[(c & 2) ? 3 : 2], b[(c & 4) ? 5 : 4], 1);
+    out.extend(glm::vec3(glm::dvec3(p) / p.w));
+  }
+  // Rounding to float: the bound must hold what lies on it.
+  const float pad = 1e-6f * (std::abs(out.min.x) + std::abs(out.min.y) + std::abs(out.min.z) + std::abs(out.max.x) +
+                             std::abs(out.max.y) + std::abs(out.max.z));
+  out.pad(pad);
+  return out;
+}
+
+}  // namespace
+
+void RiContext::setProceduralInput(std::shared_ptr<FileSystem> files, const ParseLimits& limits) {
+  proceduralFiles_ = std::move(files);
+  proceduralLimits_ = limits;
+}
+
+std::shared_ptr<const RiContext::ProceduralState> RiContext::proceduralState() const {
+  auto state = std::make_shared<ProceduralState>();
+  state->limits = limits_;
+  state->declarations = declarations_;
+  state->options = options_;
+  state->attributes = attributes_;
+  state->ctm = ctm_;
+  state->cameraFromWorld = cameraFromWorld_;
+  state->coordinateSystems = coordinateSystems_;
+  state->lights = lights_;
+  state->lightHandles = lightHandles_;
+  state->objects = objects_;
+  state->files = proceduralFiles_;
+  state->parseLimits = proceduralLimits_;
+  state->depth = proceduralDepth_ + 1;
+  return state;
+}
+
+SurfaceList RiContext::expandInState(const ProceduralState& state, DiagnosticSink& sink,
+                                     const std::function<void(RiContext&)>& parse) {
+  RiContext ri(
+      sink, [](Scene&) {}, state.limits);
+  ri.declarations_ = state.declarations;
+  ri.options_ = state.options;
+  ri.attributes_ = state.attributes;
+  ri.ctm_ = state.ctm;
+  ri.cameraFromWorld_ = state.cameraFromWorld;
+  ri.coordinateSystems_ = state.coordinateSystems;
+  ri.lights_ = state.lights;
+  ri.lightHandles_ = state.lightHandles;
+  ri.objects_ = state.objects;
+  ri.proceduralFiles_ = state.files;
+  ri.proceduralLimits_ = state.parseLimits;
+  ri.proceduralDepth_ = state.depth;
+  // In the world, with no block of its own: what the archive opens it must close.
+  ri.inWorld_ = true;
+  parse(ri);
+  return std::move(ri.surfaces_);
+}
+
+// Procedural name [args] [xmin xmax ymin ymax zmin zmax]
+void RiContext::procedural(RequestArgs& args) {
+  const std::string name = args.choice("procedural", {"DelayedReadArchive", "RunProgram", "DynamicLoad"});
+  // The RISpec C interface a loaded object would call back into is not
+  // there yet.
+  if (name == "DynamicLoad") args.fail("DynamicLoad is not supported yet; the procedural is skipped");
+  const FileLoc argsAt = args.nextLoc();
+  const Value& value = args.value("the procedural's arguments");
+  std::vector<std::string> strings;
+  if (value.kind == Value::Kind::StringArray)
+    strings = value.strings;
+  else if (value.kind == Value::Kind::String)
+    strings = {value.string};
+  else
+    args.fail(argsAt, "expected an array of strings, got " + value.describe());
+  const size_t wanted = name == "DelayedReadArchive" ? 1 : 2;
+  if (strings.size() < wanted)
+    args.fail(argsAt, name + " takes " + std::to_string(wanted) + " string" + (wanted == 1 ? "" : "s") + ", got " +
+                          std::to_string(strings.size()));
+  const FileLoc boundAt = args.nextLoc();
+  const std::vector<double> bound = args.numberArray("the bound");
+  if (bound.size() != 6) args.fail(boundAt, "the bound takes 6 numbers, got " + std::to_string(bound.size()));
+  for (double b : bound)
+    if (!std::isfinite(b)) args.fail(boundAt, "the bound is not finite");
+  args.expectEnd();
+  const ProceduralKind kind =
+      name == "DelayedReadArchive" ? ProceduralKind::DelayedReadArchive : ProceduralKind::RunProgram;
+  SurfaceList made;
+  made.push_back(std::make_unique<ProceduralSurface>(proceduralState(), args.loc(), kind, std::move(strings),
+                                                     cameraBound(ctm_, bound)));
+  addSurfaces(std::move(made));
+}
+
+void expandForShipping(const SurfaceList& surfaces, DiagnosticSink& sink) {
+  for (const auto& surface : surfaces) {
+    const auto* procedural = dynamic_cast<const ProceduralSurface*>(surface.get());
+    if (!procedural) continue;
+    if (procedural->kind() == ProceduralKind::RunProgram)
+      throw RibError(procedural->loc(), "Procedural",
+                     "RunProgram " + quote(procedural->args()[0]) +
+                         " cannot run on the render farm: its servers read only the scene's files and run no "
+                         "program of the scene's; render this scene with reyes");
+    if (const SurfaceList* made = procedural->expand(0, sink)) expandForShipping(*made, sink);
+  }
+}
+
+}  // namespace reyes
