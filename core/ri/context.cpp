@@ -1,4 +1,5 @@
 #include "core/ri/context.h"
+#include "core/util/quote.h"
 
 #include <unordered_map>
 
@@ -169,7 +170,21 @@ void RiContext::run(Request& request, const RequestEntry& entry) {
   if (entry.kind == Kind::Option && inWorld_)
     throw RibError(request.loc, request.name, "options cannot change inside WorldBegin/WorldEnd; ignored");
   RequestArgs args(request, declarations_, sink_);
-  (this->*entry.handler)(args);
+  if (entry.kind != Kind::Geometry || attributes_->name.empty()) {
+    (this->*entry.handler)(args);
+    return;
+  }
+  // A message about a primitive names it by its Attribute "identifier" "name".
+  try {
+    (this->*entry.handler)(args);
+  } catch (const RibError& e) {
+    const Diagnostic& d = e.diagnostic();
+    throw RibError(d.loc, primitiveLabel(d.request.empty() ? request.name : d.request), d.message, d.severity);
+  }
+}
+
+std::string RiContext::primitiveLabel(const std::string& request) const {
+  return attributes_->name.empty() ? request : request + " " + quote(attributes_->name);
 }
 
 Attributes& RiContext::editAttributes() {

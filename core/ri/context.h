@@ -68,6 +68,8 @@ class RiContext : public RequestHandler {
   // Warns about blocks still open at the end of the input and closes them
   // (an unclosed world is not rendered).
   void endOfInput(const FileLoc& where) override;
+  // Option "searchpath" "archive" as it stands.
+  std::vector<std::string> archiveSearchPath() const override { return options_.archiveSearchPath; }
 
   // The current state, for tools and tests.
   const Options& options() const { return options_; }
@@ -131,6 +133,8 @@ class RiContext : public RequestHandler {
   // Copy-on-write: the attributes primitives already hold never change.
   Attributes& editAttributes();
   void addSurfaces(SurfaceList&& surfaces);
+  // "Sphere", or `Sphere "name"` under Attribute "identifier" "name".
+  std::string primitiveLabel(const std::string& request) const;
   // Runs a geometry factory with the current attributes and transformation.
   void addPrimitive(RequestArgs& args, const ParamList& params,
                     const std::function<void(const PrimitiveSetup&, SurfaceList&)>& factory);

@@ -53,12 +53,12 @@ void RiContext::addPrimitive(RequestArgs& args, const ParamList& params,
   factory(setup, built);
   warnUnusedParams(params, args.name(), args.name(), sink_);
   // Meaningless input is accepted but said so.
-  if (singular(ctm_))
-    sink_.warning(args.loc(), args.name(), "the current transformation is singular (it flattens space)");
+  const std::string label = primitiveLabel(args.name());
+  if (singular(ctm_)) sink_.warning(args.loc(), label, "the current transformation is singular (it flattens space)");
   if (built.empty())
-    sink_.warning(args.loc(), args.name(), "the primitive has no area; nothing to render");
+    sink_.warning(args.loc(), label, "the primitive has no area; nothing to render");
   else if (degenerateFaces > 0)
-    sink_.warning(args.loc(), args.name(),
+    sink_.warning(args.loc(), label,
                   std::to_string(degenerateFaces) + " face(s) with no area were dropped");
   addSurfaces(std::move(built));
 }

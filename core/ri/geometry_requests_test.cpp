@@ -133,6 +133,16 @@ size_t surfacesOf(const std::string& geometry, std::string* error = nullptr) {
   return run.scenes.empty() ? 0 : run.scenes[0].surfaces.size();
 }
 
+TEST(GeometryRequests, MessagesNameThePrimitiveByItsIdentifier) {
+  testing::RiRun run(
+      "WorldBegin\nAttributeBegin\nAttribute \"identifier\" \"name\" [\"ball\"]\nSphere 1 2\n"
+      "Disk 0 0 360\nAttributeEnd\nSphere 1 2\nWorldEnd\n");
+  EXPECT_EQ(run.errors(), (std::vector<std::string>{"t.rib:4:1: error: Sphere \"ball\": expected 4 numbers, got 2",
+                                                    "t.rib:7:1: error: Sphere: expected 4 numbers, got 2"}));
+  EXPECT_EQ(run.warnings(),
+            std::vector<std::string>{"t.rib:5:1: warning: Disk \"ball\": the primitive has no area; nothing to render"});
+}
+
 TEST(PointsRequest, OneDiscPerPointOfWidth) {
   EXPECT_EQ(surfacesOf("Points \"P\" [0 0 0  1 0 0  2 0 0]"), 3u);
   EXPECT_EQ(surfacesOf("Points \"P\" [0 0 0  1 0 0] \"width\" [0 1]"), 1u) << "a point of no width has no area";

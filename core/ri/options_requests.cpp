@@ -258,6 +258,9 @@ void RiContext::option(RequestArgs& args) {
       }
     }
     options_.sampleSeed = uint32_t(seed);
+  } else if (name == "searchpath" && params.find("archive")) {
+    options_.archiveSearchPath = expandSearchPath(params.getString("archive", ""), options_.archiveSearchPath);
+    for (const Param& p : params.params()) p.used = true;
   } else if (name == "searchpath" || name == "statistics") {
     // Built-in shaders need no search path; statistics are not kept yet.
     for (const Param& p : params.params()) p.used = true;

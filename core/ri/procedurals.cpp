@@ -72,8 +72,14 @@ SurfaceList ProceduralSurface::expandNow(double detail, DiagnosticSink& sink) co
   switch (kind_) {
     case ProceduralKind::DelayedReadArchive: {
       if (!state.files) return fail("no file system to read " + quote(args_[0]) + " from");
-      const std::string path = resolveArchivePath(loc().file ? *loc().file : std::string(), args_[0]);
-      std::optional<std::string> text = state.files->read(path);
+      std::string path;
+      std::optional<std::string> text;
+      for (const std::string& candidate :
+           archiveCandidates(loc().file ? *loc().file : std::string(), args_[0], state.options.archiveSearchPath)) {
+        text = state.files->read(candidate);
+        path = candidate;
+        if (text) break;
+      }
       if (!text) return fail("cannot read archive " + quote(path));
       return RiContext::expandInState(state, sink, [&](RiContext& ri) {
         // Locations in the archive lead back to this request.

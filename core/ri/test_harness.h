@@ -30,6 +30,7 @@ struct RiRun {
       void endOfInput(const FileLoc& where) override {
         if (closeAtEnd) ri.endOfInput(where);
       }
+      std::vector<std::string> archiveSearchPath() const override { return ri.archiveSearchPath(); }
     } forward(*context, closeAtEnd);
     parsed = parseRibString(text, "t.rib", forward, sink, files);
   }

@@ -27,4 +27,40 @@ std::string resolveArchivePath(const std::string& includingFile, const std::stri
   return (directory / archive).lexically_normal().string();
 }
 
+std::vector<std::string> archiveCandidates(const std::string& includingFile, const std::string& path,
+                                           const std::vector<std::string>& searchPath) {
+  if (std::filesystem::path(path).is_absolute() || searchPath.empty())
+    return {resolveArchivePath(includingFile, path)};
+  std::vector<std::string> out;
+  for (const std::string& directory : searchPath) {
+    const std::string candidate = directory.empty() ? resolveArchivePath(includingFile, path)
+                                                    : (std::filesystem::path(directory) / path).lexically_normal().string();
+    bool seen = false;
+    for (const std::string& c : out) seen = seen || c == candidate;
+    if (!seen) out.push_back(candidate);
+  }
+  return out;
+}
+
+std::vector<std::string> expandSearchPath(const std::string& text, const std::vector<std::string>& previous) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t end = std::min(text.find(':', start), text.size());
+    const std::string entry = text.substr(start, end - start);
+    if (entry == "@") {
+      out.push_back("");
+    } else if (entry == "&") {
+      if (previous.empty())
+        out.push_back("");
+      else
+        out.insert(out.end(), previous.begin(), previous.end());
+    } else if (!entry.empty()) {
+      out.push_back(entry);
+    }
+    start = end + 1;
+  }
+  return out;
+}
+
 }  // namespace reyes

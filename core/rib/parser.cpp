@@ -241,10 +241,21 @@ bool RibParser::readArchive(const Request& request, int depth) {
                 "more than " + std::to_string(limits_.maxArchiveReads) + " archives read in one parse");
     return true;
   }
-  std::string path = resolveArchivePath(*request.loc.file, written);
-  std::optional<std::string> text = files_.read(path);
+  const std::vector<std::string> candidates =
+      archiveCandidates(*request.loc.file, written, handler_.archiveSearchPath());
+  std::string path;
+  std::optional<std::string> text;
+  for (const std::string& candidate : candidates) {
+    text = files_.read(candidate);
+    if (text) {
+      path = candidate;
+      break;
+    }
+  }
   if (!text) {
-    sink_.error(request.loc, request.name, "cannot read archive " + quote(path));
+    std::string tried = quote(candidates[0]);
+    for (size_t k = 1; k < candidates.size(); ++k) tried += (k + 1 == candidates.size() ? " or " : ", ") + quote(candidates[k]);
+    sink_.error(request.loc, request.name, "cannot read archive " + tried);
     return true;
   }
   return parseText(*text, path, std::make_shared<const FileLoc>(request.loc), depth + 1, nullptr);

@@ -26,6 +26,21 @@ TEST(ResolveArchivePath, RelativeToTheIncludingFilesDirectory) {
   EXPECT_EQ(resolveArchivePath("scenes/main.rib", "/abs/a.rib"), "/abs/a.rib");
 }
 
+TEST(ArchiveSearchPath, AtIsTheDefaultAndAmpersandThePreviousPath) {
+  EXPECT_EQ(expandSearchPath("@", {}), std::vector<std::string>{""});
+  EXPECT_EQ(expandSearchPath("/lib:@::rel", {}), (std::vector<std::string>{"/lib", "", "rel"}));
+  EXPECT_EQ(expandSearchPath("/new:&", {"/a", "/b"}), (std::vector<std::string>{"/new", "/a", "/b"}));
+  EXPECT_EQ(expandSearchPath("&:/new", {}), (std::vector<std::string>{"", "/new"})) << "no previous path: the default";
+}
+
+TEST(ArchiveSearchPath, CandidatesInOrder) {
+  EXPECT_EQ(archiveCandidates("scenes/main.rib", "a.rib", {}), std::vector<std::string>{"scenes/a.rib"});
+  EXPECT_EQ(archiveCandidates("scenes/main.rib", "a.rib", {"/lib", "", "rel/"}),
+            (std::vector<std::string>{"/lib/a.rib", "scenes/a.rib", "rel/a.rib"}));
+  EXPECT_EQ(archiveCandidates("scenes/main.rib", "/abs/a.rib", {"/lib"}), std::vector<std::string>{"/abs/a.rib"});
+  EXPECT_EQ(archiveCandidates("main.rib", "a.rib", {"", "."}), std::vector<std::string>{"a.rib"}) << "once each";
+}
+
 TEST(ReadArchive, RequestsOfTheArchiveComeInPlaceWithTheirIncludeChain) {
   MemoryFileSystem files;
   files.add("scenes/main.rib", "WorldBegin\nReadArchive \"parts/a.rib\"\nWorldEnd\n");

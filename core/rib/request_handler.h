@@ -2,6 +2,9 @@
 // What the parser hands requests to. The parser knows no graphics state; the
 // RenderMan interface (core/ri RiContext) is one handler, a RIB filter could
 // be another.
+#include <string>
+#include <vector>
+
 #include "core/rib/request.h"
 
 namespace reyes {
@@ -17,6 +20,10 @@ class RequestHandler {
   // Called once when the top-level text was read to its end without a syntax
   // error, with the location just past its last byte (to report open blocks).
   virtual void endOfInput(const FileLoc& /*where*/) {}
+  // Where a relative ReadArchive path is looked for (archiveCandidates in
+  // filesystem.h), as the handler's state has it now; empty: beside the
+  // including file.
+  virtual std::vector<std::string> archiveSearchPath() const { return {}; }
 };
 
 // Accepts and ignores everything (syntax checks, fuzzing).

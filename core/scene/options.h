@@ -52,6 +52,10 @@ struct Options {
   int gridSize = 256;                       // Option "limits" "gridsize": max micropolygons per grid
   int eyeSplits = 10;                       // Option "limits" "eyesplits"
   float relativeDetail = 1;
+  // Option "searchpath" "archive", expanded (expandSearchPath): where a
+  // relative ReadArchive path is looked for, in order; "" is the including
+  // file's directory. Empty: that alone.
+  std::vector<std::string> archiveSearchPath;
 };
 
 }  // namespace reyes
