@@ -2,11 +2,10 @@
 // image plane, so it projects to a circle under perspective too), of
 // diameter "width" (varying, one per point) or "constantwidth", default 1, in
 // object space. A disc is a Surface like any other: bound, split, diced to
-// the shading rate. u sweeps the angle, v runs from the rim (0) to the centre
-// (1), as on a Disk. Primitive variables are constant over each disc: the
-// uniform value, or the point's own varying / vertex value.
+// the shading rate, with (u, v) over the disc as a square mapped onto it.
+// Primitive variables are constant over each disc: the uniform value, or
+// the point's own varying / vertex value.
 #include <cmath>
-#include <numbers>
 
 #include "core/geometry/primvar_reader.h"
 #include "core/util/diagnostics.h"
@@ -20,37 +19,36 @@ class PointDisc final : public Surface {
   PointDisc(const PrimitiveSetup& setup, const glm::dvec3& centre, double radius)
       : Surface(setup.attributes, setup.loc, setup.request), centre_(centre), radius_(radius) {
     setCameraFromObject(setup.cameraFromObject);
-    // The outside faces the eye (-z) whatever the orientation: along
-    // +cross(dPdu, dPdv) unless rightHanded(), when along -cross.
-    turn_ = rightHanded() ? 2 * std::numbers::pi : -2 * std::numbers::pi;
+    // The outside faces the eye (-z) whatever the orientation: it lies along
+    // +cross(dPdu, dPdv) unless rightHanded(), when along -cross; mirroring x
+    // turns the cross product over.
+    side_ = rightHanded() ? 1.0 : -1.0;
   }
 
   void evaluate(const float* u, const float* v, size_t n, SurfaceSamples& out) const override {
-    // cross(dPdu, dPdv) = turn r^2 (1-v) (0, 0, 1): N is its direction.
-    const glm::vec3 normal(0, 0, turn_ > 0 ? 1.0f : -1.0f);
+    // cross(dPdu, dPdv) points along (0, 0, side) (it vanishes only at the
+    // four corners): N is that direction.
+    const glm::vec3 normal(0, 0, float(side_));
     for (size_t k = 0; k < n; ++k) {
-      double c, s;
-      angle(u[k], c, s);
-      const double rho = radius_ * (1.0 - double(v[k]));
-      out.P[k] = glm::vec3(centre_ + glm::dvec3(rho * c, rho * s, 0));
-      out.dPdu[k] = glm::vec3(glm::dvec3(-s, c, 0) * (turn_ * rho));
-      out.dPdv[k] = glm::vec3(glm::dvec3(-c, -s, 0) * radius_);
+      glm::dvec2 p, du, dv;
+      squareToDisc(u[k], v[k], p, du, dv);
+      out.P[k] = glm::vec3(centre_ + radius_ * glm::dvec3(side_ * p.x, p.y, 0));
+      out.dPdu[k] = glm::vec3(radius_ * glm::dvec3(side_ * du.x, du.y, 0));
+      out.dPdv[k] = glm::vec3(radius_ * glm::dvec3(side_ * dv.x, dv.y, 0));
       if (!out.N.empty()) out.N[k] = normal;
     }
   }
   void evaluatePositions(const float* u, const float* v, size_t n, glm::vec3* P) const override {
     for (size_t k = 0; k < n; ++k) {
-      double c, s;
-      angle(u[k], c, s);
-      const double rho = radius_ * (1.0 - double(v[k]));
-      P[k] = glm::vec3(centre_ + glm::dvec3(rho * c, rho * s, 0));
+      glm::dvec2 p, du, dv;
+      squareToDisc(u[k], v[k], p, du, dv);
+      P[k] = glm::vec3(centre_ + radius_ * glm::dvec3(side_ * p.x, p.y, 0));
     }
   }
   bool hasAnalyticNormal() const override { return true; }
 
   // Exact: the piece lies in the disc's square (a piece's own box would be
-  // tighter, but the square costs no trigonometry and pieces of a small disc
-  // are rare).
+  // tighter, but pieces of a small disc are rare).
   Bound3 bound(const UvRect& r) const override {
     if (r.u0 == 0 && r.u1 == 1 && r.v0 == 0 && r.v1 == 1) {
       // Widened for the rounding of positions to float.
@@ -66,19 +64,22 @@ class PointDisc final : public Surface {
   }
 
  private:
-  // theta = turn u: u == 0 and u == 1 give cos 1, sin 0 exactly, closing the rim.
-  void angle(float u, double& c, double& s) const {
-    if (u == 0.0f || u == 1.0f) {
-      c = 1, s = 0;
-      return;
-    }
-    c = std::cos(turn_ * double(u));
-    s = std::sin(turn_ * double(u));
+  // The unit square onto the unit disc (the elliptical grid mapping): with
+  // a = 2u - 1, b = 2v - 1, p = (a sqrt(1 - b^2/2), b sqrt(1 - a^2/2)). Its
+  // edges are the circle's four quarters and its corners lie on the circle,
+  // so even a disc diced to one micropolygon covers its inscribed square (a
+  // polar (angle, radius) parameterisation would collapse to a sliver).
+  static void squareToDisc(float u, float v, glm::dvec2& p, glm::dvec2& dPdu, glm::dvec2& dPdv) {
+    const double a = 2.0 * u - 1.0, b = 2.0 * v - 1.0;
+    const double sa = std::sqrt(1.0 - 0.5 * b * b), sb = std::sqrt(1.0 - 0.5 * a * a);  // both >= 1/sqrt(2)
+    p = glm::dvec2(a * sa, b * sb);
+    dPdu = 2.0 * glm::dvec2(sa, -0.5 * a * b / sb);
+    dPdv = 2.0 * glm::dvec2(-0.5 * a * b / sa, sb);
   }
 
   glm::dvec3 centre_;
   double radius_;
-  double turn_ = 0;
+  double side_ = 1;
 };
 
 // The primitive variables of point k: constant over its disc.
