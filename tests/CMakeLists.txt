@@ -27,6 +27,10 @@ reyes_layer_tests(ri_tests reyes_ri ri)
 reyes_layer_tests(render_tests reyes_core scene render film io)
 # io_test_util.h reads images back through OpenImageIO.
 target_link_libraries(render_tests PRIVATE PkgConfig::OIIO)
+# The gzip tests compress their input with zlib.
+find_package(ZLIB REQUIRED)
+target_link_libraries(rib_tests PRIVATE ZLIB::ZLIB)
+target_link_libraries(render_tests PRIVATE ZLIB::ZLIB)
 
 # The reyes command end to end.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)

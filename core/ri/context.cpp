@@ -1,4 +1,5 @@
 #include "core/ri/context.h"
+#include "core/util/quote.h"
 
 #include <unordered_map>
 
@@ -95,6 +96,9 @@ const RiContext::RequestEntry* RiContext::findRequest(const std::string& name) {
       {"GeneralPolygon", {&RiContext::generalPolygon, K::Geometry}},
       {"PointsPolygons", {&RiContext::pointsPolygons, K::Geometry}},
       {"PointsGeneralPolygons", {&RiContext::pointsGeneralPolygons, K::Geometry}},
+      {"Points", {&RiContext::points, K::Geometry}},
+      {"Curves", {&RiContext::curves, K::Geometry}},
+      {"Procedural", {&RiContext::procedural, K::Geometry}},
       // Retained geometry, motion, declarations.
       {"ObjectBegin", {&RiContext::objectBegin, K::ObjectBlock}},
       {"ObjectEnd", {&RiContext::objectEnd, K::ObjectBlock}},
@@ -120,11 +124,8 @@ const RiContext::RequestEntry* RiContext::findRequest(const std::string& name) {
       {"TrimCurve", {&RiContext::unsupported, K::Unsupported}},
       {"SubdivisionMesh", {&RiContext::unsupported, K::Unsupported}},
       {"HierarchicalSubdivisionMesh", {&RiContext::unsupported, K::Unsupported}},
-      {"Curves", {&RiContext::unsupported, K::Unsupported}},
-      {"Points", {&RiContext::unsupported, K::Unsupported}},
       {"Blobby", {&RiContext::unsupported, K::Unsupported}},
       {"Geometry", {&RiContext::unsupported, K::Unsupported}},
-      {"Procedural", {&RiContext::unsupported, K::Unsupported}},
       {"SolidBegin", {&RiContext::unsupported, K::Unsupported}},
       {"SolidEnd", {&RiContext::unsupported, K::Unsupported}},
       {"Deformation", {&RiContext::unsupported, K::Unsupported}},
@@ -176,7 +177,21 @@ void RiContext::run(Request& request, const RequestEntry& entry) {
   if (entry.kind == Kind::Option && inWorld_)
     throw RibError(request.loc, request.name, "options cannot change inside WorldBegin/WorldEnd; ignored");
   RequestArgs args(request, declarations_, sink_);
-  (this->*entry.handler)(args);
+  if (entry.kind != Kind::Geometry || attributes_->name.empty()) {
+    (this->*entry.handler)(args);
+    return;
+  }
+  // A message about a primitive names it by its Attribute "identifier" "name".
+  try {
+    (this->*entry.handler)(args);
+  } catch (const RibError& e) {
+    const Diagnostic& d = e.diagnostic();
+    throw RibError(d.loc, primitiveLabel(d.request.empty() ? request.name : d.request), d.message, d.severity);
+  }
+}
+
+std::string RiContext::primitiveLabel(const std::string& request) const {
+  return attributes_->name.empty() ? request : request + " " + quote(attributes_->name);
 }
 
 Attributes& RiContext::editAttributes() {

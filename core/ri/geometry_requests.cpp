@@ -1,4 +1,4 @@
-// Geometric primitives: quadrics, patches and polygons, built by the factories
+// Geometric primitives: quadrics, patches, polygons, points and curves, built by the factories
 // of core/geometry/primitives.h under the current attributes and
 // transformation (cameraFromObject = the current transformation).
 #include <algorithm>
@@ -51,18 +51,19 @@ void RiContext::addPrimitive(RequestArgs& args, const ParamList& params,
     return;
   }
   PrimitiveSetup setup = setupFor(args, attributes_, ctm_);
+  setup.orthographic = options_.projection != "perspective";
   int degenerateFaces = 0;
   setup.degenerateFaces = &degenerateFaces;
   SurfaceList built;
   factory(setup, built);
   warnUnusedParams(params, args.name(), args.name(), sink_);
   // Meaningless input is accepted but said so.
-  if (singular(ctm_))
-    sink_.warning(args.loc(), args.name(), "the current transformation is singular (it flattens space)");
+  const std::string label = primitiveLabel(args.name());
+  if (singular(ctm_)) sink_.warning(args.loc(), label, "the current transformation is singular (it flattens space)");
   if (built.empty())
-    sink_.warning(args.loc(), args.name(), "the primitive has no area; nothing to render");
+    sink_.warning(args.loc(), label, "the primitive has no area; nothing to render");
   else if (degenerateFaces > 0)
-    sink_.warning(args.loc(), args.name(),
+    sink_.warning(args.loc(), label,
                   std::to_string(degenerateFaces) + " face(s) with no area were dropped");
   addSurfaces(std::move(built));
 }
@@ -191,6 +192,24 @@ void RiContext::pointsGeneralPolygons(RequestArgs& args) {
   ParamList params = args.params();
   addPrimitive(args, params, [&](const PrimitiveSetup& setup, SurfaceList& built) {
     makePointsGeneralPolygons(setup, nloops, nvertices, vertices, params, built);
+  });
+}
+
+// Points ...parameterlist... ("P" required; "width" or "constantwidth")
+void RiContext::points(RequestArgs& args) {
+  ParamList params = args.params();
+  addPrimitive(args, params,
+               [&](const PrimitiveSetup& setup, SurfaceList& built) { makePoints(setup, params, built); });
+}
+
+// Curves type [nvertices] wrap ...parameterlist...
+void RiContext::curves(RequestArgs& args) {
+  std::string type = args.choice("curve type", {"linear", "cubic"});
+  std::vector<int> nvertices = counts(args, "the vertex counts", 1);
+  std::string wrap = args.choice("wrap", {"periodic", "nonperiodic"});
+  ParamList params = args.params();
+  addPrimitive(args, params, [&](const PrimitiveSetup& setup, SurfaceList& built) {
+    makeCurves(setup, type, nvertices, wrap, params, built);
   });
 }
 
