@@ -28,6 +28,9 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(core)
 add_subdirectory(reyes)
+# The Shading Language compiler and the standard shaders it compiles.
+add_subdirectory(slc)
+add_subdirectory(shaders)
 # The render farm: wire messages, shared transport, server, dispatcher.
 add_subdirectory(proto)
 add_subdirectory(farm)

@@ -36,9 +36,18 @@ target_link_libraries(reyes_geometry PUBLIC reyes_base)
 # Built-in shaders and lights over grids.
 reyes_layer(reyes_shading shading)
 target_link_libraries(reyes_shading PUBLIC reyes_geometry)
+# The Shading Language: preprocessor (libmcpp), compiler, byte-code format and
+# the grid interpreter behind the shading interfaces.
+find_library(MCPP_LIBRARY mcpp REQUIRED)
+find_path(MCPP_INCLUDE_DIR mcpp_lib.h REQUIRED)
+reyes_layer(reyes_sl sl)
+target_link_libraries(reyes_sl PUBLIC reyes_shading PRIVATE ${MCPP_LIBRARY})
+target_include_directories(reyes_sl PRIVATE ${MCPP_INCLUDE_DIR})
+# Where the standard shaders (shaders/*.sl) are compiled to at build time.
+target_compile_definitions(reyes_sl PRIVATE NETREYES_STANDARD_SHADER_DIR="${CMAKE_BINARY_DIR}/shaders")
 # The RenderMan interface: graphics state, requests to a Scene.
 reyes_layer(reyes_ri ri)
-target_link_libraries(reyes_ri PUBLIC reyes_rib reyes_geometry reyes_shading)
+target_link_libraries(reyes_ri PUBLIC reyes_rib reyes_geometry reyes_shading reyes_sl)
 # Bucketing, split/dice, hiding, filtering and the film. No image I/O here:
 # render servers link this without OpenImageIO, whose couple of hundred
 # shared libraries cost each process about 0.2 s of start-up.

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev libtiff-dev libpng-dev
-  libglm-dev libtbb-dev libcli11-dev libfmt-dev
+  libglm-dev libtbb-dev libcli11-dev libfmt-dev libmcpp-dev
   libgtest-dev libgmock-dev
   libzmq3-dev cppzmq-dev libsodium-dev libprotobuf-dev protobuf-compiler zlib1g-dev
   clang libclang-rt-14-dev valgrind

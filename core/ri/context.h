@@ -29,6 +29,7 @@
 #include "core/rib/request_handler.h"
 #include "core/scene/options.h"
 #include "core/scene/scene.h"
+#include "core/sl/sl_shader.h"
 #include "core/util/diagnostics.h"
 
 namespace reyes {
@@ -122,6 +123,8 @@ class RiContext : public RequestHandler {
   static const char* beginRequestName(BlockKind kind);  // "AttributeBegin", ...
   void finishWorld(const FileLoc& loc);
   // An Info diagnostic, the first time `key` is seen.
+  // The spaces and error reporter of a Shading Language shader made now.
+  sl::ShaderSetup slSetup() const;
   void infoOnce(const std::string& key, const FileLoc& loc, const std::string& request, const std::string& message);
 
   // block_requests.cpp

@@ -258,8 +258,22 @@ void RiContext::option(RequestArgs& args) {
       }
     }
     options_.sampleSeed = uint32_t(seed);
-  } else if (name == "searchpath" || name == "statistics") {
-    // Built-in shaders need no search path; statistics are not kept yet.
+  } else if (name == "searchpath") {
+    for (const Param& p : params.params()) {
+      p.used = true;
+      if (p.name == "shader" && p.strings.size() == 1) {
+        // "&" is the path before this request.
+        std::string path = p.strings[0], previous = options_.shaderSearchPath.empty() ? "&" : options_.shaderSearchPath;
+        for (size_t at = path.find('&'); at != std::string::npos; at = path.find('&', at + previous.size()))
+          path.replace(at, 1, previous);
+        options_.shaderSearchPath = path;
+      } else {
+        infoOnce("Option searchpath " + p.name, args.loc(), args.name(),
+                 "searchpath " + quote(p.name) + " is not supported; ignored");
+      }
+    }
+  } else if (name == "statistics") {
+    // Statistics are not kept yet.
     for (const Param& p : params.params()) p.used = true;
     infoOnce("Option " + name, args.loc(), args.name(), quote(name) + " is not supported; ignored");
   } else {

@@ -1,13 +1,50 @@
 // Shaders: Surface, LightSource / AreaLightSource and Illuminate, through the
-// built-in shader factories of core/shading.
+// built-in shader factories of core/shading, or, for a name that is not
+// built in, a Shading Language shader found on the shader search path
+// (core/sl/shader_search.h).
 #include <algorithm>
 
 #include "core/ri/context.h"
 #include "core/ri/request_args.h"
 #include "core/shading/shader.h"
+#include "core/sl/error.h"
+#include "core/sl/shader_search.h"
+#include "core/sl/sl_shader.h"
 #include "core/util/quote.h"
 
 namespace reyes {
+
+namespace {
+
+// The compiled shader `name` of `kind` ("surface", "light"), or null when none
+// is on the search path. A shader that does not compile, or is of another
+// kind, fails the request with the compiler's message.
+std::shared_ptr<const sl::Program> findSlShader(const std::string& name, const std::string& kind,
+                                                const std::string& searchPath, const FileLoc& at, RequestArgs& args) {
+  std::optional<sl::FoundShader> found;
+  try {
+    found = sl::findShader(name, searchPath, at.file ? *at.file : std::string());
+  } catch (const sl::SlError& e) {
+    args.fail(at, "shader " + quote(name) + ": " + e.what());
+  }
+  if (!found) return nullptr;
+  if (found->program->kind != kind)
+    args.fail(at, "shader " + quote(name) + " (" + found->path + ") is a " + found->program->kind + " shader, not a " +
+                      kind + " shader");
+  return found->program;
+}
+
+}  // namespace
+
+sl::ShaderSetup RiContext::slSetup() const {
+  sl::ShaderSetup setup;
+  setup.cameraFromShader = ctm_;
+  setup.cameraFromWorld = cameraFromWorld_;
+  setup.namedSpaces = coordinateSystems_;
+  DiagnosticSink* sink = &sink_;
+  setup.report = [sink](const FileLoc& loc, const std::string& message) { sink->error(loc, "shader", message); };
+  return setup;
+}
 
 // Surface "name" ...parameterlist...
 void RiContext::surface(RequestArgs& args) {
@@ -15,6 +52,9 @@ void RiContext::surface(RequestArgs& args) {
   std::string name = args.string("a shader name");
   ParamList params = args.params();
   std::shared_ptr<const SurfaceShader> shader = makeSurfaceShader(name, params, args.loc());
+  if (!shader)
+    if (auto program = findSlShader(name, "surface", options_.shaderSearchPath, at, args))
+      shader = sl::makeSlSurface(program, params, slSetup(), args.loc());
   if (!shader) args.fail(at, "unknown surface shader " + quote(name) + "; the current surface is kept");
   warnUnusedParams(params, args.name(), quote(name), sink_);
   editAttributes().surface = std::move(shader);
@@ -32,6 +72,9 @@ void RiContext::lightSource(RequestArgs& args) {
     sink_.warnOnce("AreaLightSource", args.loc(), args.name(),
                    "area lights are not supported yet; treated as a LightSource");
   std::shared_ptr<const LightShader> light = makeLightShader(name, params, ctm_, args.loc());
+  if (!light)
+    if (auto program = findSlShader(name, "light", options_.shaderSearchPath, at, args))
+      light = sl::makeSlLight(program, params, slSetup(), args.loc());
   if (!light) args.fail(at, "unknown light shader " + quote(name) + "; ignored");
   warnUnusedParams(params, args.name(), quote(name), sink_);
   lights_.push_back(light);

@@ -48,6 +48,10 @@ struct Options {
   std::string hider = "hidden";
   ParamList hiderParams;
 
+  // Option "searchpath" "shader": where Surface and LightSource look for
+  // compiled or source shaders (empty: the RIB's directory, then the standard library).
+  std::string shaderSearchPath;
+
   int bucketWidth = 16, bucketHeight = 16;  // Option "limits" "bucketsize"
   int gridSize = 256;                       // Option "limits" "gridsize": max micropolygons per grid
   int eyeSplits = 10;                       // Option "limits" "eyesplits"

@@ -1,0 +1,755 @@
+#include "core/sl/builtins.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/shading/derivatives.h"
+#include "core/shading/illuminance.h"
+#include "core/shading/shader.h"
+#include "core/sl/noise.h"
+
+namespace reyes::sl {
+
+Base baseOfCode(char code) {
+  switch (code) {
+    case 'f': return Base::Float;
+    case 'c': return Base::Color;
+    case 'p': return Base::Point;
+    case 'v': return Base::Vector;
+    case 'n': return Base::Normal;
+    case 'm': return Base::Matrix;
+    case 's': return Base::String;
+    default: return Base::Void;
+  }
+}
+
+namespace {
+
+using A = float* const*;
+constexpr float kPi = 3.14159265358979f;
+
+// ---- grid helpers ----
+std::vector<glm::vec3> triples(Machine& M, int32_t r) {
+  std::vector<glm::vec3> out(M.size());
+  const size_t vs = M.vstep(r);
+  const float *x = M.ptr(r, 0, 0), *y = M.ptr(r, 0, 1), *z = M.ptr(r, 0, 2);
+  for (size_t i = 0; i < M.size(); ++i) out[i] = glm::vec3(x[i * vs], y[i * vs], z[i * vs]);
+  return out;
+}
+std::vector<float> floats(Machine& M, int32_t r) {
+  std::vector<float> out(M.size());
+  const size_t vs = M.vstep(r);
+  const float* x = M.ptr(r);
+  for (size_t i = 0; i < M.size(); ++i) out[i] = x[i * vs];
+  return out;
+}
+void store(Machine& M, int32_t r, const std::vector<glm::vec3>& v, const Mask& m) {
+  const size_t vs = M.vstep(r);
+  for (int c = 0; c < 3; ++c) {
+    float* d = M.ptr(r, 0, c);
+    for (size_t i = 0; i < M.size(); ++i)
+      if (m[i]) d[i * vs] = v[i][c];
+  }
+}
+void store(Machine& M, int32_t r, const std::vector<float>& v, const Mask& m) {
+  const size_t vs = M.vstep(r);
+  float* d = M.ptr(r);
+  for (size_t i = 0; i < M.size(); ++i)
+    if (m[i]) d[i * vs] = v[i];
+}
+
+// Lights are computed once per grid with the shader's own run flags, before
+// any function narrows them; then the function runs with the current flags.
+struct LightScope {
+  ShadingContext& ctx;
+  std::vector<uint8_t> saved;
+  LightScope(ShadingContext& c, const Mask& m) : ctx(c), saved(c.runFlags()) {
+    for (size_t k = 0; k < ctx.lights().size(); ++k) ctx.light(k);
+    ctx.runFlags() = m;
+  }
+  ~LightScope() { ctx.runFlags() = saved; }
+};
+
+void gAmbient(Machine& M, const Instruction& in, const Mask& m) {
+  std::vector<glm::vec3> out(M.size(), glm::vec3(0.0f));
+  if (ShadingContext* ctx = M.env().shading) {
+    LightScope scope(*ctx, m);
+    ambient(*ctx, out);
+  }
+  store(M, in.dst, out, m);
+}
+void gDiffuse(Machine& M, const Instruction& in, const Mask& m) {
+  std::vector<glm::vec3> out(M.size(), glm::vec3(0.0f));
+  if (ShadingContext* ctx = M.env().shading) {
+    auto N = triples(M, in.args[0]);
+    for (auto& n : N) n = safeNormalize(n);
+    LightScope scope(*ctx, m);
+    diffuse(*ctx, VarRef<glm::vec3>(N), out);
+  }
+  store(M, in.dst, out, m);
+}
+void gSpecular(Machine& M, const Instruction& in, const Mask& m) {
+  std::vector<glm::vec3> out(M.size(), glm::vec3(0.0f));
+  if (ShadingContext* ctx = M.env().shading) {
+    auto N = triples(M, in.args[0]);
+    auto V = triples(M, in.args[1]);
+    for (auto& n : N) n = safeNormalize(n);
+    for (auto& v : V) v = safeNormalize(v);
+    LightScope scope(*ctx, m);
+    if (M.vstep(in.args[2]) == 0) {
+      specular(*ctx, VarRef<glm::vec3>(N), VarRef<glm::vec3>(V), M.ptr(in.args[2])[0], out);
+    } else {
+      const auto rough = floats(M, in.args[2]);
+      for (size_t k = 0; k < ctx->lights().size(); ++k) {
+        if (!ctx->lights()[k] || ctx->lights()[k]->isAmbient()) continue;
+        const auto& light = ctx->light(k);
+        for (size_t i = 0; i < M.size(); ++i) {
+          if (!m[i]) continue;
+          const glm::vec3 Ln = safeNormalize(light.L[i]);
+          if (!(glm::dot(Ln, N[i]) > 0.0f)) continue;
+          const float b = specularbrdf(Ln, N[i], V[i], specularExponent(std::max(rough[i], 0.0f)));
+          if (b > 0.0f) out[i] += light.Cl[i] * b;
+        }
+      }
+    }
+  }
+  store(M, in.dst, out, m);
+}
+void gPhong(Machine& M, const Instruction& in, const Mask& m) {
+  std::vector<glm::vec3> out(M.size(), glm::vec3(0.0f));
+  if (ShadingContext* ctx = M.env().shading) {
+    auto N = triples(M, in.args[0]);
+    auto V = triples(M, in.args[1]);
+    auto size = floats(M, in.args[2]);
+    LightScope scope(*ctx, m);
+    for (size_t k = 0; k < ctx->lights().size(); ++k) {
+      if (!ctx->lights()[k] || ctx->lights()[k]->isAmbient()) continue;
+      const auto& light = ctx->light(k);
+      for (size_t i = 0; i < M.size(); ++i) {
+        if (!m[i]) continue;
+        const glm::vec3 n = safeNormalize(N[i]), Ln = safeNormalize(light.L[i]);
+        if (!(glm::dot(Ln, n) > 0.0f)) continue;
+        const glm::vec3 I = -safeNormalize(V[i]);
+        const glm::vec3 R = I - 2.0f * glm::dot(I, n) * n;
+        const float c = glm::dot(R, Ln);
+        if (c > 0.0f) out[i] += light.Cl[i] * std::pow(c, size[i]);
+      }
+    }
+  }
+  store(M, in.dst, out, m);
+}
+
+// ---- derivatives ----
+void gDuDv(Machine& M, const Instruction& in, const Mask& m, bool isU) {
+  const ShadingGrid* g = M.env().grid;
+  const bool triple = M.program().regs[size_t(in.args[0])].components() == 3;
+  if (!g || g->size() != M.size() || M.vstep(in.args[0]) == 0) {
+    if (triple) store(M, in.dst, std::vector<glm::vec3>(M.size(), glm::vec3(0.0f)), m);
+    else store(M, in.dst, std::vector<float>(M.size(), 0.0f), m);
+    return;
+  }
+  if (triple) {
+    auto x = triples(M, in.args[0]);
+    std::vector<glm::vec3> out(M.size());
+    if (isU) Du(*g, x, out, m);
+    else Dv(*g, x, out, m);
+    store(M, in.dst, out, m);
+  } else {
+    auto x = floats(M, in.args[0]);
+    std::vector<float> out(M.size());
+    if (isU) Du(*g, x, out, m);
+    else Dv(*g, x, out, m);
+    store(M, in.dst, out, m);
+  }
+}
+void gDu(Machine& M, const Instruction& in, const Mask& m) { gDuDv(M, in, m, true); }
+void gDv(Machine& M, const Instruction& in, const Mask& m) { gDuDv(M, in, m, false); }
+
+// dP/du x dP/dv, oriented like Ng (the grid knows no handedness of its own).
+std::vector<glm::vec3> normalOf(Machine& M, int32_t reg, const Mask& m, bool scaled) {
+  const ShadingGrid* g = M.env().grid;
+  std::vector<glm::vec3> out(M.size(), glm::vec3(0.0f));
+  if (!g || g->size() != M.size()) return out;
+  auto P = triples(M, reg);
+  std::vector<glm::vec3> du(M.size()), dv(M.size());
+  Du(*g, P, du);
+  Dv(*g, P, dv);
+  double agree = 0.0;
+  for (size_t i = 0; i < M.size(); ++i) {
+    out[i] = glm::cross(du[i], dv[i]);
+    if (scaled) out[i] *= (g->du > 0 ? g->du : 1.0f) * (g->dv > 0 ? g->dv : 1.0f);
+    if (g->Ng.present()) agree += double(glm::dot(out[i], g->Ng[i]));
+  }
+  if (agree < 0.0)
+    for (auto& n : out) n = -n;
+  return out;
+}
+void gCalculatenormal(Machine& M, const Instruction& in, const Mask& m) {
+  store(M, in.dst, normalOf(M, in.args[0], m, false), m);
+}
+void gArea(Machine& M, const Instruction& in, const Mask& m) {
+  auto n = normalOf(M, in.args[0], m, true);
+  std::vector<float> a(M.size());
+  for (size_t i = 0; i < a.size(); ++i) a[i] = glm::length(n[i]);
+  store(M, in.dst, a, m);
+}
+
+// ---- spaces ----
+bool cameraFrom(Machine& M, const Instruction& in, const std::string& space, glm::dmat4& out) {
+  if (space == "current" || space == "camera" || space.empty()) {
+    out = glm::dmat4(1.0);
+    return true;
+  }
+  if (space == "shader") {
+    out = M.env().cameraFromShader;
+    return true;
+  }
+  if (space == "world") {
+    out = M.env().cameraFromWorld;
+    return true;
+  }
+  if (M.env().namedSpace && M.env().namedSpace(space, out)) return true;
+  M.fail(in, "unknown coordinate system \"" + space + "\"; the identity is used");
+  out = glm::dmat4(1.0);
+  return false;
+}
+
+enum class Kind { Point, Vector, Normal };
+void applyTransform(Machine& M, const Instruction& in, const Mask& m, const glm::dmat4& T, int32_t src, Kind kind) {
+  const glm::dmat4 N = glm::transpose(glm::inverse(T));
+  auto v = triples(M, src);
+  for (size_t i = 0; i < v.size(); ++i) {
+    const glm::dvec3 x(v[i]);
+    glm::dvec3 r;
+    if (kind == Kind::Point) {
+      const glm::dvec4 h = T * glm::dvec4(x, 1.0);
+      r = glm::dvec3(h) / (h.w != 0.0 ? h.w : 1.0);
+    } else if (kind == Kind::Vector) {
+      r = glm::dmat3(T) * x;
+    } else {
+      r = glm::dmat3(N) * x;
+    }
+    v[i] = glm::vec3(r);
+  }
+  store(M, in.dst, v, m);
+}
+template <Kind K>
+void gTransformTo(Machine& M, const Instruction& in, const Mask& m) {
+  glm::dmat4 c;
+  cameraFrom(M, in, M.str(in.args[0]), c);
+  applyTransform(M, in, m, glm::inverse(c), in.args[1], K);
+}
+template <Kind K>
+void gTransformFromTo(Machine& M, const Instruction& in, const Mask& m) {
+  glm::dmat4 from, to;
+  cameraFrom(M, in, M.str(in.args[0]), from);
+  cameraFrom(M, in, M.str(in.args[1]), to);
+  applyTransform(M, in, m, glm::inverse(to) * from, in.args[2], K);
+}
+// A Shading Language matrix is row-major with row vectors, which is GLM's
+// column-major storage with column vectors.
+glm::dmat4 matrixAt(Machine& M, int32_t r) {
+  glm::dmat4 out;
+  double* p = glm::value_ptr(out);
+  for (int k = 0; k < 16; ++k) p[k] = M.ptr(r, 0, k)[0];
+  return out;
+}
+template <Kind K>
+void gTransformMatrix(Machine& M, const Instruction& in, const Mask& m) {
+  applyTransform(M, in, m, matrixAt(M, in.args[0]), in.args[1], K);
+}
+void gMatrixFrom(Machine& M, const Instruction& in, const Mask& m) {
+  glm::dmat4 c;
+  cameraFrom(M, in, M.str(in.args[0]), c);
+  const glm::dmat4 r = c * matrixAt(M, in.args[1]);
+  const double* p = glm::value_ptr(r);
+  for (int k = 0; k < 16; ++k) M.ptr(in.dst, 0, k)[0] = float(p[k]);
+}
+
+// ---- colour spaces ----
+glm::vec3 hsvToRgb(glm::vec3 c) {
+  float h = c.x - std::floor(c.x), s = c.y, v = c.z;
+  if (s <= 0.0f) return glm::vec3(v);
+  h *= 6.0f;
+  const int i = int(h) % 6;
+  const float f = h - float(int(h)), p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  switch (i) {
+    case 0: return {v, t, p};
+    case 1: return {q, v, p};
+    case 2: return {p, v, t};
+    case 3: return {p, q, v};
+    case 4: return {t, p, v};
+    default: return {v, p, q};
+  }
+}
+glm::vec3 rgbToHsv(glm::vec3 c) {
+  const float mx = std::max({c.x, c.y, c.z}), mn = std::min({c.x, c.y, c.z}), d = mx - mn;
+  float h = 0.0f;
+  const float s = mx > 0.0f ? d / mx : 0.0f;
+  if (d > 0.0f) {
+    if (mx == c.x) h = (c.y - c.z) / d;
+    else if (mx == c.y) h = 2.0f + (c.z - c.x) / d;
+    else h = 4.0f + (c.x - c.y) / d;
+    h /= 6.0f;
+    if (h < 0.0f) h += 1.0f;
+  }
+  return {h, s, mx};
+}
+glm::vec3 hslToRgb(glm::vec3 c) {
+  const float h = c.x, s = c.y, l = c.z;
+  const float v = l <= 0.5f ? l * (1 + s) : l + s - l * s;
+  if (v <= 0.0f) return glm::vec3(0.0f);
+  const float sv = (v - l) / v;
+  return hsvToRgb({h, sv, v});
+}
+glm::vec3 rgbToHsl(glm::vec3 c) {
+  const float mx = std::max({c.x, c.y, c.z}), mn = std::min({c.x, c.y, c.z});
+  const float l = 0.5f * (mx + mn);
+  const glm::vec3 hsv = rgbToHsv(c);
+  float s = 0.0f;
+  if (mx > mn) s = l <= 0.5f ? (mx - mn) / (mx + mn) : (mx - mn) / (2.0f - mx - mn);
+  return {hsv.x, s, l};
+}
+// Rec. 709 primaries, D65 white.
+const glm::mat3 kXyzFromRgb = glm::transpose(glm::mat3(0.412453f, 0.357580f, 0.180423f, 0.212671f, 0.715160f,
+                                                       0.072169f, 0.019334f, 0.119193f, 0.950227f));
+const glm::mat3 kYiqFromRgb =
+    glm::transpose(glm::mat3(0.299f, 0.587f, 0.114f, 0.596f, -0.275f, -0.321f, 0.212f, -0.523f, 0.311f));
+
+bool toRgb(const std::string& space, glm::vec3 c, glm::vec3& out) {
+  if (space == "rgb") out = c;
+  else if (space == "hsv") out = hsvToRgb(c);
+  else if (space == "hsl") out = hslToRgb(c);
+  else if (space == "XYZ" || space == "xyz") out = glm::inverse(kXyzFromRgb) * c;
+  else if (space == "YIQ") out = glm::inverse(kYiqFromRgb) * c;
+  else if (space == "xyY") {
+    const float Y = c.z, X = c.y > 0 ? c.x * Y / c.y : 0.0f, Z = c.y > 0 ? (1 - c.x - c.y) * Y / c.y : 0.0f;
+    out = glm::inverse(kXyzFromRgb) * glm::vec3(X, Y, Z);
+  } else return false;
+  return true;
+}
+bool fromRgb(const std::string& space, glm::vec3 c, glm::vec3& out) {
+  if (space == "rgb") out = c;
+  else if (space == "hsv") out = rgbToHsv(c);
+  else if (space == "hsl") out = rgbToHsl(c);
+  else if (space == "XYZ" || space == "xyz") out = kXyzFromRgb * c;
+  else if (space == "YIQ") out = kYiqFromRgb * c;
+  else if (space == "xyY") {
+    const glm::vec3 x = kXyzFromRgb * c;
+    const float s = x.x + x.y + x.z;
+    out = s > 0 ? glm::vec3(x.x / s, x.y / s, x.y) : glm::vec3(0.0f);
+  } else return false;
+  return true;
+}
+void colorConvert(Machine& M, const Instruction& in, const Mask& m, const std::string& from, const std::string& to,
+                  int32_t src) {
+  auto v = triples(M, src);
+  bool ok = true;
+  for (auto& c : v) {
+    glm::vec3 rgb;
+    ok = ok && toRgb(from, c, rgb) && fromRgb(to, rgb, c);
+  }
+  if (!ok) M.fail(in, "unknown colour space \"" + (toRgb(from, {}, v[0]) ? to : from) + "\"");
+  store(M, in.dst, v, m);
+}
+void gColorFrom(Machine& M, const Instruction& in, const Mask& m) {
+  colorConvert(M, in, m, M.str(in.args[0]), "rgb", in.args[1]);
+}
+void gCtransformTo(Machine& M, const Instruction& in, const Mask& m) {
+  colorConvert(M, in, m, "rgb", M.str(in.args[0]), in.args[1]);
+}
+void gCtransformFromTo(Machine& M, const Instruction& in, const Mask& m) {
+  colorConvert(M, in, m, M.str(in.args[0]), M.str(in.args[1]), in.args[2]);
+}
+
+// ---- strings ----
+std::string formatString(Machine& M, const Instruction& in, size_t first, size_t vertex) {
+  const std::string& f = M.str(in.args[0]);
+  std::string out;
+  size_t arg = first;
+  for (size_t k = 0; k < f.size(); ++k) {
+    if (f[k] != '%' || k + 1 >= f.size()) {
+      out += f[k];
+      continue;
+    }
+    const char c = f[++k];
+    if (c == '%') {
+      out += '%';
+      continue;
+    }
+    if (arg >= in.args.size()) {
+      out += '%';
+      out += c;
+      continue;
+    }
+    const int32_t r = in.args[arg++];
+    const Register& R = M.program().regs[size_t(r)];
+    char buf[64];
+    if (R.type.base == Base::String) {
+      out += M.str(r);
+    } else {
+      for (int comp = 0; comp < R.components(); ++comp) {
+        std::snprintf(buf, sizeof buf, "%g", double(M.ptr(r, 0, comp)[vertex * M.vstep(r)]));
+        out += (comp ? " " : "") + std::string(buf);
+      }
+    }
+  }
+  return out;
+}
+void gFormat(Machine& M, const Instruction& in, const Mask& m) { M.str(in.dst) = formatString(M, in, 1, 0); }
+void gConcat(Machine& M, const Instruction& in, const Mask& m) {
+  M.str(in.dst) = M.str(in.args[0]) + M.str(in.args[1]);
+}
+void gMatch(Machine& M, const Instruction& in, const Mask& m) {
+  // A substring test: the regular-expression syntax of match() is not supported yet.
+  M.ptr(in.dst)[0] = float(M.str(in.args[1]).find(M.str(in.args[0])) != std::string::npos);
+}
+void gPrintf(Machine& M, const Instruction& in, const Mask& m) {
+  if (!M.env().print) return;
+  for (size_t i = 0; i < M.size(); ++i) {
+    if (!m[i]) continue;
+    M.env().print(formatString(M, in, 1, i));
+    bool varying = false;
+    for (size_t k = 1; k < in.args.size(); ++k) varying |= M.vstep(in.args[k]) != 0;
+    if (!varying) break;
+  }
+}
+
+void gTextureMissing(Machine& M, const Instruction& in, const Mask& m) {
+  std::string name = M.program().callees[size_t(in.callee)];
+  name = name.substr(0, name.find('('));
+  M.fail(in, name + "() is not supported yet (texture lookups come with the texture system); the result is 0");
+  const Register& D = M.program().regs[size_t(in.dst)];
+  for (int c = 0; c < D.components(); ++c) {
+    float* d = M.ptr(in.dst, 0, c);
+    for (size_t i = 0; i < (D.varying ? M.size() : 1); ++i) d[i] = 0.0f;
+  }
+}
+
+void gRandom(Machine& M, const Instruction& in, const Mask& m) {
+  // Seeded by the vertex's position, so a grid shades the same wherever it is rendered.
+  const ShadingGrid* g = M.env().grid;
+  const Register& D = M.program().regs[size_t(in.dst)];
+  for (int c = 0; c < D.components(); ++c) {
+    float* d = M.ptr(in.dst, 0, c);
+    for (size_t i = 0; i < M.size(); ++i) {
+      if (!m[i]) continue;
+      glm::vec3 p = g && g->P.present() && g->size() == M.size() ? g->P[i] : glm::vec3(float(i));
+      d[i * M.vstep(in.dst)] = cellNoise(p.x * 7919.0f + float(c) * 13.0f, p.y * 7919.0f, p.z * 7919.0f);
+    }
+  }
+}
+
+// ---- scalar functions ----
+float smoothstepf(float lo, float hi, float x) {
+  if (x < lo) return 0.0f;
+  if (x >= hi) return 1.0f;
+  const float t = (x - lo) / (hi - lo);
+  return t * t * (3.0f - 2.0f * t);
+}
+void norm3(A a, float* r) {
+  const glm::vec3 v = safeNormalize(glm::vec3(a[0][0], a[0][1], a[0][2]));
+  r[0] = v.x, r[1] = v.y, r[2] = v.z;
+}
+float len3(const float* v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+float dot3(const float* a, const float* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// Catmull-Rom spline through the values (the default basis of spline()).
+float catmullRom(float t, const float* const* knots, int n, int comp) {
+  const int segs = n - 3;
+  if (segs < 1) return knots[0][comp];
+  t = std::clamp(t, 0.0f, 1.0f) * float(segs);
+  int s = std::min(int(t), segs - 1);
+  const float u = t - float(s);
+  const float p0 = knots[s][comp], p1 = knots[s + 1][comp], p2 = knots[s + 2][comp], p3 = knots[s + 3][comp];
+  return 0.5f * ((2 * p1) + (-p0 + p2) * u + (2 * p0 - 5 * p1 + 4 * p2 - p3) * u * u + (-p0 + 3 * p1 - 3 * p2 + p3) * u * u * u);
+}
+
+void vnoise(float x, float y, float z, float* r) {
+  r[0] = perlinNoise(x, y, z);
+  r[1] = perlinNoise(x + 31.416f, y + 47.853f, z + 12.679f);
+  r[2] = perlinNoise(x + 93.989f, y + 67.345f, z + 54.321f);
+}
+
+#define S(...) [](A a, float* r) { __VA_ARGS__; }
+
+std::vector<Builtin> makeTable() {
+  std::vector<Builtin> t = {
+      {"radians", 'f', "f", S(r[0] = a[0][0] * (kPi / 180.0f))},
+      {"degrees", 'f', "f", S(r[0] = a[0][0] * (180.0f / kPi))},
+      {"sin", 'f', "f", S(r[0] = std::sin(a[0][0]))},
+      {"cos", 'f', "f", S(r[0] = std::cos(a[0][0]))},
+      {"tan", 'f', "f", S(r[0] = std::tan(a[0][0]))},
+      {"asin", 'f', "f", S(r[0] = std::asin(a[0][0]))},
+      {"acos", 'f', "f", S(r[0] = std::acos(a[0][0]))},
+      {"atan", 'f', "f", S(r[0] = std::atan(a[0][0]))},
+      {"atan", 'f', "ff", S(r[0] = std::atan2(a[0][0], a[1][0]))},
+      {"pow", 'f', "ff", S(r[0] = std::pow(a[0][0], a[1][0]))},
+      {"exp", 'f', "f", S(r[0] = std::exp(a[0][0]))},
+      {"sqrt", 'f', "f", S(r[0] = std::sqrt(a[0][0]))},
+      {"inversesqrt", 'f', "f", S(r[0] = 1.0f / std::sqrt(a[0][0]))},
+      {"log", 'f', "f", S(r[0] = std::log(a[0][0]))},
+      {"log", 'f', "ff", S(r[0] = std::log(a[0][0]) / std::log(a[1][0]))},
+      {"mod", 'f', "ff", S(r[0] = a[0][0] - a[1][0] * std::floor(a[0][0] / a[1][0]))},
+      {"abs", 'f', "f", S(r[0] = std::fabs(a[0][0]))},
+      {"sign", 'f', "f", S(r[0] = a[0][0] > 0 ? 1.0f : a[0][0] < 0 ? -1.0f : 0.0f)},
+      {"floor", 'f', "f", S(r[0] = std::floor(a[0][0]))},
+      {"ceil", 'f', "f", S(r[0] = std::ceil(a[0][0]))},
+      {"round", 'f', "f", S(r[0] = std::round(a[0][0]))},
+      {"min", 'f', "ff", S(r[0] = std::min(a[0][0], a[1][0]))},
+      {"max", 'f', "ff", S(r[0] = std::max(a[0][0], a[1][0]))},
+      {"min", 'f', "fff", S(r[0] = std::min({a[0][0], a[1][0], a[2][0]}))},
+      {"max", 'f', "fff", S(r[0] = std::max({a[0][0], a[1][0], a[2][0]}))},
+      {"clamp", 'f', "fff", S(r[0] = std::min(std::max(a[0][0], a[1][0]), a[2][0]))},
+      {"step", 'f', "ff", S(r[0] = a[1][0] < a[0][0] ? 0.0f : 1.0f)},
+      {"smoothstep", 'f', "fff", S(r[0] = smoothstepf(a[0][0], a[1][0], a[2][0]))},
+      {"mix", 'f', "fff", S(r[0] = a[0][0] * (1 - a[2][0]) + a[1][0] * a[2][0])},
+      // filterstep(edge, x[, x2]): a step antialiased over the width of x (here
+      // the box filter of width |Du(x) du| + |Dv(x) dv| is not known per vertex:
+      // the unfiltered step until the texture filters arrive).
+      {"filterstep", 'f', "ff", S(r[0] = a[1][0] < a[0][0] ? 0.0f : 1.0f)},
+      {"filterstep", 'f', "fff", S(r[0] = a[2][0] <= a[0][0] ? 0.0f : a[1][0] >= a[0][0] ? 1.0f
+                                          : (a[2][0] - a[0][0]) / (a[2][0] - a[1][0]))},
+      {"length", 'f', "v", S(r[0] = len3(a[0]))},
+      {"distance", 'f', "pp", S(float d[3] = {a[0][0] - a[1][0], a[0][1] - a[1][1], a[0][2] - a[1][2]}; r[0] = len3(d))},
+      {"normalize", 'v', "v", S(norm3(a, r))},
+      {"normalize", 'n', "n", S(norm3(a, r))},
+      {"faceforward", 'n', "nv", nullptr, nullptr},  // filled below: needs Ng
+      {"faceforward", 'n', "nvn", S(const float s = dot3(a[1], a[2]) > 0.0f ? -1.0f : 1.0f;
+                                    for (int c = 0; c < 3; ++c) r[c] = s * a[0][c])},
+      {"reflect", 'v', "vn", S(const float d = 2.0f * dot3(a[0], a[1]);
+                               for (int c = 0; c < 3; ++c) r[c] = a[0][c] - d * a[1][c])},
+      {"refract", 'v', "vnf", S(const float IdotN = dot3(a[0], a[1]); const float eta = a[2][0];
+                                const float k = 1 - eta * eta * (1 - IdotN * IdotN);
+                                for (int c = 0; c < 3; ++c) r[c] = k < 0 ? 0.0f : eta * a[0][c] - (eta * IdotN + std::sqrt(k)) * a[1][c])},
+      {"fresnel", 'x', "vnff!f!", S(
+           // Schlick-free exact dielectric Fresnel (RISpec), unpolarised.
+           const float eta = a[2][0]; const float c = std::fabs(dot3(a[0], a[1]));
+           float g2 = 1.0f / (eta * eta) - 1.0f + c * c;
+           if (g2 < 0) { a[3][0] = 1; a[4][0] = 0; return; }
+           const float g = std::sqrt(g2); const float A = (g - c) / (g + c), B = (c * (g + c) - 1) / (c * (g - c) + 1);
+           const float kr = 0.5f * A * A * (1 + B * B); a[3][0] = std::min(kr, 1.0f); a[4][0] = 1 - a[3][0];
+           (void)r)},
+      {"ptlined", 'f', "ppp", S(
+           float d[3], e[3]; for (int c = 0; c < 3; ++c) { d[c] = a[1][c] - a[0][c]; e[c] = a[2][c] - a[0][c]; }
+           const float dd = dot3(d, d); float tt = dd > 0 ? std::clamp(dot3(e, d) / dd, 0.0f, 1.0f) : 0.0f;
+           for (int c = 0; c < 3; ++c) e[c] -= tt * d[c]; r[0] = len3(e))},
+      {"xcomp", 'f', "p", S(r[0] = a[0][0])},
+      {"ycomp", 'f', "p", S(r[0] = a[0][1])},
+      {"zcomp", 'f', "p", S(r[0] = a[0][2])},
+      {"comp", 'f', "cf", S(r[0] = a[0][std::clamp(int(a[1][0]), 0, 2)])},
+      {"comp", 'f', "pf", S(r[0] = a[0][std::clamp(int(a[1][0]), 0, 2)])},
+      {"comp", 'f', "mff", S(r[0] = a[0][std::clamp(int(a[1][0]), 0, 3) * 4 + std::clamp(int(a[2][0]), 0, 3)])},
+      {"setcomp", 'x', "c!ff", S(a[0][std::clamp(int(a[1][0]), 0, 2)] = a[2][0]; (void)r)},
+      {"setcomp", 'x', "p!ff", S(a[0][std::clamp(int(a[1][0]), 0, 2)] = a[2][0]; (void)r)},
+      {"setxcomp", 'x', "p!f", S(a[0][0] = a[1][0]; (void)r)},
+      {"setycomp", 'x', "p!f", S(a[0][1] = a[1][0]; (void)r)},
+      {"setzcomp", 'x', "p!f", S(a[0][2] = a[1][0]; (void)r)},
+      {"determinant", 'f', "m", S(glm::mat4 m; for (int k = 0; k < 16; ++k) (&m[0][0])[k] = a[0][k]; r[0] = glm::determinant(m))},
+      {"noise", 'f', "f", S(r[0] = perlinNoise(a[0][0], 0.37f, 0.71f))},
+      {"noise", 'f', "ff", S(r[0] = perlinNoise(a[0][0], a[1][0], 0.71f))},
+      {"noise", 'f', "p", S(r[0] = perlinNoise(a[0][0], a[0][1], a[0][2]))},
+      {"noise", 'f', "pf", S(r[0] = perlinNoise(a[0][0] + 0.59f * a[1][0], a[0][1] + 0.31f * a[1][0], a[0][2] + 0.43f * a[1][0]))},
+      {"noise", 'c', "f", S(vnoise(a[0][0], 0.37f, 0.71f, r))},
+      {"noise", 'c', "p", S(vnoise(a[0][0], a[0][1], a[0][2], r))},
+      {"noise", 'p', "f", S(vnoise(a[0][0], 0.37f, 0.71f, r))},
+      {"noise", 'p', "ff", S(vnoise(a[0][0], a[1][0], 0.71f, r))},
+      {"noise", 'p', "p", S(vnoise(a[0][0], a[0][1], a[0][2], r))},
+      {"noise", 'v', "p", S(vnoise(a[0][0], a[0][1], a[0][2], r))},
+      {"noise", 'c', "ff", S(vnoise(a[0][0], a[1][0], 0.71f, r))},
+      {"pnoise", 'f', "ff", S(r[0] = perlinNoise(a[0][0], 0.37f, 0.71f, std::max(1, int(std::round(a[1][0])))))},
+      {"pnoise", 'f', "pp", S(r[0] = perlinNoise(a[0][0], a[0][1], a[0][2], int(std::round(a[1][0])),
+                                                  int(std::round(a[1][1])), int(std::round(a[1][2]))))},
+      {"cellnoise", 'f', "f", S(r[0] = cellNoise(a[0][0], 0.0f, 0.0f))},
+      {"cellnoise", 'f', "ff", S(r[0] = cellNoise(a[0][0], a[1][0], 0.0f))},
+      {"cellnoise", 'f', "p", S(r[0] = cellNoise(a[0][0], a[0][1], a[0][2]))},
+      {"cellnoise", 'c', "p", S(r[0] = cellNoise(a[0][0], a[0][1], a[0][2]); r[1] = cellNoise(a[0][0] + 101, a[0][1], a[0][2]);
+                                r[2] = cellNoise(a[0][0] + 211, a[0][1], a[0][2]))},
+      {"cellnoise", 'p', "p", S(r[0] = cellNoise(a[0][0], a[0][1], a[0][2]); r[1] = cellNoise(a[0][0] + 101, a[0][1], a[0][2]);
+                                r[2] = cellNoise(a[0][0] + 211, a[0][1], a[0][2]))},
+  };
+  // Triple versions of the component-wise functions.
+  for (char code : {'c', 'p', 'v', 'n'}) {
+    const char* one = code == 'c' ? "c" : code == 'p' ? "p" : code == 'v' ? "v" : "n";
+    (void)one;
+  }
+  const char* tripleSigs[][3] = {{"c", "cc", "ccc"}, {"p", "pp", "ppp"}, {"v", "vv", "vvv"}, {"n", "nn", "nnn"}};
+  const char tripleRet[] = {'c', 'p', 'v', 'n'};
+  for (int k = 0; k < 4; ++k) {
+    const char R = tripleRet[k];
+    t.push_back({"mix", R, k == 0 ? "ccf" : k == 1 ? "ppf" : k == 2 ? "vvf" : "nnf",
+                 S(for (int c = 0; c < 3; ++c) r[c] = a[0][c] * (1 - a[2][0]) + a[1][c] * a[2][0])});
+    t.push_back({"mix", R, tripleSigs[k][2], S(for (int c = 0; c < 3; ++c) r[c] = a[0][c] * (1 - a[2][c]) + a[1][c] * a[2][c])});
+    t.push_back({"min", R, tripleSigs[k][1], S(for (int c = 0; c < 3; ++c) r[c] = std::min(a[0][c], a[1][c]))});
+    t.push_back({"max", R, tripleSigs[k][1], S(for (int c = 0; c < 3; ++c) r[c] = std::max(a[0][c], a[1][c]))});
+    t.push_back({"clamp", R, tripleSigs[k][2], S(for (int c = 0; c < 3; ++c) r[c] = std::min(std::max(a[0][c], a[1][c]), a[2][c]))});
+    t.push_back({"abs", R, tripleSigs[k][0], S(for (int c = 0; c < 3; ++c) r[c] = std::fabs(a[0][c]))});
+    t.push_back({"floor", R, tripleSigs[k][0], S(for (int c = 0; c < 3; ++c) r[c] = std::floor(a[0][c]))});
+    t.push_back({"mod", R, tripleSigs[k][1], S(for (int c = 0; c < 3; ++c) r[c] = a[0][c] - a[1][c] * std::floor(a[0][c] / a[1][c]))});
+    t.push_back({"smoothstep", R, tripleSigs[k][2], S(for (int c = 0; c < 3; ++c) r[c] = smoothstepf(a[0][c], a[1][c], a[2][c]))});
+    t.push_back({"step", R, tripleSigs[k][1], S(for (int c = 0; c < 3; ++c) r[c] = a[1][c] < a[0][c] ? 0.0f : 1.0f)});
+  }
+  // spline(t, k0, k1, ...) in the Catmull-Rom basis, for 4 to 16 knots.
+  static std::vector<std::string> splineSigs;
+  splineSigs.reserve(64);
+  for (char code : {'f', 'c', 'p'}) {
+    for (int n = 4; n <= 16; ++n) {
+      splineSigs.push_back("f" + std::string(size_t(n), code));
+      Builtin b{"spline", code, splineSigs.back().c_str(), nullptr};
+      t.push_back(b);
+    }
+  }
+  const Builtin grids[] = {
+      {"ambient", 'c', "", nullptr, gAmbient, true},
+      {"diffuse", 'c', "n", nullptr, gDiffuse, true},
+      {"specular", 'c', "nvf", nullptr, gSpecular, true},
+      {"phong", 'c', "nvf", nullptr, gPhong, true},
+      {"Du", 'f', "f", nullptr, gDu, true},
+      {"Dv", 'f', "f", nullptr, gDv, true},
+      {"Du", 'v', "p", nullptr, gDu, true},
+      {"Dv", 'v', "p", nullptr, gDv, true},
+      {"Du", 'c', "c", nullptr, gDu, true},
+      {"Dv", 'c', "c", nullptr, gDv, true},
+      {"area", 'f', "p", nullptr, gArea, true},
+      {"calculatenormal", 'n', "p", nullptr, gCalculatenormal, true},
+      {"transform", 'p', "sp", nullptr, gTransformTo<Kind::Point>},
+      {"transform", 'p', "ssp", nullptr, gTransformFromTo<Kind::Point>},
+      {"transform", 'p', "mp", nullptr, gTransformMatrix<Kind::Point>},
+      {"vtransform", 'v', "sv", nullptr, gTransformTo<Kind::Vector>},
+      {"vtransform", 'v', "ssv", nullptr, gTransformFromTo<Kind::Vector>},
+      {"vtransform", 'v', "mv", nullptr, gTransformMatrix<Kind::Vector>},
+      {"ntransform", 'n', "sn", nullptr, gTransformTo<Kind::Normal>},
+      {"ntransform", 'n', "ssn", nullptr, gTransformFromTo<Kind::Normal>},
+      {"ntransform", 'n', "mn", nullptr, gTransformMatrix<Kind::Normal>},
+      {"__matrixfrom", 'm', "sm", nullptr, gMatrixFrom},
+      {"__colorfrom", 'c', "sc", nullptr, gColorFrom},
+      {"ctransform", 'c', "sc", nullptr, gCtransformTo},
+      {"ctransform", 'c', "ssc", nullptr, gCtransformFromTo},
+      {"concat", 's', "ss", nullptr, gConcat},
+      {"match", 'f', "ss", nullptr, gMatch},
+      {"random", 'f', "", nullptr, gRandom, true},
+      {"random", 'c', "", nullptr, gRandom, true},
+      {"random", 'p', "", nullptr, gRandom, true},
+  };
+  for (const Builtin& b : grids) t.push_back(b);
+  // format and printf take any arguments after the format string: 0 to 8 of
+  // them, each a float, a colour or a string.
+  static std::vector<std::string> varargSigs;
+  varargSigs.reserve(1024);
+  std::vector<std::string> tails = {""};
+  for (int n = 1; n <= 4; ++n) {
+    std::vector<std::string> next;
+    for (auto& tail : tails)
+      if (int(tail.size()) == n - 1)
+        for (char c : {'f', 'c', 'p', 's', 'v', 'n'}) next.push_back(tail + c);
+    tails.insert(tails.end(), next.begin(), next.end());
+  }
+  for (auto& tail : tails) {
+    varargSigs.push_back("s" + tail);
+    t.push_back({"format", 's', varargSigs.back().c_str(), nullptr, gFormat});
+    t.push_back({"printf", 'x', varargSigs.back().c_str(), nullptr, gPrintf});
+  }
+  // Texture lookups: compiled now, an error at render time until the texture system.
+  static std::vector<std::string> texSigs;
+  texSigs.reserve(256);
+  for (const char* fn : {"texture", "environment", "shadow"}) {
+    for (const char* base : {"s", "sp", "sf", "sff", "spp", "spppp", "sffffffff", "spf", "sfff"}) {
+      for (char ret : {'f', 'c'}) {
+        texSigs.push_back(base);
+        t.push_back({fn, ret, texSigs.back().c_str(), nullptr, gTextureMissing});
+      }
+      for (const char* opt : {"sf", "sfsf", "ss", "sfsfsf"}) {
+        texSigs.push_back(std::string(base) + opt);
+        t.push_back({fn, 'f', texSigs.back().c_str(), nullptr, gTextureMissing});
+        t.push_back({fn, 'c', texSigs.back().c_str(), nullptr, gTextureMissing});
+      }
+    }
+  }
+  t.push_back({"textureinfo", 'f', "ssf!", nullptr, gTextureMissing});
+  t.push_back({"textureinfo", 'f', "ssp!", nullptr, gTextureMissing});
+  t.push_back({"textureinfo", 'f', "ssm!", nullptr, gTextureMissing});
+  return t;
+}
+
+#undef S
+
+}  // namespace
+
+const std::vector<Builtin>& builtins() {
+  static const std::vector<Builtin> table = makeTable();
+  return table;
+}
+
+const Builtin* findBuiltin(const std::string& signature) {
+  static const std::map<std::string, const Builtin*> index = [] {
+    std::map<std::string, const Builtin*> m;
+    for (const Builtin& b : builtins()) m.emplace(b.signature(), &b);
+    return m;
+  }();
+  auto it = index.find(signature);
+  return it == index.end() ? nullptr : it->second;
+}
+
+void callBuiltin(const Builtin& b, Machine& M, const Instruction& in, const Mask& m) {
+  if (b.grid) {
+    b.grid(M, in, m);
+    return;
+  }
+  const Program& P = M.program();
+  // Output arguments: which argument positions are written back.
+  std::vector<bool> isOut;
+  for (const char* p = b.args; *p; ++p) {
+    if (*p == '!') isOut.back() = true;
+    else isOut.push_back(false);
+  }
+  const size_t nargs = in.args.size();
+  bool varying = in.dst >= 0 && P.regs[size_t(in.dst)].varying;
+  for (size_t k = 0; k < nargs; ++k) varying |= isOut[k] && P.regs[size_t(in.args[k])].varying;
+  const size_t count = varying ? M.size() : 1;
+  float buf[20][16];
+  float* args[20];
+  float r[16] = {};
+  const bool isSpline = std::string(b.name) == "spline";
+  const bool isFaceforward = std::string(b.name) == "faceforward" && nargs == 2;
+  for (size_t i = 0; i < count; ++i) {
+    if (varying && !m[i]) continue;
+    for (size_t k = 0; k < nargs && k < 20; ++k) {
+      const int32_t reg = in.args[k];
+      const size_t vs = M.vstep(reg);
+      const int comps = P.regs[size_t(reg)].components();
+      for (int c = 0; c < comps; ++c) buf[k][c] = M.ptr(reg, 0, c)[i * vs];
+      if (comps == 1)
+        for (int c = 1; c < 3; ++c) buf[k][c] = buf[k][0];
+      args[k] = buf[k];
+    }
+    if (isSpline) {
+      const int comps = P.regs[size_t(in.dst)].components();
+      for (int c = 0; c < comps; ++c) r[c] = catmullRom(args[0][0], args + 1, int(nargs) - 1, c);
+    } else if (isFaceforward) {
+      // faceforward(N, I) uses Ng as the reference.
+      const ShadingGrid* g = M.env().grid;
+      glm::vec3 ng(args[0][0], args[0][1], args[0][2]);
+      if (g && g->Ng.present() && g->size() == M.size()) ng = g->Ng[i];
+      const float d = args[1][0] * ng.x + args[1][1] * ng.y + args[1][2] * ng.z;
+      for (int c = 0; c < 3; ++c) r[c] = d > 0.0f ? -args[0][c] : args[0][c];
+    } else if (b.scalar) {
+      b.scalar(args, r);
+    }
+    if (in.dst >= 0) {
+      const int32_t d = in.dst;
+      const size_t vs = M.vstep(d);
+      for (int c = 0; c < P.regs[size_t(d)].components(); ++c) M.ptr(d, 0, c)[i * vs] = r[c];
+    }
+    for (size_t k = 0; k < nargs; ++k) {
+      if (!isOut[k]) continue;
+      const int32_t reg = in.args[k];
+      const size_t vs = M.vstep(reg);
+      for (int c = 0; c < P.regs[size_t(reg)].components(); ++c) M.ptr(reg, 0, c)[i * vs] = buf[k][c];
+    }
+  }
+}
+
+}  // namespace reyes::sl

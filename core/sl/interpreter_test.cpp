@@ -1,0 +1,281 @@
+// The interpreter: operators and built-ins against double-precision
+// references, run-flag semantics against the same shader run one vertex at a
+// time, and the standard shaders written in the Shading Language against the
+// built-in C++ shaders.
+#include <cmath>
+#include <functional>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "core/shading/test_grids.h"
+#include "core/sl/sl_test_util.h"
+
+namespace reyes::sl {
+namespace {
+
+using namespace reyes::testing;
+using namespace reyes::sl::testing;
+using glm::dvec3;
+
+std::shared_ptr<const SurfaceShader> slSurface(std::shared_ptr<const Program> p, std::vector<Param> ps = {},
+                                               ShaderSetup setup = {}) {
+  return makeSlSurface(std::move(p), params(std::move(ps)), setup, FileLoc{});
+}
+
+// A grid of one vertex: vertex k of g.
+ShadingGrid oneVertex(const ShadingGrid& g, size_t k) {
+  ShadingGrid one;
+  one.resize(1, 1);
+  one.P.values[0] = g.P[k];
+  one.N.values[0] = g.N[k];
+  one.Ng.values[0] = g.Ng[k];
+  one.I.values[0] = g.I[k];
+  one.s.values[0] = g.s.present() ? g.s[k] : 0.0f;
+  one.t.values[0] = g.t.present() ? g.t[k] : 0.0f;
+  one.u.values[0] = g.u.present() ? g.u[k] : 0.0f;
+  one.v.values[0] = g.v.present() ? g.v[k] : 0.0f;
+  one.Cs.setUniform(g.Cs[k]);
+  one.Os.setUniform(g.Os[k]);
+  return one;
+}
+
+TEST(SlInterpreter, OperatorsAndFunctionsMatchDoublePrecision) {
+  auto p = compileText(
+      "surface ops() {\n"
+      "  float a = s * 4 - 2, b = t * 3 + 0.5;\n"
+      "  Ci = color(a + b * a - b / 3, pow(b, 1.5) + sin(a) * cos(b),\n"
+      "             smoothstep(-1, 1, a) + mix(a, b, 0.25) + clamp(a, -0.5, 0.5) + mod(a, 0.7));\n"
+      "  vector v = vector(a, b, 1), w = vector(b, -a, 2);\n"
+      "  Oi = color(v . w + length(v ^ w), atan(a, b) + sqrt(b) + exp(-b) + log(b),\n"
+      "             floor(a) + ceil(b) + abs(a) + sign(a) + (a < b ? 1 : 0) + (a >= 0 && b > 1 ? 10 : 0));\n"
+      "}\n",
+      "ops.sl");
+  ShadingGrid g = flatGrid(9, 8);  // t = j/7: b is never an integer, where ceil() jumps
+  shade(*slSurface(p), g, {});
+  for (size_t k = 0; k < g.size(); ++k) {
+    const double a = double(g.s[k]) * 4 - 2, b = double(g.t[k]) * 3 + 0.5;
+    auto ss = [](double lo, double hi, double x) {
+      if (x < lo) return 0.0;
+      if (x >= hi) return 1.0;
+      const double u = (x - lo) / (hi - lo);
+      return u * u * (3 - 2 * u);
+    };
+    const double m = a - 0.7 * std::floor(a / 0.7);
+    const double c0 = a + b * a - b / 3, c1 = std::pow(b, 1.5) + std::sin(a) * std::cos(b),
+                 c2 = ss(-1, 1, a) + (a * 0.75 + b * 0.25) + std::clamp(a, -0.5, 0.5) + m;
+    const dvec3 v(a, b, 1), w(b, -a, 2);
+    const double o0 = glm::dot(v, w) + glm::length(glm::cross(v, w));
+    const double o1 = std::atan2(a, b) + std::sqrt(b) + std::exp(-b) + std::log(b);
+    const double o2 = std::floor(a) + std::ceil(b) + std::fabs(a) + (a > 0 ? 1 : a < 0 ? -1 : 0) + (a < b ? 1 : 0) +
+                      (a >= 0 && b > 1 ? 10 : 0);
+    const double tol = 2e-5;
+    EXPECT_NEAR(g.Ci[k].x, c0, tol * (1 + std::fabs(c0))) << k;
+    EXPECT_NEAR(g.Ci[k].y, c1, tol * (1 + std::fabs(c1))) << k;
+    EXPECT_NEAR(g.Ci[k].z, c2, tol * (1 + std::fabs(c2))) << k;
+    EXPECT_NEAR(g.Oi[k].x, o0, tol * (1 + std::fabs(o0))) << k;
+    EXPECT_NEAR(g.Oi[k].y, o1, tol * (1 + std::fabs(o1))) << k;
+    EXPECT_NEAR(g.Oi[k].z, o2, tol * (1 + std::fabs(o2))) << k;
+  }
+}
+
+const char* kFlowShader =
+    "float triangle(float n) {\n"
+    "  float r = 0, k;\n"
+    "  for (k = 1; k <= n; k += 1) { if (k > 6) return r; r += k; }\n"
+    "  return r;\n"
+    "}\n"
+    "surface flow() {\n"
+    "  float acc = 0, i, j;\n"
+    "  for (i = 0; i < 10; i += 1) {\n"
+    "    if (i > s * 10) break;\n"
+    "    if (mod(i, 2) == 1) continue;\n"
+    "    j = 0;\n"
+    "    while (j < 5) {\n"
+    "      j += 1;\n"
+    "      if (j > t * 5) break;\n"
+    "      if (j == 2) continue;\n"
+    "      if (i == 8 && j == 4) break 2;\n"
+    "      acc += j;\n"
+    "    }\n"
+    "  }\n"
+    "  if (s > 0.5) { acc = -acc; } else if (t > 0.5) { acc *= 2; }\n"
+    "  Ci = color(acc, triangle(floor(s * 10)), 0);\n"
+    "}\n";
+
+// The same control flow in C++.
+dvec3 flowReference(double s, double t) {
+  double acc = 0;
+  for (double i = 0; i < 10; i += 1) {
+    if (i > s * 10) break;
+    if (std::fmod(i, 2) == 1) continue;
+    double j = 0;
+    bool out = false;
+    while (j < 5) {
+      j += 1;
+      if (j > t * 5) break;
+      if (j == 2) continue;
+      if (i == 8 && j == 4) {
+        out = true;
+        break;
+      }
+      acc += j;
+    }
+    if (out) break;
+  }
+  if (s > 0.5) acc = -acc;
+  else if (t > 0.5) acc *= 2;
+  double r = 0;
+  const double n = std::floor(float(s) * 10.0f);
+  for (double k = 1; k <= n; k += 1) {
+    if (k > 6) break;
+    r += k;
+  }
+  return dvec3(acc, r, 0);
+}
+
+TEST(SlInterpreter, RunFlagsOfNestedLoopsMatchOneVertexAtATime) {
+  auto p = compileText(kFlowShader, "flow.sl");
+  auto shader = slSurface(p);
+  ShadingGrid g = flatGrid(11, 11);
+  shade(*shader, g, {});
+  for (size_t k = 0; k < g.size(); ++k) {
+    ShadingGrid one = oneVertex(g, k);
+    shade(*shader, one, {});
+    EXPECT_EQ(g.Ci[k], one.Ci[0]) << "vertex " << k;
+    const dvec3 want = flowReference(g.s[k], g.t[k]);
+    EXPECT_EQ(double(g.Ci[k].x), want.x) << "s " << g.s[k] << " t " << g.t[k];
+    EXPECT_EQ(double(g.Ci[k].y), want.y) << "s " << g.s[k];
+  }
+}
+
+TEST(SlInterpreter, IlluminanceLoopMatchesOneVertexAtATime) {
+  auto p = compileText(
+      "surface lit() {\n"
+      "  color c = 0; float n = 0;\n"
+      "  illuminance(P, N, PI / 2) {\n"
+      "    n += 1;\n"
+      "    if (n == 2) continue;\n"
+      "    c += Cl * (normalize(L) . normalize(N));\n"
+      "    if (xcomp(P) > 0.3 && n >= 3) break;\n"
+      "  }\n"
+      "  Ci = c + color(n, 0, 0);\n"
+      "}\n",
+      "lit.sl");
+  auto shader = slSurface(p);
+  LightList lights{light("pointlight", {floatParam("intensity", 5.0), pointParam("from", {2, 0, 3})}),
+                   light("ambientlight", {}),
+                   light("pointlight", {floatParam("intensity", 3.0), pointParam("from", {-2, 1, 2})}),
+                   light("distantlight", {pointParam("from", {0, 0, 0}), pointParam("to", {1, 0, 1})}),
+                   light("spotlight", {pointParam("from", {0, 0, 0}), pointParam("to", {0, 0, 5})})};
+  ShadingGrid g = hemisphereGrid(9);
+  shade(*shader, g, lights);
+  int lightsCounted = 0;
+  for (size_t k = 0; k < g.size(); ++k) {
+    ShadingGrid one = oneVertex(g, k);
+    shade(*shader, one, lights);
+    EXPECT_NEAR(g.Ci[k].x, one.Ci[0].x, 1e-6) << k;
+    EXPECT_NEAR(g.Ci[k].y, one.Ci[0].y, 1e-6) << k;
+    lightsCounted += int(g.Ci[k].x >= 4.0f);
+  }
+  EXPECT_GT(lightsCounted, 0);  // some vertices see all four non-ambient lights
+}
+
+TEST(SlInterpreter, ArrayIndexOutOfRangeIsReportedOnceAndShadingGoesOn) {
+  auto p = compileText("surface arr() { float a[3] = {1, 2, 3}; Ci = a[s * 5]; }\n", "arr.sl");
+  int reports = 0;
+  std::string message;
+  ShaderSetup setup;
+  setup.report = [&](const FileLoc& loc, const std::string& m) {
+    ++reports;
+    message = loc.toString() + ": " + m;
+  };
+  ShadingGrid g = flatGrid(6, 1);
+  shade(*slSurface(p, {}, setup), g, {});
+  shade(*slSurface(p, {}, setup), g, {});
+  EXPECT_EQ(g.Ci[0].x, 1.0f);
+  EXPECT_EQ(g.Ci[5].x, 3.0f);  // clamped
+  EXPECT_EQ(reports, 2);       // once per shader instance
+  EXPECT_NE(message.find("arr.sl:1:47: surface shader \"arr\": array index 3 out of range [0, 2]"), std::string::npos)
+      << message;
+}
+
+TEST(SlInterpreter, TextureIsAnErrorNamingShaderAndFile) {
+  auto p = compileText("surface tex(string map = \"a.tx\";) {\n  Ci = color texture(map, s, t);\n}\n", "tex.sl");
+  std::string message;
+  ShaderSetup setup;
+  setup.report = [&](const FileLoc& loc, const std::string& m) { message = loc.toString() + ": " + m; };
+  ShadingGrid g = flatGrid(2, 2);
+  shade(*slSurface(p, {}, setup), g, {});
+  EXPECT_NE(message.find("tex.sl:2:14: surface shader \"tex\": texture() is not supported yet"), std::string::npos)
+      << message;
+}
+
+// ---- the standard shaders against the built-in C++ ones ----
+
+std::shared_ptr<const Program> stdShader(const std::string& name) {
+  auto programs = compileSlFile(std::string(NETREYES_SOURCE_DIR) + "/shaders/" + name + ".sl");
+  return std::make_shared<const Program>(std::move(programs.at(0)));
+}
+
+double maxDifference(const ShadingGrid& a, const ShadingGrid& b) {
+  double d = 0;
+  for (size_t k = 0; k < a.size(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      d = std::max(d, std::fabs(double(a.Ci[k][c]) - double(b.Ci[k][c])));
+      d = std::max(d, std::fabs(double(a.Oi[k][c]) - double(b.Oi[k][c])));
+    }
+  return d;
+}
+
+TEST(SlStandardShaders, RenderWhatTheBuiltInShadersRender) {
+  const glm::dmat4 cameraFromShader =
+      glm::rotate(glm::translate(glm::dmat4(1.0), glm::dvec3(0.5, 1.0, -1.0)), 0.3, glm::dvec3(0, 1, 0));
+  struct LightSpec {
+    std::string name;
+    std::vector<Param> params;
+  };
+  const std::vector<LightSpec> lightSpecs = {
+      {"ambientlight", {floatParam("intensity", 0.2), colorParam("lightcolor", {1, 0.9, 0.8})}},
+      {"distantlight", {floatParam("intensity", 0.8), pointParam("from", {1, 1, -1}), pointParam("to", {0, 0, 4})}},
+      {"pointlight", {floatParam("intensity", 6.0), pointParam("from", {-1, 2, 2})}},
+      {"spotlight",
+       {floatParam("intensity", 9.0), pointParam("from", {0, 0, 1}), pointParam("to", {0.2, 0, 5}),
+        floatParam("coneangle", 0.4), floatParam("conedeltaangle", 0.1)}},
+  };
+  LightList builtinLights, slLights;
+  ShaderSetup setup;
+  setup.cameraFromShader = cameraFromShader;
+  for (auto& spec : lightSpecs) {
+    builtinLights.push_back(light(spec.name, spec.params, cameraFromShader));
+    slLights.push_back(makeSlLight(stdShader(spec.name), params(spec.params), setup, FileLoc{}));
+  }
+  struct SurfaceSpec {
+    std::string name;
+    std::vector<Param> params;
+  };
+  const std::vector<SurfaceSpec> surfaces = {
+      {"constant", {}},
+      {"matte", {floatParam("Kd", 0.8)}},
+      {"metal", {floatParam("roughness", 0.2)}},
+      {"shinymetal", {}},
+      {"plastic", {floatParam("Ks", 0.7), colorParam("specularcolor", {1, 0.5, 0.2})}},
+      {"paintedplastic", {}},
+  };
+  for (auto& spec : surfaces) {
+    ShadingGrid a = hemisphereGrid(17), b = hemisphereGrid(17);
+    a.Cs.setVarying(a.size(), glm::vec3(0.9f, 0.5f, 0.3f));
+    b.Cs = a.Cs;
+    a.Os.setUniform(glm::vec3(0.8f, 0.9f, 1.0f));
+    b.Os = a.Os;
+    shade(*surface(spec.name, spec.params), a, builtinLights);
+    shade(*slSurface(stdShader(spec.name), spec.params), b, slLights);
+    EXPECT_LE(maxDifference(a, b), 1e-5) << spec.name;
+    EXPECT_GT(glm::length(a.Ci[a.size() / 2]), 0.05f) << spec.name;  // lit, so the comparison means something
+    EXPECT_EQ(surface(spec.name, spec.params)->opacityIsOs(), slSurface(stdShader(spec.name))->opacityIsOs())
+        << spec.name;
+  }
+}
+
+}  // namespace
+}  // namespace reyes::sl

@@ -1,0 +1,397 @@
+#include "core/sl/machine.h"
+
+#include <cmath>
+
+#include "core/shading/shader.h"
+#include "core/sl/builtins.h"
+
+namespace reyes::sl {
+
+namespace {
+
+// More iterations than this in one loop is taken as a runaway loop.
+constexpr long kMaxLoopIterations = 1 << 22;
+
+// Read access to component c of a register (a float spreads over components).
+struct Src {
+  const float* p;
+  size_t vs;
+  float operator[](size_t i) const { return p[i * vs]; }
+};
+
+}  // namespace
+
+bool anySet(const Mask& m) {
+  for (uint8_t f : m)
+    if (f) return true;
+  return false;
+}
+
+Machine::Machine(const Program& program, size_t n, Environment env) : prog_(program), n_(n), env_(std::move(env)) {
+  data_.resize(prog_.regs.size());
+  strings_.resize(prog_.regs.size());
+  for (size_t r = 0; r < prog_.regs.size(); ++r) {
+    const Register& R = prog_.regs[r];
+    if (R.type.base == Base::String) {
+      strings_[r].assign(size_t(R.elements()), std::string());
+      if (R.kind == RegKind::Constant)
+        for (size_t e = 0; e < R.strings.size() && e < strings_[r].size(); ++e) strings_[r][e] = R.strings[e];
+      continue;
+    }
+    const size_t per = R.varying ? n_ : 1;
+    data_[r].assign(size_t(R.components()) * size_t(R.elements()) * per, 0.0f);
+    if (R.kind == RegKind::Constant) fill(int32_t(r), R.constant);
+  }
+  for (auto& g : prog_.globals) {
+    if (g.name == "L") regL = g.reg;
+    if (g.name == "Cl") regCl = g.reg;
+  }
+}
+
+void Machine::fill(int32_t r, const std::vector<float>& value) {
+  const Register& R = prog_.regs[size_t(r)];
+  const size_t per = R.varying ? n_ : 1;
+  const size_t k = size_t(R.components()) * size_t(R.elements());
+  auto& d = data_[size_t(r)];
+  for (size_t c = 0; c < k && c < value.size(); ++c)
+    for (size_t i = 0; i < per; ++i) d[c * per + i] = value[c];
+}
+
+void Machine::fail(const Instruction& in, const std::string& message) {
+  if (failed_) return;
+  failed_ = true;
+  if (env_.report) env_.report(in, message);
+}
+
+void Machine::run(int32_t begin, int32_t end, Mask& m) {
+  frames_.clear();
+  frames_.push_back(Frame{true, Mask(n_, 0), Mask(n_, 0)});
+  Mask local = m;
+  exec(begin, end, local);
+  frames_.clear();
+}
+
+void Machine::removeStopped(Mask& m) const {
+  for (const Frame& f : frames_)
+    for (size_t i = 0; i < n_; ++i) m[i] &= uint8_t(!(f.brk[i] | f.cont[i]));
+}
+
+void Machine::stop(const Instruction& in, Mask& m) {
+  auto mark = [&](Mask& target) {
+    for (size_t i = 0; i < n_; ++i) target[i] |= m[i];
+  };
+  if (in.op == Op::Return) {
+    for (size_t k = frames_.size(); k-- > 0;) {
+      mark(frames_[k].brk);
+      if (frames_[k].isBlock) break;
+    }
+  } else {
+    int level = in.a;
+    for (size_t k = frames_.size(); k-- > 0 && level > 0;) {
+      if (frames_[k].isBlock) break;  // the compiler never lets a break leave a function
+      if (--level == 0 && in.op == Op::Continue) mark(frames_[k].cont);
+      else mark(frames_[k].brk);
+    }
+  }
+  std::fill(m.begin(), m.end(), uint8_t(0));
+}
+
+void Machine::exec(int32_t begin, int32_t end, Mask& m) {
+  if (!anySet(m)) return;
+  int32_t pc = begin;
+  while (pc < end) {
+    const Instruction& in = prog_.code[size_t(pc)];
+    switch (in.op) {
+      case Op::If: {
+        Mask t(n_), e(n_);
+        const float* c = ptr(in.a);
+        const size_t vs = vstep(in.a);
+        for (size_t i = 0; i < n_; ++i) {
+          const bool yes = c[i * vs] != 0.0f;
+          t[i] = m[i] & uint8_t(yes);
+          e[i] = m[i] & uint8_t(!yes);
+        }
+        exec(pc + 1, in.jump[0], t);
+        exec(in.jump[0], in.jump[1], e);
+        removeStopped(m);
+        if (!anySet(m)) return;
+        pc = in.jump[1];
+        break;
+      }
+      case Op::Loop:
+        runLoop(pc, m);
+        removeStopped(m);
+        if (!anySet(m)) return;
+        pc = in.jump[2];
+        break;
+      case Op::Block: {
+        frames_.push_back(Frame{true, Mask(n_, 0), Mask(n_, 0)});
+        Mask b = m;
+        exec(pc + 1, in.jump[0], b);
+        frames_.pop_back();
+        pc = in.jump[0];
+        break;
+      }
+      case Op::Break:
+      case Op::Continue:
+      case Op::Return:
+        stop(in, m);
+        return;
+      case Op::Illuminance:
+        runIlluminance(pc, m);
+        removeStopped(m);
+        if (!anySet(m)) return;
+        pc = in.jump[0];
+        break;
+      case Op::Illuminate:
+      case Op::Solar:
+        runIlluminate(pc, m);
+        pc = in.jump[0];
+        break;
+      default:
+        step(in, m);
+        ++pc;
+        break;
+    }
+  }
+}
+
+void Machine::runLoop(int32_t pc, Mask& m) {
+  const Instruction& in = prog_.code[size_t(pc)];
+  frames_.push_back(Frame{false, Mask(n_, 0), Mask(n_, 0)});
+  Mask lm = m;
+  for (long iter = 0;; ++iter) {
+    if (iter == kMaxLoopIterations) {
+      fail(in, "a loop ran more than " + std::to_string(kMaxLoopIterations) + " times; stopped");
+      break;
+    }
+    exec(pc + 1, in.jump[0], lm);
+    const float* c = ptr(in.a);
+    const size_t vs = vstep(in.a);
+    for (size_t i = 0; i < n_; ++i) lm[i] &= uint8_t(c[i * vs] != 0.0f);
+    if (!anySet(lm)) break;
+    exec(in.jump[0], in.jump[1], lm);
+    Frame& f = frames_.back();
+    for (size_t i = 0; i < n_; ++i) {
+      lm[i] = uint8_t((lm[i] | f.cont[i]) & !f.brk[i]);
+      f.cont[i] = 0;
+    }
+    // Vertices an enclosing loop's break stopped stay stopped.
+    for (size_t k = 0; k + 1 < frames_.size(); ++k)
+      for (size_t i = 0; i < n_; ++i) lm[i] &= uint8_t(!(frames_[k].brk[i] | frames_[k].cont[i]));
+    exec(in.jump[1], in.jump[2], lm);
+    if (!anySet(lm)) break;
+  }
+  frames_.pop_back();
+}
+
+void Machine::runIlluminance(int32_t pc, Mask& m) {
+  const Instruction& in = prog_.code[size_t(pc)];
+  ShadingContext* ctx = env_.shading;
+  if (!ctx || regL < 0 || regCl < 0) return;
+  std::string category;
+  if (!in.args.empty() && in.args[0] >= 0) category = str(in.args[0]);
+  frames_.push_back(Frame{false, Mask(n_, 0), Mask(n_, 0)});
+  const auto& lights = ctx->lights();
+  for (size_t k = 0; k < lights.size(); ++k) {
+    if (!lights[k] || lights[k]->isAmbient()) continue;
+    if (!category.empty() && !lightInCategory(*lights[k], category)) continue;
+    const auto& values = ctx->light(k);
+    Frame& f = frames_.back();
+    Mask lm(n_);
+    float* L[3] = {ptr(regL, 0, 0), ptr(regL, 0, 1), ptr(regL, 0, 2)};
+    float* Cl[3] = {ptr(regCl, 0, 0), ptr(regCl, 0, 1), ptr(regCl, 0, 2)};
+    const bool cone = in.b >= 0 && in.c >= 0;
+    for (size_t i = 0; i < n_; ++i) {
+      lm[i] = m[i] & uint8_t(!f.brk[i]);
+      if (!lm[i]) continue;
+      const glm::vec3 l = values.L[i];
+      if (cone) {
+        const float* ax = ptr(in.b);
+        const size_t vs = vstep(in.b);
+        const glm::vec3 axis(ax[i * vs], ax[vs ? n_ + i : 1], ax[vs ? 2 * n_ + i : 2]);
+        const float angle = ptr(in.c)[i * vstep(in.c)];
+        const float ll = glm::length(l), la = glm::length(axis);
+        const float cosine = ll > 0.0f && la > 0.0f ? glm::dot(l, axis) / (ll * la) : 1.0f;
+        if (!(cosine >= std::cos(std::min(angle, 3.14159265f)))) {
+          lm[i] = 0;
+          continue;
+        }
+      }
+      for (int c = 0; c < 3; ++c) {
+        L[c][i] = l[c];
+        Cl[c][i] = values.Cl[i][c];
+      }
+    }
+    exec(pc + 1, in.jump[0], lm);
+    std::fill(f.cont.begin(), f.cont.end(), uint8_t(0));
+  }
+  frames_.pop_back();
+}
+
+void Machine::runIlluminate(int32_t pc, Mask& m) {
+  const Instruction& in = prog_.code[size_t(pc)];
+  if (regL < 0) return;
+  int32_t regPs = -1;
+  for (auto& g : prog_.globals)
+    if (g.name == "Ps") regPs = g.reg;
+  float* L[3] = {ptr(regL, 0, 0), ptr(regL, 0, 1), ptr(regL, 0, 2)};
+  const size_t lv = vstep(regL);
+  Mask lm(n_);
+  const bool cone = in.b >= 0 && in.c >= 0;
+  for (size_t i = 0; i < n_; ++i) {
+    lm[i] = m[i];
+    if (!lm[i]) continue;
+    glm::vec3 l(0.0f);
+    if (in.op == Op::Illuminate) {
+      const size_t fs = vstep(in.a);
+      const glm::vec3 from(ptr(in.a, 0, 0)[i * fs], ptr(in.a, 0, 1)[i * fs], ptr(in.a, 0, 2)[i * fs]);
+      glm::vec3 ps(0.0f);
+      if (regPs >= 0) {
+        const size_t ss = vstep(regPs);
+        ps = glm::vec3(ptr(regPs, 0, 0)[i * ss], ptr(regPs, 0, 1)[i * ss], ptr(regPs, 0, 2)[i * ss]);
+      }
+      l = ps - from;
+    } else if (in.b >= 0) {
+      const size_t as = vstep(in.b);
+      l = glm::vec3(ptr(in.b, 0, 0)[i * as], ptr(in.b, 0, 1)[i * as], ptr(in.b, 0, 2)[i * as]);
+    }
+    if (cone && in.op == Op::Illuminate) {
+      const size_t as = vstep(in.b);
+      const glm::vec3 axis(ptr(in.b, 0, 0)[i * as], ptr(in.b, 0, 1)[i * as], ptr(in.b, 0, 2)[i * as]);
+      const float angle = ptr(in.c)[i * vstep(in.c)];
+      const float ll = glm::length(l), la = glm::length(axis);
+      const float cosine = ll > 0.0f && la > 0.0f ? glm::dot(l, axis) / (ll * la) : 1.0f;
+      if (!(cosine > std::cos(std::min(angle, 3.14159265f)))) lm[i] = 0;
+    }
+    for (int c = 0; c < 3; ++c) L[c][i * lv] = l[c];
+  }
+  exec(pc + 1, in.jump[0], lm);
+}
+
+namespace {
+
+template <typename F>
+void binaryLoop(Machine& M, const Instruction& in, const Mask& m, F f) {
+  const Register& D = M.program().regs[size_t(in.dst)];
+  const int dc = D.components();
+  const int ac = M.program().regs[size_t(in.a)].components();
+  const int bc = M.program().regs[size_t(in.b)].components();
+  const size_t count = D.varying ? M.size() : 1;
+  const size_t dvs = M.vstep(in.dst), avs = M.vstep(in.a), bvs = M.vstep(in.b);
+  for (int c = 0; c < dc; ++c) {
+    float* d = M.ptr(in.dst, 0, c);
+    const float* a = M.ptr(in.a, 0, ac == 1 ? 0 : c);
+    const float* b = M.ptr(in.b, 0, bc == 1 ? 0 : c);
+    if (!D.varying) {
+      d[0] = f(a[0], b[0]);
+      continue;
+    }
+    for (size_t i = 0; i < count; ++i) d[i * dvs] = m[i] ? f(a[i * avs], b[i * bvs]) : d[i * dvs];
+  }
+}
+
+// A comparison of whole values: all components equal (Eq) or not (Ne), or a float relation.
+template <typename F>
+void compareLoop(Machine& M, const Instruction& in, const Mask& m, F f, bool allComponents) {
+  const Register& A = M.program().regs[size_t(in.a)];
+  const Register& B = M.program().regs[size_t(in.b)];
+  const Register& D = M.program().regs[size_t(in.dst)];
+  const size_t count = D.varying ? M.size() : 1;
+  float* d = M.ptr(in.dst);
+  if (A.type.base == Base::String) {
+    const bool eq = M.str(in.a) == M.str(in.b);
+    const float v = in.op == Op::Eq ? float(eq) : float(!eq);
+    for (size_t i = 0; i < count; ++i)
+      if (m[i] || !D.varying) d[i] = v;
+    return;
+  }
+  const int comps = std::max(A.components(), B.components());
+  for (size_t i = 0; i < count; ++i) {
+    if (D.varying && !m[i]) continue;
+    bool all = true;
+    for (int c = 0; c < comps && (allComponents || c == 0); ++c) {
+      const float a = M.ptr(in.a, 0, A.components() == 1 ? 0 : c)[i * M.vstep(in.a)];
+      const float b = M.ptr(in.b, 0, B.components() == 1 ? 0 : c)[i * M.vstep(in.b)];
+      all = all && f(a, b);
+    }
+    d[i] = in.op == Op::Ne ? float(!all) : float(all);
+  }
+}
+
+}  // namespace
+
+void Machine::step(const Instruction& in, const Mask& m) {
+  switch (in.op) {
+    case Op::Mov: {
+      const Register& D = prog_.regs[size_t(in.dst)];
+      const Register& A = prog_.regs[size_t(in.a)];
+      if (D.type.base == Base::String) {
+        for (int e = 0; e < D.elements() && e < A.elements(); ++e) str(in.dst, e) = str(in.a, e);
+        return;
+      }
+      const size_t count = D.varying ? n_ : 1;
+      const int elems = std::min(D.elements(), A.elements());
+      for (int e = 0; e < elems; ++e)
+        for (int c = 0; c < D.components(); ++c) {
+          float* d = ptr(in.dst, e, c);
+          const float* a = ptr(in.a, e, A.components() == 1 ? 0 : c);
+          const size_t avs = vstep(in.a);
+          if (!D.varying) {
+            d[0] = a[0];
+            continue;
+          }
+          for (size_t i = 0; i < count; ++i) d[i] = m[i] ? a[i * avs] : d[i];
+        }
+      return;
+    }
+    case Op::Add: binaryLoop(*this, in, m, [](float a, float b) { return a + b; }); return;
+    case Op::Sub: binaryLoop(*this, in, m, [](float a, float b) { return a - b; }); return;
+    case Op::Mul: binaryLoop(*this, in, m, [](float a, float b) { return a * b; }); return;
+    case Op::Div: binaryLoop(*this, in, m, [](float a, float b) { return a / b; }); return;
+    case Op::And: binaryLoop(*this, in, m, [](float a, float b) { return float(a != 0.0f && b != 0.0f); }); return;
+    case Op::Or: binaryLoop(*this, in, m, [](float a, float b) { return float(a != 0.0f || b != 0.0f); }); return;
+    case Op::Neg:
+    case Op::Not: {
+      const Register& D = prog_.regs[size_t(in.dst)];
+      const size_t count = D.varying ? n_ : 1;
+      for (int c = 0; c < D.components(); ++c) {
+        float* d = ptr(in.dst, 0, c);
+        const float* a = ptr(in.a, 0, c);
+        const size_t avs = vstep(in.a);
+        for (size_t i = 0; i < count; ++i)
+          if (m[i] || !D.varying) d[i] = in.op == Op::Neg ? -a[i * avs] : float(a[i * avs] == 0.0f);
+      }
+      return;
+    }
+    case Op::Lt: compareLoop(*this, in, m, [](float a, float b) { return a < b; }, false); return;
+    case Op::Le: compareLoop(*this, in, m, [](float a, float b) { return a <= b; }, false); return;
+    case Op::Gt: compareLoop(*this, in, m, [](float a, float b) { return a > b; }, false); return;
+    case Op::Ge: compareLoop(*this, in, m, [](float a, float b) { return a >= b; }, false); return;
+    case Op::Eq:
+    case Op::Ne: compareLoop(*this, in, m, [](float a, float b) { return a == b; }, true); return;
+    case Op::Dot:
+    case Op::Cross:
+    case Op::MatMul:
+    case Op::FloatToMatrix:
+    case Op::MakeTuple:
+    case Op::ArrayGet:
+    case Op::ArraySet:
+    case Op::Select:
+      stepOther(*this, in, m);
+      return;
+    case Op::Call: {
+      const Builtin* b = findBuiltin(prog_.callees[size_t(in.callee)]);
+      if (!b) {
+        fail(in, "the renderer has no built-in function " + prog_.callees[size_t(in.callee)]);
+        return;
+      }
+      callBuiltin(*b, *this, in, m);
+      return;
+    }
+    default:
+      return;
+  }
+}
+
+}  // namespace reyes::sl

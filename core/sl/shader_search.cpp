@@ -1,0 +1,85 @@
+#include "core/sl/shader_search.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "core/sl/compiler.h"
+#include "core/sl/error.h"
+
+#ifndef NETREYES_STANDARD_SHADER_DIR
+#define NETREYES_STANDARD_SHADER_DIR "shaders"
+#endif
+
+namespace reyes::sl {
+
+namespace {
+
+std::vector<std::string> directories(const std::string& searchPath, const std::string& ribFile) {
+  const std::string ribDir =
+      ribFile.empty() || ribFile == "-" ? "." : std::filesystem::path(ribFile).parent_path().string();
+  const std::string defaults = (ribDir.empty() ? "." : ribDir) + ":@";
+  std::string path = searchPath.empty() ? defaults : searchPath;
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= path.size()) {
+    size_t colon = path.find(':', start);
+    if (colon == std::string::npos) colon = path.size();
+    std::string dir = path.substr(start, colon - start);
+    if (dir == "&") {
+      for (auto& d : directories("", ribFile)) out.push_back(d);
+    } else if (dir == "@") {
+      out.push_back(standardShaderDir());
+    } else if (!dir.empty()) {
+      if (std::filesystem::path(dir).is_relative() && !ribDir.empty()) dir = (std::filesystem::path(ribDir) / dir).string();
+      out.push_back(dir);
+    }
+    start = colon + 1;
+  }
+  return out;
+}
+
+FileLoc fileLoc(const std::string& path) {
+  FileLoc l;
+  l.file = std::make_shared<const std::string>(path);
+  return l;
+}
+
+}  // namespace
+
+std::string standardShaderDir() { return NETREYES_STANDARD_SHADER_DIR; }
+
+std::optional<FoundShader> findShader(const std::string& name, const std::string& searchPath,
+                                      const std::string& ribFile) {
+  namespace fs = std::filesystem;
+  if (name.empty()) return std::nullopt;
+  std::vector<std::string> dirs = fs::path(name).is_absolute() ? std::vector<std::string>{""} : directories(searchPath, ribFile);
+  for (const std::string& dir : dirs) {
+    const fs::path base = dir.empty() ? fs::path(name) : fs::path(dir) / name;
+    const std::string compiled = base.string() + kBytecodeExtension;
+    const std::string source = base.string() + ".sl";
+    std::error_code ec;
+    if (fs::is_regular_file(compiled, ec)) {
+      std::ifstream in(compiled, std::ios::binary);
+      std::stringstream buf;
+      buf << in.rdbuf();
+      std::string error;
+      auto program = readProgram(buf.str(), &error);
+      if (!program) throw SlError(fileLoc(compiled), error);
+      return FoundShader{std::make_shared<const Program>(std::move(*program)), compiled};
+    }
+    if (fs::is_regular_file(source, ec)) {
+      CompileOptions options;
+      options.includeDirs = {fs::path(source).parent_path().string()};
+      auto programs = compileSlFile(source, options);
+      const std::string wanted = fs::path(name).filename().string();
+      for (auto& p : programs)
+        if (p.name == wanted) return FoundShader{std::make_shared<const Program>(std::move(p)), source};
+      throw SlError(fileLoc(source), "the file defines no shader named \"" + wanted + "\"");
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace reyes::sl

@@ -1,0 +1,287 @@
+#include "core/sl/sl_shader.h"
+
+#include <atomic>
+#include <map>
+
+#include "core/shading/builtin_shaders.h"
+#include "core/sl/machine.h"
+#include "core/util/diagnostics.h"
+#include "core/util/quote.h"
+
+namespace reyes::sl {
+
+namespace {
+
+struct BoundValue {
+  std::vector<float> numbers;
+  std::vector<std::string> strings;
+};
+
+// The scene's value for each parameter it sets, in the shader's terms (points,
+// vectors and normals in camera space).
+std::map<int32_t, BoundValue> bindParams(const Program& prog, const ParamList& params, const ShaderSetup& setup,
+                                         const std::string& request, const FileLoc& loc) {
+  std::map<int32_t, BoundValue> out;
+  for (const ParamInfo& pa : prog.params) {
+    const Register& r = prog.regs[size_t(pa.reg)];
+    const Param* p = params.find(r.name);
+    if (!p) continue;
+    const FileLoc at = p->loc.file || p->loc.line > 0 ? p->loc : loc;
+    auto fail = [&](const std::string& what) {
+      throw RibError(at, request, prog.name + ": parameter " + quote(r.name) + " " + what);
+    };
+    BoundValue v;
+    const size_t elems = size_t(r.elements());
+    if (r.type.base == Base::String) {
+      if (!p->decl.isString() || p->strings.size() != elems)
+        fail("expects " + std::to_string(elems) + " string" + (elems > 1 ? "s" : ""));
+      v.strings = p->strings;
+    } else {
+      const size_t comps = size_t(r.components());
+      if (p->decl.isString() || p->numbers.size() != comps * elems)
+        fail("expects " + std::to_string(comps * elems) + " number" + (comps * elems > 1 ? "s" : "") + " (" +
+             typeName(r.type) + "), got " + std::to_string(p->size()));
+      for (double d : p->numbers)
+        if (!std::isfinite(d)) fail("must be finite");
+      for (size_t e = 0; e < elems; ++e) {
+        glm::dvec3 x(0.0);
+        if (comps == 3) x = glm::dvec3(p->numbers[e * 3], p->numbers[e * 3 + 1], p->numbers[e * 3 + 2]);
+        const glm::dmat4& T = setup.cameraFromShader;
+        if (r.type.base == Base::Point) {
+          const glm::dvec4 h = T * glm::dvec4(x, 1.0);
+          x = glm::dvec3(h) / (h.w != 0.0 ? h.w : 1.0);
+        } else if (r.type.base == Base::Vector) {
+          x = glm::dmat3(T) * x;
+        } else if (r.type.base == Base::Normal) {
+          x = glm::dmat3(glm::transpose(glm::inverse(T))) * x;
+        }
+        if (comps == 3) {
+          for (int c = 0; c < 3; ++c) v.numbers.push_back(float(x[c]));
+        } else {
+          for (size_t c = 0; c < comps; ++c) v.numbers.push_back(float(p->numbers[e * comps + c]));
+        }
+      }
+    }
+    out[pa.reg] = std::move(v);
+  }
+  return out;
+}
+
+// The state a shader instance shares by all the grids it shades.
+class Instance {
+ public:
+  Instance(std::shared_ptr<const Program> program, std::map<int32_t, BoundValue> bound, ShaderSetup setup)
+      : prog_(std::move(program)), bound_(std::move(bound)), setup_(std::move(setup)) {}
+
+  const Program& program() const { return *prog_; }
+
+  Environment environment(ShadingContext* ctx, const ShadingGrid* grid) const {
+    Environment env;
+    env.shading = ctx;
+    env.grid = grid;
+    env.cameraFromShader = setup_.cameraFromShader;
+    env.cameraFromWorld = setup_.cameraFromWorld;
+    const auto* spaces = &setup_.namedSpaces;
+    env.namedSpace = [spaces](const std::string& name, glm::dmat4& m) {
+      auto it = spaces->find(name);
+      if (it == spaces->end()) return false;
+      m = it->second;
+      return true;
+    };
+    env.report = [this](const Instruction& in, const std::string& message) {
+      if (reported_.exchange(true) || !setup_.report) return;
+      FileLoc loc;
+      if (in.file >= 0) loc.file = std::make_shared<const std::string>(prog_->files[size_t(in.file)]);
+      loc.line = in.line;
+      loc.column = in.column;
+      setup_.report(loc, prog_->kind + " shader " + quote(prog_->name) + ": " + message);
+    };
+    return env;
+  }
+
+  // Parameters (the scene's values, or their defaults), then the body.
+  void run(Machine& m, const Mask& mask) const {
+    for (const ParamInfo& pa : prog_->params) {
+      auto it = bound_.find(pa.reg);
+      if (it == bound_.end()) {
+        Mask on = mask;
+        m.run(pa.initBegin, pa.initEnd, on);
+      } else if (prog_->regs[size_t(pa.reg)].type.base == Base::String) {
+        for (size_t e = 0; e < it->second.strings.size(); ++e) m.str(pa.reg, int(e)) = it->second.strings[e];
+      } else {
+        m.fill(pa.reg, it->second.numbers);
+      }
+    }
+    Mask on = mask;
+    m.run(prog_->mainBegin, int32_t(prog_->code.size()), on);
+  }
+
+ private:
+  std::shared_ptr<const Program> prog_;
+  std::map<int32_t, BoundValue> bound_;
+  ShaderSetup setup_;
+  mutable std::atomic<bool> reported_{false};
+};
+
+void loadTriple(Machine& m, int32_t reg, const GridVar<glm::vec3>& var, const glm::vec3& fallback) {
+  const size_t n = m.size(), vs = m.vstep(reg);
+  for (int c = 0; c < 3; ++c) {
+    float* d = m.ptr(reg, 0, c);
+    for (size_t i = 0; i < (vs ? n : 1); ++i) d[i] = var.present() ? var[i][c] : fallback[c];
+  }
+}
+void loadFloat(Machine& m, int32_t reg, const GridVar<float>& var, float fallback) {
+  const size_t n = m.size(), vs = m.vstep(reg);
+  float* d = m.ptr(reg);
+  for (size_t i = 0; i < (vs ? n : 1); ++i) d[i] = var.present() ? var[i] : fallback;
+}
+void loadUniform(Machine& m, int32_t reg, std::initializer_list<float> v) { m.fill(reg, std::vector<float>(v)); }
+
+// The grid's variables into the shader's global registers.
+void loadGlobals(Machine& m, const ShadingGrid& g) {
+  const size_t n = m.size();
+  for (const GlobalUse& use : m.program().globals) {
+    const std::string& k = use.name;
+    if (k == "P" || k == "Ps") loadTriple(m, use.reg, g.P, glm::vec3(0.0f));
+    else if (k == "N") loadTriple(m, use.reg, g.N.present() ? g.N : g.Ng, glm::vec3(0.0f));
+    else if (k == "Ng") loadTriple(m, use.reg, g.Ng, glm::vec3(0.0f));
+    else if (k == "I") {
+      if (g.I.present() && g.I.values.size() == n) {
+        loadTriple(m, use.reg, g.I, glm::vec3(0.0f));
+      } else {
+        GridVar<glm::vec3> I;
+        I.values.resize(n);
+        for (size_t i = 0; i < n; ++i) I.values[i] = (g.P.present() ? g.P[i] : glm::vec3(0.0f)) - g.E;
+        loadTriple(m, use.reg, I, glm::vec3(0.0f));
+      }
+    } else if (k == "E") loadUniform(m, use.reg, {g.E.x, g.E.y, g.E.z});
+    else if (k == "Cs") loadTriple(m, use.reg, g.Cs, glm::vec3(1.0f));
+    else if (k == "Os") loadTriple(m, use.reg, g.Os, glm::vec3(1.0f));
+    else if (k == "Ci") loadTriple(m, use.reg, g.Ci, glm::vec3(0.0f));
+    else if (k == "Oi") loadTriple(m, use.reg, g.Oi.present() ? g.Oi : g.Os, glm::vec3(1.0f));
+    else if (k == "s") loadFloat(m, use.reg, g.s, 0.0f);
+    else if (k == "t") loadFloat(m, use.reg, g.t, 0.0f);
+    else if (k == "u") loadFloat(m, use.reg, g.u, 0.0f);
+    else if (k == "v") loadFloat(m, use.reg, g.v, 0.0f);
+    else if (k == "du") loadUniform(m, use.reg, {g.du});
+    else if (k == "dv") loadUniform(m, use.reg, {g.dv});
+    else if (k == "dPdu") loadTriple(m, use.reg, g.dPdu, glm::vec3(0.0f));
+    else if (k == "dPdv") loadTriple(m, use.reg, g.dPdv, glm::vec3(0.0f));
+    else if (k == "ncomps") loadUniform(m, use.reg, {3.0f});
+  }
+}
+
+glm::vec3 tripleAt(Machine& m, int32_t reg, size_t i) {
+  const size_t vs = m.vstep(reg);
+  return glm::vec3(m.ptr(reg, 0, 0)[i * vs], m.ptr(reg, 0, 1)[i * vs], m.ptr(reg, 0, 2)[i * vs]);
+}
+
+int32_t globalReg(const Program& p, const char* name) {
+  for (auto& g : p.globals)
+    if (g.name == name) return g.reg;
+  return -1;
+}
+
+class SlSurfaceShader final : public SurfaceShader {
+ public:
+  explicit SlSurfaceShader(std::shared_ptr<Instance> inst) : inst_(std::move(inst)) {}
+  const std::string& name() const override { return inst_->program().name; }
+  bool opacityIsOs() const override { return inst_->program().opacityIsOs; }
+
+  void shade(ShadingContext& ctx) const override {
+    ShadingGrid& g = ctx.grid();
+    const Program& p = inst_->program();
+    Machine m(p, g.size(), inst_->environment(&ctx, &g));
+    loadGlobals(m, g);
+    const Mask mask = ctx.runFlags();
+    inst_->run(m, mask);
+    prepareOutputs(g);
+    const int32_t ci = globalReg(p, "Ci"), oi = globalReg(p, "Oi");
+    for (size_t i = 0; i < g.size(); ++i) {
+      if (!mask[i]) continue;
+      if (oi >= 0) g.Oi.values[i] = finiteOrZero(ctx, tripleAt(m, oi, i));
+      else g.Oi.values[i] = finiteOrZero(ctx, g.Os.present() ? g.Os[i] : glm::vec3(1.0f));
+      g.Ci.values[i] = ci >= 0 ? finiteOrZero(ctx, tripleAt(m, ci, i)) : glm::vec3(0.0f);
+    }
+  }
+
+ private:
+  std::shared_ptr<Instance> inst_;
+};
+
+class SlLightShader final : public LightShader {
+ public:
+  explicit SlLightShader(std::shared_ptr<Instance> inst) : inst_(std::move(inst)) {}
+  const std::string& name() const override { return inst_->program().name; }
+  bool isAmbient() const override { return inst_->program().isAmbientLight; }
+
+  void illuminate(const ShadingGrid& grid, const std::vector<uint8_t>& runFlags, std::vector<glm::vec3>& L,
+                  std::vector<glm::vec3>& Cl) const override {
+    const Program& p = inst_->program();
+    Machine m(p, grid.size(), inst_->environment(nullptr, &grid));
+    loadGlobals(m, grid);
+    inst_->run(m, runFlags);
+    const int32_t l = globalReg(p, "L"), cl = globalReg(p, "Cl");
+    for (size_t i = 0; i < grid.size(); ++i) {
+      if (!runFlags[i]) continue;
+      // The light's L runs from the light to the surface; the renderer's from the surface to the light.
+      L[i] = l >= 0 && !p.isAmbientLight ? -tripleAt(m, l, i) : glm::vec3(0.0f);
+      Cl[i] = cl >= 0 ? tripleAt(m, cl, i) : glm::vec3(0.0f);
+    }
+  }
+
+  std::string category;
+
+ private:
+  std::shared_ptr<Instance> inst_;
+};
+
+}  // namespace
+
+bool lightInCategory(const LightShader& light, const std::string& category) {
+  const auto* sl = dynamic_cast<const SlLightShader*>(&light);
+  const std::string own = sl ? sl->category : std::string();
+  // "a,b" lists categories; "-a" means lights not in a.
+  size_t start = 0;
+  while (start <= category.size()) {
+    size_t comma = category.find(',', start);
+    if (comma == std::string::npos) comma = category.size();
+    std::string want = category.substr(start, comma - start);
+    const bool negate = !want.empty() && want[0] == '-';
+    if (negate) want = want.substr(1);
+    bool member = false;
+    size_t s = 0;
+    while (s <= own.size()) {
+      size_t c = own.find(',', s);
+      if (c == std::string::npos) c = own.size();
+      member |= own.substr(s, c - s) == want;
+      s = c + 1;
+    }
+    if (member != negate) return true;
+    start = comma + 1;
+  }
+  return false;
+}
+
+std::shared_ptr<const SurfaceShader> makeSlSurface(std::shared_ptr<const Program> program, const ParamList& params,
+                                                   const ShaderSetup& setup, const FileLoc& loc) {
+  auto bound = bindParams(*program, params, setup, "Surface", loc);
+  return std::make_shared<SlSurfaceShader>(std::make_shared<Instance>(std::move(program), std::move(bound), setup));
+}
+
+std::shared_ptr<const LightShader> makeSlLight(std::shared_ptr<const Program> program, const ParamList& params,
+                                               const ShaderSetup& setup, const FileLoc& loc) {
+  auto bound = bindParams(*program, params, setup, "LightSource", loc);
+  std::string category;
+  for (auto& [reg, v] : bound)
+    if (program->regs[size_t(reg)].name == "__category" && !v.strings.empty()) category = v.strings[0];
+  if (category.empty())
+    for (auto& pa : program->params)
+      if (program->regs[size_t(pa.reg)].name == "__category" && !pa.defaultStrings.empty())
+        category = pa.defaultStrings[0];
+  auto light = std::make_shared<SlLightShader>(std::make_shared<Instance>(std::move(program), std::move(bound), setup));
+  light->category = category;
+  return light;
+}
+
+}  // namespace reyes::sl

@@ -1,0 +1,35 @@
+#pragma once
+// Compiled shaders behind the renderer's shader interfaces (core/shading/
+// shader.h): SlSurfaceShader and SlLightShader run a Program on the
+// interpreter over the grid they are given. Parameters the scene sets are
+// bound once, at the Surface or LightSource request; the rest run their
+// defaults per grid.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "core/ri/params.h"
+#include "core/shading/shader.h"
+#include "core/sl/bytecode.h"
+
+namespace reyes::sl {
+
+// Where a shader instance stands: spaces and the reporter of run-time errors
+// (called once per instance, with the .sl location and the message).
+struct ShaderSetup {
+  glm::dmat4 cameraFromShader{1.0};
+  glm::dmat4 cameraFromWorld{1.0};
+  std::map<std::string, glm::dmat4> namedSpaces;  // camera-from-space
+  std::function<void(const FileLoc&, const std::string&)> report;
+};
+
+// Throws RibError (at the parameter's location) for a parameter of the wrong
+// type or size. Parameters the shader does not have are left unmarked.
+std::shared_ptr<const SurfaceShader> makeSlSurface(std::shared_ptr<const Program> program, const ParamList& params,
+                                                   const ShaderSetup& setup, const FileLoc& loc);
+std::shared_ptr<const LightShader> makeSlLight(std::shared_ptr<const Program> program, const ParamList& params,
+                                               const ShaderSetup& setup, const FileLoc& loc);
+
+}  // namespace reyes::sl
