@@ -1,5 +1,6 @@
 #include "dispatcher/scene_package.h"
 
+#include <filesystem>
 #include <iostream>
 #include <iterator>
 #include <map>
@@ -29,6 +30,22 @@ class RecordingFileSystem : public FileSystem {
   LocalFileSystem disk_;
 };
 
+// Compiled shaders are read through the recording file system, and shaders
+// compiled on the fly are recorded as the .slb bytes the servers will read.
+class RecordingShaderFiles : public sl::ShaderFiles {
+ public:
+  explicit RecordingShaderFiles(RecordingFileSystem& files) : files_(files) {}
+  std::optional<std::string> readCompiled(const std::string& path) override {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+    return files_.read(path);
+  }
+  void compiled(const std::string& slbPath, const std::string& bytes) override { files_.files[slbPath] = bytes; }
+
+ private:
+  RecordingFileSystem& files_;
+};
+
 }  // namespace
 
 ScenePackage packageScene(const std::string& path, DiagnosticSink& sink, const ParseLimits& limits) {
@@ -38,6 +55,8 @@ ScenePackage packageScene(const std::string& path, DiagnosticSink& sink, const P
     // Only the options are needed here; the servers build the geometry.
     package.frames.push_back({uint32_t(package.frames.size()), scene.frameNumber, scene.options, scene.worldEndLoc});
   });
+  RecordingShaderFiles shaderFiles(files);
+  ri.setShaderFiles(&shaderFiles);
   std::string mainPath = path;
   if (path == "-") {
     mainPath = "<stdin>";

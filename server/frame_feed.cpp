@@ -39,6 +39,13 @@ void FrameFeed::parse(wire::Scene files, const ParseLimits& limits, DiagnosticSi
     if (f.path() == files.main_path()) mainText = f.contents();
   }
   files.clear_files();  // the memory file system holds the bytes now
+  // Shaders: only the compiled ones the dispatcher shipped; never this disk.
+  struct ShippedShaders : sl::ShaderFiles {
+    MemoryFileSystem& fs;
+    explicit ShippedShaders(MemoryFileSystem& f) : fs(f) {}
+    std::optional<std::string> readCompiled(const std::string& path) override { return fs.read(path); }
+    bool mayCompile() const override { return false; }
+  } shaders(fs);
   DiagnosticSink sink(std::move(report));
   RiContext ri(sink, [&](Scene& scene) {
     std::unique_lock lock(mutex_);
@@ -50,6 +57,7 @@ void FrameFeed::parse(wire::Scene files, const ParseLimits& limits, DiagnosticSi
     changed_.wait(lock, [&] { return stop_ || parsed_ <= wanted_ + kAhead; });
     if (stop_) throw StopParsing{};
   });
+  ri.setShaderFiles(&shaders);
   try {
     parseRibString(mainText, files.main_path(), ri, sink, fs, limits);
   } catch (const StopParsing&) {

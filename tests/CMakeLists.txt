@@ -53,6 +53,12 @@ if(NOT SYSTEM_PYTHON3)
   set(SYSTEM_PYTHON3 ${Python3_EXECUTABLE})
 endif()
 
+# The standard shaders as .sl against the built-in C++ shaders, on the demo
+# and the sphere benchmark (images within 1e-5).
+add_test(NAME sl_stdlib COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/integration/sl_stdlib_test.py
+         $<TARGET_FILE_DIR:reyes> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/shaders)
+set_tests_properties(sl_stdlib PROPERTIES TIMEOUT 600)
+
 # The deployment files (systemd, Slurm, Kubernetes, Docker) against the binaries.
 add_test(NAME deploy_files COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/integration/deploy_files_test.py
          $<TARGET_FILE_DIR:reyes> ${PROJECT_SOURCE_DIR})
@@ -115,6 +121,15 @@ if(NETREYES_FUZZ)
       set_tests_properties(fuzz_${target} PROPERTIES FIXTURES_REQUIRED fuzzers TIMEOUT 300)
       file(MAKE_DIRECTORY ${fuzz_dir}/${target}-corpus)
     endforeach()
+    # The Shading Language compiler, over its own corpus of .sl files.
+    add_test(NAME fuzz_sl_fuzzer
+             COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
+                     ${fuzz_dir}/sl_fuzzer -max_total_time=${NETREYES_FUZZ_SECONDS} -timeout=10
+                     -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len=8192 -print_final_stats=1
+                     -artifact_prefix=${fuzz_dir}/sl_fuzzer- ${fuzz_dir}/sl_fuzzer-corpus
+                     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/sl_corpus)
+    set_tests_properties(fuzz_sl_fuzzer PROPERTIES FIXTURES_REQUIRED fuzzers TIMEOUT 300)
+    file(MAKE_DIRECTORY ${fuzz_dir}/sl_fuzzer-corpus)
   endif()
 endif()
 

@@ -29,6 +29,7 @@
 #include "core/rib/request_handler.h"
 #include "core/scene/options.h"
 #include "core/scene/scene.h"
+#include "core/sl/shader_search.h"
 #include "core/sl/sl_shader.h"
 #include "core/util/diagnostics.h"
 
@@ -73,6 +74,9 @@ class RiContext : public RequestHandler {
   bool inWorld() const { return inWorld_; }
   int framesRendered() const { return framesRendered_; }  // WorldEnd calls so far
   size_t openBlockCount() const;
+  // Where Surface and LightSource read Shading Language shaders (not owned;
+  // null: the local disk).
+  void setShaderFiles(sl::ShaderFiles* files) { shaderFiles_ = files; }
 
  private:
   // What each request is, for the checks made before its handler runs.
@@ -208,6 +212,7 @@ class RiContext : public RequestHandler {
   void unsupported(RequestArgs& args);
 
   DiagnosticSink& sink_;
+  sl::ShaderFiles* shaderFiles_ = nullptr;
   FrameHandler onWorldEnd_;
   RiLimits limits_;
   DeclarationTable declarations_;

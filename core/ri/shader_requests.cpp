@@ -20,10 +20,11 @@ namespace {
 // is on the search path. A shader that does not compile, or is of another
 // kind, fails the request with the compiler's message.
 std::shared_ptr<const sl::Program> findSlShader(const std::string& name, const std::string& kind,
-                                                const std::string& searchPath, const FileLoc& at, RequestArgs& args) {
+                                                const std::string& searchPath, sl::ShaderFiles* files,
+                                                const FileLoc& at, RequestArgs& args) {
   std::optional<sl::FoundShader> found;
   try {
-    found = sl::findShader(name, searchPath, at.file ? *at.file : std::string());
+    found = sl::findShader(name, searchPath, at.file ? *at.file : std::string(), files);
   } catch (const sl::SlError& e) {
     args.fail(at, "shader " + quote(name) + ": " + e.what());
   }
@@ -41,8 +42,8 @@ sl::ShaderSetup RiContext::slSetup() const {
   setup.cameraFromShader = ctm_;
   setup.cameraFromWorld = cameraFromWorld_;
   setup.namedSpaces = coordinateSystems_;
-  DiagnosticSink* sink = &sink_;
-  setup.report = [sink](const FileLoc& loc, const std::string& message) { sink->error(loc, "shader", message); };
+  // Run-time errors go through the shading context to the renderer (the
+  // sink of a server's parse is gone by the time it renders).
   return setup;
 }
 
@@ -53,7 +54,7 @@ void RiContext::surface(RequestArgs& args) {
   ParamList params = args.params();
   std::shared_ptr<const SurfaceShader> shader = makeSurfaceShader(name, params, args.loc());
   if (!shader)
-    if (auto program = findSlShader(name, "surface", options_.shaderSearchPath, at, args))
+    if (auto program = findSlShader(name, "surface", options_.shaderSearchPath, shaderFiles_, at, args))
       shader = sl::makeSlSurface(program, params, slSetup(), args.loc());
   if (!shader) args.fail(at, "unknown surface shader " + quote(name) + "; the current surface is kept");
   warnUnusedParams(params, args.name(), quote(name), sink_);
@@ -73,7 +74,7 @@ void RiContext::lightSource(RequestArgs& args) {
                    "area lights are not supported yet; treated as a LightSource");
   std::shared_ptr<const LightShader> light = makeLightShader(name, params, ctm_, args.loc());
   if (!light)
-    if (auto program = findSlShader(name, "light", options_.shaderSearchPath, at, args))
+    if (auto program = findSlShader(name, "light", options_.shaderSearchPath, shaderFiles_, at, args))
       light = sl::makeSlLight(program, params, slSetup(), args.loc());
   if (!light) args.fail(at, "unknown light shader " + quote(name) + "; ignored");
   warnUnusedParams(params, args.name(), quote(name), sink_);

@@ -45,6 +45,15 @@ class ShadingContext {
   void noteNonFinite() { ++nonFinite_; }
   size_t nonFiniteCount() const { return nonFinite_; }
 
+  // A shader's run-time error (a Shading Language shader's, at its .sl
+  // location), for the renderer to report. Shaders note each error once.
+  struct ShaderError {
+    FileLoc loc;
+    std::string message;
+  };
+  void noteError(FileLoc loc, std::string message) { errors_.push_back({std::move(loc), std::move(message)}); }
+  const std::vector<ShaderError>& errors() const { return errors_; }
+
  private:
   ShadingGrid& grid_;
   const std::vector<std::shared_ptr<const LightShader>>& lights_;
@@ -52,6 +61,7 @@ class ShadingContext {
   std::vector<LightValues> lightCache_;
   std::vector<bool> lightDone_;
   size_t nonFinite_ = 0;
+  std::vector<ShaderError> errors_;
 };
 
 class SurfaceShader {

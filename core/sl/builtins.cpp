@@ -1,6 +1,7 @@
 #include "core/sl/builtins.h"
 
 #include <algorithm>
+#include <deque>
 #include <cmath>
 #include <map>
 
@@ -166,6 +167,22 @@ void gDuDv(Machine& M, const Instruction& in, const Mask& m, bool isU) {
   }
 }
 void gDu(Machine& M, const Instruction& in, const Mask& m) { gDuDv(M, in, m, true); }
+// Deriv(num, den) = Du(num)/Du(den) + Dv(num)/Dv(den), a term left out where its denominator is 0.
+void gDeriv(Machine& M, const Instruction& in, const Mask& m) {
+  const ShadingGrid* g = M.env().grid;
+  std::vector<float> out(M.size(), 0.0f);
+  if (g && g->size() == M.size() && M.vstep(in.args[0]) != 0 && M.vstep(in.args[1]) != 0) {
+    auto num = floats(M, in.args[0]), den = floats(M, in.args[1]);
+    std::vector<float> nu(M.size()), nv(M.size()), du(M.size()), dv(M.size());
+    Du(*g, num, nu);
+    Dv(*g, num, nv);
+    Du(*g, den, du);
+    Dv(*g, den, dv);
+    for (size_t i = 0; i < out.size(); ++i)
+      out[i] = (du[i] != 0.0f ? nu[i] / du[i] : 0.0f) + (dv[i] != 0.0f ? nv[i] / dv[i] : 0.0f);
+  }
+  store(M, in.dst, out, m);
+}
 void gDv(Machine& M, const Instruction& in, const Mask& m) { gDuDv(M, in, m, false); }
 
 // dP/du x dP/dv, oriented like Ng (the grid knows no handedness of its own).
@@ -401,8 +418,11 @@ std::string formatString(Machine& M, const Instruction& in, size_t first, size_t
 }
 void gFormat(Machine& M, const Instruction& in, const Mask& m) { M.str(in.dst) = formatString(M, in, 1, 0); }
 void gConcat(Machine& M, const Instruction& in, const Mask& m) {
-  M.str(in.dst) = M.str(in.args[0]) + M.str(in.args[1]);
+  std::string out;
+  for (int32_t a : in.args) out += M.str(a);
+  M.str(in.dst) = out;
 }
+void gShadername(Machine& M, const Instruction& in, const Mask& m) { M.str(in.dst) = M.program().name; }
 void gMatch(Machine& M, const Instruction& in, const Mask& m) {
   // A substring test: the regular-expression syntax of match() is not supported yet.
   M.ptr(in.dst)[0] = float(M.str(in.args[1]).find(M.str(in.args[0])) != std::string::npos);
@@ -533,6 +553,26 @@ std::vector<Builtin> makeTable() {
            const float g = std::sqrt(g2); const float A = (g - c) / (g + c), B = (c * (g + c) - 1) / (c * (g - c) + 1);
            const float kr = 0.5f * A * A * (1 + B * B); a[3][0] = std::min(kr, 1.0f); a[4][0] = 1 - a[3][0];
            (void)r)},
+      {"fresnel", 'x', "vnff!f!v!v!", S(
+           const float eta = a[2][0]; const float c = std::fabs(dot3(a[0], a[1]));
+           float g2 = 1.0f / (eta * eta) - 1.0f + c * c;
+           if (g2 < 0) { a[3][0] = 1; a[4][0] = 0; }
+           else {
+             const float g = std::sqrt(g2); const float A = (g - c) / (g + c), B = (c * (g + c) - 1) / (c * (g - c) + 1);
+             a[3][0] = std::min(0.5f * A * A * (1 + B * B), 1.0f); a[4][0] = 1 - a[3][0];
+           }
+           const float d = 2.0f * dot3(a[0], a[1]);
+           for (int k = 0; k < 3; ++k) a[5][k] = a[0][k] - d * a[1][k];
+           const float IdotN = dot3(a[0], a[1]); const float kk = 1 - eta * eta * (1 - IdotN * IdotN);
+           for (int k = 0; k < 3; ++k) a[6][k] = kk < 0 ? 0.0f : eta * a[0][k] - (eta * IdotN + std::sqrt(kk)) * a[1][k];
+           (void)r)},
+      {"specularbrdf", 'c', "vnvf", S(
+           const glm::vec3 Ln = safeNormalize(glm::vec3(a[0][0], a[0][1], a[0][2]));
+           const glm::vec3 N = safeNormalize(glm::vec3(a[1][0], a[1][1], a[1][2]));
+           const glm::vec3 V = safeNormalize(glm::vec3(a[2][0], a[2][1], a[2][2]));
+           const float b = specularbrdf(Ln, N, V, specularExponent(std::max(a[3][0], 0.0f)));
+           r[0] = r[1] = r[2] = b)},
+      {"pow", 'c', "cf", S(for (int k = 0; k < 3; ++k) r[k] = std::pow(a[0][k], a[1][0]))},
       {"ptlined", 'f', "ppp", S(
            float d[3], e[3]; for (int c = 0; c < 3; ++c) { d[c] = a[1][c] - a[0][c]; e[c] = a[2][c] - a[0][c]; }
            const float dd = dot3(d, d); float tt = dd > 0 ? std::clamp(dot3(e, d) / dd, 0.0f, 1.0f) : 0.0f;
@@ -572,10 +612,6 @@ std::vector<Builtin> makeTable() {
                                 r[2] = cellNoise(a[0][0] + 211, a[0][1], a[0][2]))},
   };
   // Triple versions of the component-wise functions.
-  for (char code : {'c', 'p', 'v', 'n'}) {
-    const char* one = code == 'c' ? "c" : code == 'p' ? "p" : code == 'v' ? "v" : "n";
-    (void)one;
-  }
   const char* tripleSigs[][3] = {{"c", "cc", "ccc"}, {"p", "pp", "ppp"}, {"v", "vv", "vvv"}, {"n", "nn", "nnn"}};
   const char tripleRet[] = {'c', 'p', 'v', 'n'};
   for (int k = 0; k < 4; ++k) {
@@ -593,13 +629,13 @@ std::vector<Builtin> makeTable() {
     t.push_back({"step", R, tripleSigs[k][1], S(for (int c = 0; c < 3; ++c) r[c] = a[1][c] < a[0][c] ? 0.0f : 1.0f)});
   }
   // spline(t, k0, k1, ...) in the Catmull-Rom basis, for 4 to 16 knots.
-  static std::vector<std::string> splineSigs;
-  splineSigs.reserve(64);
+  static std::deque<std::string> splineSigs;  // a deque: the c_str()s stay put
   for (char code : {'f', 'c', 'p'}) {
     for (int n = 4; n <= 16; ++n) {
       splineSigs.push_back("f" + std::string(size_t(n), code));
-      Builtin b{"spline", code, splineSigs.back().c_str(), nullptr};
-      t.push_back(b);
+      t.push_back(Builtin{"spline", code, splineSigs.back().c_str(), nullptr});
+      splineSigs.push_back("sf" + std::string(size_t(n), code));
+      t.push_back(Builtin{"spline", code, splineSigs.back().c_str(), nullptr});
     }
   }
   const Builtin grids[] = {
@@ -628,17 +664,22 @@ std::vector<Builtin> makeTable() {
       {"__colorfrom", 'c', "sc", nullptr, gColorFrom},
       {"ctransform", 'c', "sc", nullptr, gCtransformTo},
       {"ctransform", 'c', "ssc", nullptr, gCtransformFromTo},
+      {"shadername", 's', "", nullptr, gShadername},
       {"concat", 's', "ss", nullptr, gConcat},
+      {"concat", 's', "sss", nullptr, gConcat},
+      {"concat", 's', "ssss", nullptr, gConcat},
+      {"concat", 's', "sssss", nullptr, gConcat},
+      {"concat", 's', "ssssss", nullptr, gConcat},
       {"match", 'f', "ss", nullptr, gMatch},
       {"random", 'f', "", nullptr, gRandom, true},
       {"random", 'c', "", nullptr, gRandom, true},
       {"random", 'p', "", nullptr, gRandom, true},
+      {"Deriv", 'f', "ff", nullptr, gDeriv, true},
   };
   for (const Builtin& b : grids) t.push_back(b);
   // format and printf take any arguments after the format string: 0 to 8 of
   // them, each a float, a colour or a string.
-  static std::vector<std::string> varargSigs;
-  varargSigs.reserve(1024);
+  static std::deque<std::string> varargSigs;
   std::vector<std::string> tails = {""};
   for (int n = 1; n <= 4; ++n) {
     std::vector<std::string> next;
@@ -653,8 +694,7 @@ std::vector<Builtin> makeTable() {
     t.push_back({"printf", 'x', varargSigs.back().c_str(), nullptr, gPrintf});
   }
   // Texture lookups: compiled now, an error at render time until the texture system.
-  static std::vector<std::string> texSigs;
-  texSigs.reserve(256);
+  static std::deque<std::string> texSigs;
   for (const char* fn : {"texture", "environment", "shadow"}) {
     for (const char* base : {"s", "sp", "sf", "sff", "spp", "spppp", "sffffffff", "spf", "sfff"}) {
       for (char ret : {'f', 'c'}) {
@@ -727,7 +767,11 @@ void callBuiltin(const Builtin& b, Machine& M, const Instruction& in, const Mask
     }
     if (isSpline) {
       const int comps = P.regs[size_t(in.dst)].components();
-      for (int c = 0; c < comps; ++c) r[c] = catmullRom(args[0][0], args + 1, int(nargs) - 1, c);
+      const bool named = P.regs[size_t(in.args[0])].type.base == Base::String;
+      if (named && i == 0 && M.str(in.args[0]) != "catmull-rom" && M.str(in.args[0]) != "catmullrom")
+        M.fail(in, "spline basis \"" + M.str(in.args[0]) + "\" is not supported yet; catmull-rom is used");
+      const size_t first = named ? 1 : 0;
+      for (int c = 0; c < comps; ++c) r[c] = catmullRom(args[first][0], args + first + 1, int(nargs - first) - 1, c);
     } else if (isFaceforward) {
       // faceforward(N, I) uses Ng as the reference.
       const ShadingGrid* g = M.env().grid;

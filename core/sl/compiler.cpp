@@ -105,6 +105,7 @@ class Codegen {
     body.parent = &shaderScope;
     scope_ = &body;
     for (auto& s : shader_.body) stmt(*s);
+    if (!newlyForced.empty()) throw Restart{};
     prog_.isAmbientLight = prog_.kind == "light" && !hasLightStatement_;
     prog_.opacityIsOs = prog_.kind == "surface" && oiAssignments_ == 1 && oiIsOs_;
     return std::move(prog_);
@@ -133,6 +134,7 @@ class Codegen {
   std::vector<FnCtx> fns_;
   int inlineDepth_ = 0;
   bool hasLightStatement_ = false;
+  bool wantUniform_ = false;  // generating the value of a declared-uniform variable
   int oiAssignments_ = 0;
   bool oiIsOs_ = false;
   std::map<float, int> floatConsts_;
@@ -140,10 +142,9 @@ class Codegen {
   std::map<std::string, int> fileIndex_;
 
   bool isForced(const std::string& key) const { return forced_.count(key) || newlyForced.count(key); }
-  [[noreturn]] void restart(const std::string& key) {
-    newlyForced.insert(key);
-    throw Restart{};
-  }
+  // Something must become varying: noted, and code generation goes on to
+  // collect the rest, then starts over (Codegen::run throws Restart at its end).
+  void restart(const std::string& key) { newlyForced.insert(key); }
 
   int newReg(Type t, bool varying, RegKind kind, const std::string& name = {}) {
     Register r;
@@ -272,6 +273,11 @@ class Codegen {
       }
       case Expr::Index: {
         Val arr = gen(*e.args[0]);
+        // "map"[channel]: a texture's first channel; only texture calls use it.
+        if (arr.type.base == Base::String && !arr.type.isArray()) {
+          convert(gen(*e.args[1]), Type{Base::Float, 0}, e.args[1]->loc);
+          return arr;
+        }
         if (!arr.type.isArray()) throw SlError(e.loc, "'[]' needs an array, got " + typeName(arr.type));
         Val idx = convert(gen(*e.args[1]), Type{Base::Float, 0}, e.args[1]->loc);
         Val r = temp(arr.type.element(), arr.varying || idx.varying);
@@ -448,7 +454,10 @@ class Codegen {
     };
     if (lhs.kind == Expr::Var) {
       const Var var = lookup(lhs.text, lhs.loc);
+      const bool savedUniform = wantUniform_;
+      wantUniform_ = var.detail == Detail::Uniform;
       Val rhs = combine(Val{var.reg, var.type, var.varying});
+      wantUniform_ = savedUniform;
       if (var.type.isArray()) {
         if (!(rhs.type == var.type)) throw SlError(e.loc, "cannot assign " + typeName(rhs.type) + " to " + typeName(var.type));
       }
@@ -536,7 +545,8 @@ class Codegen {
       throw SlError(loc, known ? "no version of '" + name + "' takes (" + types + ")"
                                : "undefined function '" + name + "'");
     }
-    bool varying = best->alwaysVarying;
+    // random() is uniform where a uniform value is declared from it, varying elsewhere.
+    bool varying = best->alwaysVarying && !(wantUniform_ && name == "random");
     for (auto& a : args) varying |= a.varying;
     Instruction in;
     size_t k = 0;
@@ -601,6 +611,20 @@ class Codegen {
       args.push_back(gen(*a));
     }
     if (const Function* f = findUser(e.text, args)) return inlineCall(*f, e, args);
+    // spline(t, knots[]) and spline(basis, t, knots[]): the array's elements as the knots.
+    if (e.text == "spline" && !args.empty() && args.back().type.isArray()) {
+      const Val arr = args.back();
+      args.pop_back();
+      exprs.pop_back();
+      for (int k = 0; k < arr.type.arrayLength; ++k) {
+        Val el = temp(arr.type.element(), arr.varying);
+        Instruction& in = emit(Op::ArrayGet, e.loc);
+        in.dst = el.reg;
+        in.a = arr.reg;
+        in.b = constFloat(float(k));
+        args.push_back(el);
+      }
+    }
     return callBuiltinByName(e.text, args, e.loc, hint, &exprs);
   }
 
@@ -707,8 +731,11 @@ class Codegen {
           v.reg = newReg(v.type, v.varying, RegKind::Local, d.name);
           scope_->vars[d.name] = v;
           if (d.init) {
+            const bool saved = wantUniform_;
+            wantUniform_ = s.detail == Detail::Uniform;
             if (d.init->kind == Expr::ArrayInit) arrayInit(v, *d.init);
             else assign(v, gen(*d.init, v.type.base), d.loc);
+            wantUniform_ = saved;
           }
         }
         return;
@@ -738,7 +765,7 @@ class Codegen {
         const int at = here();
         emit(Op::Loop, s.loc);
         varyingDepth_ += loopVarying;
-        const Expr* condExpr = isForced(key) || true ? (isFor ? s.exprs[1].get() : s.exprs[0].get()) : nullptr;
+        const Expr* condExpr = isFor ? s.exprs[1].get() : s.exprs[0].get();
         Val c{constFloat(1.0f), Type{Base::Float, 0}, false};
         if (condExpr) c = condition(*condExpr);
         if (c.varying && !loopVarying) restart(key);
@@ -762,7 +789,8 @@ class Codegen {
                                    (s.level > 1 ? std::to_string(s.level) + " loops" : "a loop"));
         for (int k = 0; k < s.level; ++k) {
           const LoopCtx& l = loops_[loops_.size() - 1 - size_t(k)];
-          if (varyingDepth_ > l.depthInside - (isForced(l.key) ? 0 : 0) && !isForced(l.key)) restart(l.key);
+          // A break under varying control makes the loop body varying control.
+          if (varyingDepth_ > l.depthInside && !isForced(l.key)) restart(l.key);
         }
         emit(s.kind == Stmt::Break ? Op::Break : Op::Continue, s.loc).a = s.level;
         return;
@@ -883,7 +911,7 @@ std::vector<Program> compileSl(const SourceFile& file) {
         break;
       } catch (const Restart&) {
         forced.insert(cg.newlyForced.begin(), cg.newlyForced.end());
-        if (attempt > 10000) throw SlError(f->loc, "internal error: uniform inference does not settle");
+        if (attempt > 1000) throw SlError(f->loc, "internal error: uniform inference does not settle");
       }
     }
   }
@@ -896,7 +924,15 @@ std::vector<Program> compileSl(const SourceFile& file) {
 
 std::vector<Program> compileSlFile(const std::string& path, const CompileOptions& options) {
   const std::string text = preprocessSl(path, options.includeDirs, options.defines);
-  return compileSl(parseSl(lexSl(text, path)));
+  SourceFile file = parseSl(lexSl(text, path));
+  bool hasShader = false;
+  for (auto& f : file.functions) hasShader |= !f->shaderKind.empty();
+  if (!hasShader) {
+    FileLoc l;
+    l.file = std::make_shared<const std::string>(path);
+    throw SlError(l, "no shader is defined (only functions)");
+  }
+  return compileSl(file);
 }
 
 }  // namespace reyes::sl

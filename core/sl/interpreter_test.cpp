@@ -211,6 +211,33 @@ TEST(SlInterpreter, TextureIsAnErrorNamingShaderAndFile) {
       << message;
 }
 
+TEST(SlInterpreter, DerivativesOnAPlane) {
+  // flatGrid: P = ((2u - 1) h, (2v - 1) h, depth), s = u, t = v; facing the camera.
+  auto p = compileText(
+      "surface d() {\n"
+      "  Ci = color(Du(s * s), Dv(t), area(P));\n"
+      "  Oi = calculatenormal(P) + Du(P) * 0;\n"
+      "}\n",
+      "deriv.sl");
+  ShadingGrid g = flatGrid(9, 5, 5.0f, 2.0f);
+  shade(*slSurface(p), g, {});
+  const double du = 1.0 / 8, dv = 1.0 / 4;
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 9; ++i) {
+      const size_t k = g.index(i, j);
+      const double s = double(g.s[k]);
+      // d(s^2)/du = 2s, by central differences inside (exact for a parabola),
+      // one-sided on the two edges (off by du there).
+      const double want = (i == 0) ? 2 * s + du : (i == 8) ? 2 * s - du : 2 * s;
+      EXPECT_NEAR(g.Ci[k].x, want, 1e-5) << i << "," << j;
+      EXPECT_NEAR(g.Ci[k].y, 1.0, 1e-5);
+      EXPECT_NEAR(g.Ci[k].z, (4.0 * du) * (4.0 * dv), 1e-5);  // |dP/du du x dP/dv dv|, each side 4h * spacing
+      // dP/du x dP/dv = (4, 0, 0) x (0, 4, 0) = (0, 0, 16), flipped to face like Ng = (0, 0, -1).
+      EXPECT_NEAR(g.Oi[k].z, -16.0, 1e-4);
+      EXPECT_NEAR(g.Oi[k].x, 0.0, 1e-5);
+    }
+}
+
 // ---- the standard shaders against the built-in C++ ones ----
 
 std::shared_ptr<const Program> stdShader(const std::string& name) {

@@ -50,9 +50,21 @@ FileLoc fileLoc(const std::string& path) {
 
 std::string standardShaderDir() { return NETREYES_STANDARD_SHADER_DIR; }
 
+std::optional<std::string> LocalShaderFiles::readCompiled(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
 std::optional<FoundShader> findShader(const std::string& name, const std::string& searchPath,
-                                      const std::string& ribFile) {
+                                      const std::string& ribFile, ShaderFiles* files) {
   namespace fs = std::filesystem;
+  LocalShaderFiles local;
+  if (!files) files = &local;
   if (name.empty()) return std::nullopt;
   std::vector<std::string> dirs = fs::path(name).is_absolute() ? std::vector<std::string>{""} : directories(searchPath, ribFile);
   for (const std::string& dir : dirs) {
@@ -60,22 +72,22 @@ std::optional<FoundShader> findShader(const std::string& name, const std::string
     const std::string compiled = base.string() + kBytecodeExtension;
     const std::string source = base.string() + ".sl";
     std::error_code ec;
-    if (fs::is_regular_file(compiled, ec)) {
-      std::ifstream in(compiled, std::ios::binary);
-      std::stringstream buf;
-      buf << in.rdbuf();
+    if (auto bytes = files->readCompiled(compiled)) {
       std::string error;
-      auto program = readProgram(buf.str(), &error);
+      auto program = readProgram(*bytes, &error);
       if (!program) throw SlError(fileLoc(compiled), error);
       return FoundShader{std::make_shared<const Program>(std::move(*program)), compiled};
     }
-    if (fs::is_regular_file(source, ec)) {
+    if (files->mayCompile() && fs::is_regular_file(source, ec)) {
       CompileOptions options;
       options.includeDirs = {fs::path(source).parent_path().string()};
       auto programs = compileSlFile(source, options);
       const std::string wanted = fs::path(name).filename().string();
       for (auto& p : programs)
-        if (p.name == wanted) return FoundShader{std::make_shared<const Program>(std::move(p)), source};
+        if (p.name == wanted) {
+          files->compiled(compiled, writeProgram(p));
+          return FoundShader{std::make_shared<const Program>(std::move(p)), source};
+        }
       throw SlError(fileLoc(source), "the file defines no shader named \"" + wanted + "\"");
     }
   }

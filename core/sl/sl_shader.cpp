@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <map>
+#include <mutex>
 
 #include "core/shading/builtin_shaders.h"
 #include "core/sl/machine.h"
@@ -88,13 +89,20 @@ class Instance {
       m = it->second;
       return true;
     };
-    env.report = [this](const Instruction& in, const std::string& message) {
-      if (reported_.exchange(true) || !setup_.report) return;
+    env.report = [this, ctx](const Instruction& in, const std::string& message) {
+      if (reported_.exchange(true)) return;
       FileLoc loc;
       if (in.file >= 0) loc.file = std::make_shared<const std::string>(prog_->files[size_t(in.file)]);
       loc.line = in.line;
       loc.column = in.column;
-      setup_.report(loc, prog_->kind + " shader " + quote(prog_->name) + ": " + message);
+      std::string text = prog_->kind + " shader " + quote(prog_->name) + ": " + message;
+      if (setup_.report) setup_.report(loc, text);
+      if (ctx) {
+        ctx->noteError(loc, std::move(text));
+      } else {
+        std::lock_guard lock(pendingMutex_);
+        pending_.push_back({loc, std::move(text)});
+      }
     };
     return env;
   }
@@ -121,6 +129,16 @@ class Instance {
   std::map<int32_t, BoundValue> bound_;
   ShaderSetup setup_;
   mutable std::atomic<bool> reported_{false};
+  mutable std::mutex pendingMutex_;
+  mutable std::vector<ShadingContext::ShaderError> pending_;
+
+ public:
+  // A light's error, waiting for a surface's context.
+  void drainInto(ShadingContext& ctx) const {
+    std::lock_guard lock(pendingMutex_);
+    for (auto& e : pending_) ctx.noteError(e.loc, e.message);
+    pending_.clear();
+  }
 };
 
 void loadTriple(Machine& m, int32_t reg, const GridVar<glm::vec3>& var, const glm::vec3& fallback) {
@@ -182,6 +200,8 @@ int32_t globalReg(const Program& p, const char* name) {
   return -1;
 }
 
+void drainLightErrors(const LightShader* light, ShadingContext& ctx);
+
 class SlSurfaceShader final : public SurfaceShader {
  public:
   explicit SlSurfaceShader(std::shared_ptr<Instance> inst) : inst_(std::move(inst)) {}
@@ -195,6 +215,7 @@ class SlSurfaceShader final : public SurfaceShader {
     loadGlobals(m, g);
     const Mask mask = ctx.runFlags();
     inst_->run(m, mask);
+    for (auto& light : ctx.lights()) drainLightErrors(light.get(), ctx);
     prepareOutputs(g);
     const int32_t ci = globalReg(p, "Ci"), oi = globalReg(p, "Oi");
     for (size_t i = 0; i < g.size(); ++i) {
@@ -231,10 +252,15 @@ class SlLightShader final : public LightShader {
   }
 
   std::string category;
+  const Instance& instance() const { return *inst_; }
 
  private:
   std::shared_ptr<Instance> inst_;
 };
+
+void drainLightErrors(const LightShader* light, ShadingContext& ctx) {
+  if (const auto* sl = dynamic_cast<const SlLightShader*>(light)) sl->instance().drainInto(ctx);
+}
 
 }  // namespace
 

@@ -16,8 +16,11 @@
 
 namespace reyes::sl {
 
-// Where a shader instance stands: spaces and the reporter of run-time errors
-// (called once per instance, with the .sl location and the message).
+// Where a shader instance stands: its spaces, and optionally a reporter of
+// run-time errors. Each instance reports its first run-time error once: to
+// `report` if set, and to the ShadingContext of the grid (ShadingContext::
+// noteError), which the renderer reports; a light's error reaches the
+// context of the next surface it lights.
 struct ShaderSetup {
   glm::dmat4 cameraFromShader{1.0};
   glm::dmat4 cameraFromWorld{1.0};

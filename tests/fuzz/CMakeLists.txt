@@ -43,10 +43,21 @@ foreach(lib fuzz_parser fuzz_ri)
 endforeach()
 target_link_libraries(fuzz_ri PUBLIC fuzz_parser)
 
+# The Shading Language compiler (its preprocessor, libmcpp, is not fuzzed: the
+# entry starts after it).
+layer_sources(sl_sources sl)
+find_library(MCPP_LIBRARY mcpp REQUIRED)
+add_library(fuzz_sl STATIC ${sl_sources})
+target_include_directories(fuzz_sl PUBLIC ${NETREYES_ROOT})
+target_compile_definitions(fuzz_sl PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(fuzz_sl PUBLIC fuzz_ri ${MCPP_LIBRARY})
+
 add_executable(rib_fuzzer rib_fuzzer.cpp)
 target_link_libraries(rib_fuzzer PRIVATE fuzz_parser)
 add_executable(ri_fuzzer ri_fuzzer.cpp)
 target_link_libraries(ri_fuzzer PRIVATE fuzz_ri)
-foreach(exe rib_fuzzer ri_fuzzer)
+add_executable(sl_fuzzer sl_fuzzer.cpp)
+target_link_libraries(sl_fuzzer PRIVATE fuzz_sl)
+foreach(exe rib_fuzzer ri_fuzzer sl_fuzzer)
   target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
 endforeach()

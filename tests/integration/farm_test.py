@@ -93,6 +93,33 @@ def spheres_scene(count, resolution, samples, seed=7):
     lines.append("WorldEnd")
     return "\n".join(lines) + "\n"
 
+# Shaders of the scene's own, found on the shader search path relative to the
+# RIB and compiled on the fly: the dispatcher ships the compiled bytes.
+STRIPES_SL = """surface stripes(float freq = 4; color other = color(0.1, 0.2, 0.9);) {
+  normal Nf = faceforward(normalize(N), I);
+  float k = mod(floor(s * freq) + floor(t * freq), 2);
+  Oi = Os;
+  Ci = Os * mix(Cs, other, k) * (0.2 + diffuse(Nf));
+}
+"""
+WARM_SL = """light warm(float intensity = 1; point from = point "shader" (0, 0, 0);) {
+  illuminate(from) Cl = intensity * color(1, 0.8, 0.6) / (L . L);
+}
+"""
+CUSTOM = """Format 64 48 1
+PixelSamples 2 2
+Option "limits" "bucketsize" [8 8]
+Option "searchpath" "shader" ["myshaders:&"]
+Projection "perspective" "fov" [40]
+Display "custom.exr" "openexr" "rgba"
+Translate 0 0 5
+WorldBegin
+LightSource "warm" 1 "intensity" [20] "from" [-2 2 -3]
+Color [0.9 0.5 0.2] Surface "stripes" "float freq" [6]
+Sphere 1.5 -1.5 1.5 360
+WorldEnd
+"""
+
 
 def tool(name):
     return os.path.join(BIN, name)
@@ -331,6 +358,25 @@ class Images(FarmCase):
         self.assertEqual(d2.wait(), 0, d2.text())
         self.assertEqual(again.text().count("received scene"), 1)
 
+
+    def test_custom_shaders_travel_with_the_scene(self):
+        self.write("scene/myshaders/stripes.sl", STRIPES_SL)
+        self.write("scene/myshaders/warm.sl", WARM_SL)
+        rib = self.write("scene/custom.rib", CUSTOM)
+        ref = os.path.join(self.tmp, "ref.exr")
+        r = subprocess.run([tool("reyes"), rib, "-o", ref], capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("error", r.stderr)
+        out = os.path.join(self.tmp, "farm.exr")
+        d, endpoint = self.dispatcher(rib, "-o", out, "--min-servers", "2")
+        servers = [self.start(tool("reyes-server"), "--connect", endpoint, "--threads", "1") for _ in range(2)]
+        self.assertEqual(d.wait(), 0, d.text())
+        same_pixels(self, ref, out)
+        for srv in servers:
+            self.assertIn("(3 files)", srv.text())  # the RIB and the two compiled shaders
+        # The stripes are there: the image is not one flat colour.
+        stats = subprocess.run(["oiiotool", "--stats", out], capture_output=True, text=True).stdout
+        self.assertNotIn("Constant: Yes", stats)
 
     def test_only_a_jpeg_needs_openimageio(self):
         # Installed without OpenImageIO's module: EXR, TIFF and PNG are
