@@ -18,6 +18,12 @@ int fuzzRiBytes(const uint8_t* data, size_t size) {
     RiLimits riLimits;
     riLimits.maxInstancedRequests = size_t(1) << 14;
     RiContext ri(sink, [](Scene&) {}, riLimits);
+    // Shaders: none but the built-in ones; never the disk.
+    struct NoShaderFiles : sl::ShaderFiles {
+      std::optional<std::string> readCompiled(const std::string&) override { return std::nullopt; }
+      bool mayCompile() const override { return false; }
+    } noShaders;
+    ri.setShaderFiles(&noShaders);
     parseRibString(text, "fuzz.rib", ri, sink, files, fuzzParseLimits());
   } catch (...) {
     // Only memory exhaustion could get here; a fuzzer reports it on its own.

@@ -65,7 +65,10 @@ std::optional<FoundShader> findShader(const std::string& name, const std::string
   namespace fs = std::filesystem;
   LocalShaderFiles local;
   if (!files) files = &local;
-  if (name.empty()) return std::nullopt;
+  // A name no file can have (empty, longer than a path may be, or with a NUL)
+  // is not looked for: a hostile 50 MB name must stay cheap.
+  constexpr size_t kMaxPath = 4096;
+  if (name.empty() || name.size() > kMaxPath || name.find('\0') != std::string::npos) return std::nullopt;
   std::vector<std::string> dirs = fs::path(name).is_absolute() ? std::vector<std::string>{""} : directories(searchPath, ribFile);
   for (const std::string& dir : dirs) {
     const fs::path base = dir.empty() ? fs::path(name) : fs::path(dir) / name;

@@ -32,8 +32,9 @@ endfunction()
 # The parser: util, rib and the parameter lists (ri/params.cpp).
 layer_sources(parser_sources util rib)
 add_library(fuzz_parser STATIC ${parser_sources} ${NETREYES_ROOT}/core/ri/params.cpp)
-# The RenderMan interface on top: ri, geometry, shading.
-layer_sources(ri_sources ri geometry shading)
+# The RenderMan interface on top: ri, geometry, shading and the Shading
+# Language (the fuzzed entry of sl_fuzzer starts after its preprocessor, libmcpp).
+layer_sources(ri_sources ri geometry shading sl)
 list(FILTER ri_sources EXCLUDE REGEX "/ri/params\\.cpp$")
 add_library(fuzz_ri STATIC ${ri_sources})
 foreach(lib fuzz_parser fuzz_ri)
@@ -41,23 +42,15 @@ foreach(lib fuzz_parser fuzz_ri)
   target_compile_definitions(${lib} PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
   target_link_libraries(${lib} PUBLIC glm::glm)
 endforeach()
-target_link_libraries(fuzz_ri PUBLIC fuzz_parser)
-
-# The Shading Language compiler (its preprocessor, libmcpp, is not fuzzed: the
-# entry starts after it).
-layer_sources(sl_sources sl)
 find_library(MCPP_LIBRARY mcpp REQUIRED)
-add_library(fuzz_sl STATIC ${sl_sources})
-target_include_directories(fuzz_sl PUBLIC ${NETREYES_ROOT})
-target_compile_definitions(fuzz_sl PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
-target_link_libraries(fuzz_sl PUBLIC fuzz_ri ${MCPP_LIBRARY})
+target_link_libraries(fuzz_ri PUBLIC fuzz_parser ${MCPP_LIBRARY})
 
 add_executable(rib_fuzzer rib_fuzzer.cpp)
 target_link_libraries(rib_fuzzer PRIVATE fuzz_parser)
 add_executable(ri_fuzzer ri_fuzzer.cpp)
 target_link_libraries(ri_fuzzer PRIVATE fuzz_ri)
 add_executable(sl_fuzzer sl_fuzzer.cpp)
-target_link_libraries(sl_fuzzer PRIVATE fuzz_sl)
+target_link_libraries(sl_fuzzer PRIVATE fuzz_ri)
 foreach(exe rib_fuzzer ri_fuzzer sl_fuzzer)
   target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
 endforeach()
