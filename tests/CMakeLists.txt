@@ -53,6 +53,11 @@ if(NOT SYSTEM_PYTHON3)
   set(SYSTEM_PYTHON3 ${Python3_EXECUTABLE})
 endif()
 
+# reyes-slc end to end.
+add_test(NAME slc COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/integration/slc_test.py
+         $<TARGET_FILE_DIR:reyes-slc>)
+set_tests_properties(slc PROPERTIES TIMEOUT 120)
+
 # The standard shaders as .sl against the built-in C++ shaders, on the demo
 # and the sphere benchmark (images within 1e-5).
 add_test(NAME sl_stdlib COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/integration/sl_stdlib_test.py

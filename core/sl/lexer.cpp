@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 
 #include "core/sl/error.h"
@@ -12,7 +13,11 @@ namespace {
 
 class Lexer {
  public:
-  Lexer(const std::string& src, const std::string& fileName) : src_(src) { setFile(fileName); }
+  Lexer(const std::string& src, const std::string& fileName) : src_(src), given_(fileName) {
+    std::error_code ec;
+    absolute_ = std::filesystem::absolute(fileName, ec).lexically_normal().string();
+    setFile(fileName);
+  }
 
   std::vector<Token> run() {
     std::vector<Token> out;
@@ -29,13 +34,17 @@ class Lexer {
 
  private:
   const std::string& src_;
+  std::string given_, absolute_;
   size_t pos_ = 0;
   int line_ = 1, column_ = 1;
   bool atLineStart_ = true;
   std::shared_ptr<const std::string> file_;
   std::map<std::string, std::shared_ptr<const std::string>> files_;
 
-  void setFile(const std::string& name) {
+  // The preprocessor names the main file by its absolute path; messages name
+  // it as it was given.
+  void setFile(std::string name) {
+    if (name == absolute_) name = given_;
     auto& f = files_[name];
     if (!f) f = std::make_shared<const std::string>(name);
     file_ = f;
