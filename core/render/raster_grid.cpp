@@ -164,7 +164,7 @@ std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const U
   ShadingContext ctx(grid, lightsReaching(attrs.lights, grid));
   attrs.surface->shade(ctx);
   stats.shadedVertices += n;
-  for (const auto& e : ctx.errors()) frame.diagnostics.error(e.loc, "shader", e.message);
+  for (const auto& e : ctx.errors()) frame.diagnostics.error(e.loc, "", e.message);
 
   out->Ci.resize(n);
   out->Oi.resize(n);

@@ -25,6 +25,7 @@ const ShadingContext::LightValues& ShadingContext::light(size_t k) {
     values.ambient = shader->isAmbient();
     if (runFlags_.size() != n) runFlags_.resize(n, uint8_t(1));
     shader->illuminate(grid_, runFlags_, values.L, values.Cl);
+    shader->takeErrors(*this);
   } else {
     values.ambient = false;  // a null light contributes nothing
   }

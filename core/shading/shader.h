@@ -90,6 +90,9 @@ class LightShader {
   // (centre, radius): its Cl would be zero there, so a grid inside that ball
   // is shaded without it. Conservative: true when in doubt.
   virtual bool mayReach(const glm::vec3& centre, float radius) const { return true; }
+  // Hands the light's run-time errors (noted while it ran, once per light)
+  // to the context, which the renderer reports; called after illuminate().
+  virtual void takeErrors(ShadingContext& ctx) const {}
 };
 
 // The built-in standard shaders. Return nullptr for an unknown name; throw

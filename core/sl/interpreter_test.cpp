@@ -238,6 +238,29 @@ TEST(SlInterpreter, DerivativesOnAPlane) {
     }
 }
 
+TEST(SlInterpreter, ALightsErrorReachesTheRendererUnderABuiltInSurface) {
+  auto p = compileText(
+      "light shadowed(string shadowname = \"s.map\";) {\n"
+      "  illuminate(point(0, 0, 0)) Cl = 1 - shadow(shadowname, Ps);\n"
+      "}\n",
+      "shadowed.sl");
+  LightList lights{makeSlLight(p, params({}), ShaderSetup{}, FileLoc{})};
+  for (int grid = 0; grid < 2; ++grid) {
+    ShadingGrid g = flatGrid(3, 3);
+    ShadingContext ctx(g, lights);
+    surface("matte")->shade(ctx);
+    // Reported with the grid that first ran into it, and not again.
+    ASSERT_EQ(ctx.errors().size(), grid == 0 ? 1u : 0u);
+    if (grid == 0) {
+      EXPECT_NE(ctx.errors()[0].loc.toString().find("shadowed.sl:2:39"), std::string::npos)
+          << ctx.errors()[0].loc.toString();
+      EXPECT_NE(ctx.errors()[0].message.find("light shader \"shadowed\": shadow() is not supported yet"),
+                std::string::npos)
+          << ctx.errors()[0].message;
+    }
+  }
+}
+
 // ---- the standard shaders against the built-in C++ ones ----
 
 std::shared_ptr<const Program> stdShader(const std::string& name) {

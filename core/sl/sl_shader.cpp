@@ -133,7 +133,7 @@ class Instance {
   mutable std::vector<ShadingContext::ShaderError> pending_;
 
  public:
-  // A light's error, waiting for a surface's context.
+  // A light's error, waiting for the context it lit.
   void drainInto(ShadingContext& ctx) const {
     std::lock_guard lock(pendingMutex_);
     for (auto& e : pending_) ctx.noteError(e.loc, e.message);
@@ -200,8 +200,6 @@ int32_t globalReg(const Program& p, const char* name) {
   return -1;
 }
 
-void drainLightErrors(const LightShader* light, ShadingContext& ctx);
-
 class SlSurfaceShader final : public SurfaceShader {
  public:
   explicit SlSurfaceShader(std::shared_ptr<Instance> inst) : inst_(std::move(inst)) {}
@@ -215,7 +213,6 @@ class SlSurfaceShader final : public SurfaceShader {
     loadGlobals(m, g);
     const Mask mask = ctx.runFlags();
     inst_->run(m, mask);
-    for (auto& light : ctx.lights()) drainLightErrors(light.get(), ctx);
     prepareOutputs(g);
     const int32_t ci = globalReg(p, "Ci"), oi = globalReg(p, "Oi");
     for (size_t i = 0; i < g.size(); ++i) {
@@ -251,16 +248,13 @@ class SlLightShader final : public LightShader {
     }
   }
 
+  void takeErrors(ShadingContext& ctx) const override { inst_->drainInto(ctx); }
+
   std::string category;
-  const Instance& instance() const { return *inst_; }
 
  private:
   std::shared_ptr<Instance> inst_;
 };
-
-void drainLightErrors(const LightShader* light, ShadingContext& ctx) {
-  if (const auto* sl = dynamic_cast<const SlLightShader*>(light)) sl->instance().drainInto(ctx);
-}
 
 }  // namespace
 

@@ -19,8 +19,8 @@ namespace reyes::sl {
 // Where a shader instance stands: its spaces, and optionally a reporter of
 // run-time errors. Each instance reports its first run-time error once: to
 // `report` if set, and to the ShadingContext of the grid (ShadingContext::
-// noteError), which the renderer reports; a light's error reaches the
-// context of the next surface it lights.
+// noteError), which the renderer reports; a light's through
+// LightShader::takeErrors.
 struct ShaderSetup {
   glm::dmat4 cameraFromShader{1.0};
   glm::dmat4 cameraFromWorld{1.0};
