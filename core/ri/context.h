@@ -32,6 +32,8 @@
 #include "core/rib/request_handler.h"
 #include "core/scene/options.h"
 #include "core/scene/scene.h"
+#include "core/sl/shader_search.h"
+#include "core/sl/sl_shader.h"
 #include "core/util/diagnostics.h"
 
 namespace reyes {
@@ -85,6 +87,9 @@ class RiContext : public RequestHandler {
   bool inWorld() const { return inWorld_; }
   int framesRendered() const { return framesRendered_; }  // WorldEnd calls so far
   size_t openBlockCount() const;
+  // Where Surface and LightSource read Shading Language shaders (not owned;
+  // null: the local disk).
+  void setShaderFiles(sl::ShaderFiles* files) { shaderFiles_ = files; }
 
  private:
   // What each request is, for the checks made before its handler runs.
@@ -153,6 +158,8 @@ class RiContext : public RequestHandler {
   static const char* beginRequestName(BlockKind kind);  // "AttributeBegin", ...
   void finishWorld(const FileLoc& loc);
   // An Info diagnostic, the first time `key` is seen.
+  // The spaces and error reporter of a Shading Language shader made now.
+  sl::ShaderSetup slSetup() const;
   void infoOnce(const std::string& key, const FileLoc& loc, const std::string& request, const std::string& message);
 
   // block_requests.cpp
@@ -243,6 +250,7 @@ class RiContext : public RequestHandler {
   void unsupported(RequestArgs& args);
 
   DiagnosticSink& sink_;
+  sl::ShaderFiles* shaderFiles_ = nullptr;
   FrameHandler onWorldEnd_;
   RiLimits limits_;
   DeclarationTable declarations_;

@@ -45,6 +45,15 @@ class ShadingContext {
   void noteNonFinite() { ++nonFinite_; }
   size_t nonFiniteCount() const { return nonFinite_; }
 
+  // A shader's run-time error (a Shading Language shader's, at its .sl
+  // location), for the renderer to report. Shaders note each error once.
+  struct ShaderError {
+    FileLoc loc;
+    std::string message;
+  };
+  void noteError(FileLoc loc, std::string message) { errors_.push_back({std::move(loc), std::move(message)}); }
+  const std::vector<ShaderError>& errors() const { return errors_; }
+
  private:
   ShadingGrid& grid_;
   const std::vector<std::shared_ptr<const LightShader>>& lights_;
@@ -52,6 +61,7 @@ class ShadingContext {
   std::vector<LightValues> lightCache_;
   std::vector<bool> lightDone_;
   size_t nonFinite_ = 0;
+  std::vector<ShaderError> errors_;
 };
 
 class SurfaceShader {
@@ -80,6 +90,9 @@ class LightShader {
   // (centre, radius): its Cl would be zero there, so a grid inside that ball
   // is shaded without it. Conservative: true when in doubt.
   virtual bool mayReach(const glm::vec3& centre, float radius) const { return true; }
+  // Hands the light's run-time errors (noted while it ran, once per light)
+  // to the context, which the renderer reports; called after illuminate().
+  virtual void takeErrors(ShadingContext& ctx) const {}
 };
 
 // The built-in standard shaders. Return nullptr for an unknown name; throw
