@@ -497,7 +497,6 @@ class Images(FarmCase):
         # file, which is gzip-compressed and nests another), binary RIB in
         # the main file, Points and Curves: the image is reyes's, bit for bit.
         import gzip
-        import struct
         inner = 'Points "P" [-0.5 0.8 0  0 0.9 0  0.5 0.8 0] "constantwidth" [0.2] "Cs" [1 0 0  0 1 0  0 0 1]\n'
         with open(os.path.join(self.tmp, "inner.rib"), "w") as f:
             f.write(inner)
