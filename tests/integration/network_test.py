@@ -97,7 +97,8 @@ class Network(unittest.TestCase):
             self.skipTest("NETEM NOT TESTED: this kernel has no netem qdisc (sch_netem): latency and loss not added")
         rib = os.path.join(self.tmp, "slow.rib")
         with open(rib, "w") as f:
-            f.write(farm_test.spheres_scene(500, (480, 360), 5))
+            # Long enough (about 5 s on two idle cores, with 2 servers) for the cut to fall inside the frame.
+            f.write(farm_test.spheres_scene(500, (960, 720), 8))
         ref = os.path.join(self.tmp, "ref.exr")
         r = subprocess.run([os.path.join(BIN, "reyes"), rib, "-o", ref, "-q", "--threads", "2"], capture_output=True,
                            text=True, timeout=300)
