@@ -224,7 +224,7 @@ void RenderServer::startBucket(const BucketJob& job) {
           rendering = true;
           if (options_.failBuckets.count(job.bucket))
             throw std::runtime_error("bucket " + std::to_string(job.bucket) + " fails as --fail-buckets asks");
-          const Tile tile = renderBucket(*frame->prepared, int(job.bucket), stats);
+          const Tile tile = renderBucket(frame->sceneFor(int(job.bucket), stats), int(job.bucket), stats);
           wire::Tile& t = out.tile.emplace();
           tileToWire(tile, &t);
           t.set_scene_hash(job.sceneHash);

@@ -10,6 +10,12 @@
 
 namespace reyes::farm {
 
+const PreparedScene& PreparedFrame::sceneFor(int bucket, RenderStats& stats) const {
+  if (prepared->claim(bucket)) return *prepared;
+  std::call_once(replayMade_, [&] { replay_ = std::make_unique<PreparedScene>(*scene, *context, stats, true); });
+  return *replay_;
+}
+
 struct SceneStore::Entry {
   wire::Scene files;  // until the feed starts
   std::mutex mutex;   // guards everything below

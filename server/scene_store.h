@@ -23,6 +23,14 @@ struct PreparedFrame {
   std::unique_ptr<DiagnosticSink> sink;
   std::unique_ptr<FrameContext> context;
   std::unique_ptr<PreparedScene> prepared;
+  // The scene to render `bucket` from: `prepared` the first time, after
+  // that (the dispatcher asked again, e.g. after this server rejoined) a
+  // second sorting that keeps its pieces, made on first need.
+  const PreparedScene& sceneFor(int bucket, RenderStats& stats) const;
+
+ private:
+  mutable std::once_flag replayMade_;
+  mutable std::unique_ptr<PreparedScene> replay_;
 };
 
 class SceneStore {

@@ -81,6 +81,37 @@ TEST(Invariants, TilesAssembledInShuffledOrderGiveTheSameImage) {
   EXPECT_TRUE(identical(reference, film.resolve(1, 1)));
 }
 
+bool sameTile(const Tile& a, const Tile& b) {
+  return a.bucket == b.bucket && a.weightedColor == b.weightedColor && a.weight == b.weight && a.depth == b.depth;
+}
+
+TEST(Invariants, ABucketAskedForAgainGivesTheSameTileFromASceneThatKeepsItsPieces) {
+  // A render server that rejoins mid-frame can be asked again for buckets
+  // it rendered: the scene that freed their pieces claims each bucket once,
+  // a second sorting that keeps its pieces renders it again, tile for tile.
+  DiagnosticSink sink;
+  bool checked = false;
+  RiContext ri(sink, [&](Scene& scene) {
+    const FrameContext frame(scene.options, scene.frameNumber, sink);
+    RenderStats stats;
+    PreparedScene first(scene, frame, stats), again(scene, frame, stats, /*keepPieces=*/true);
+    EXPECT_FALSE(first.keepsPieces());
+    std::vector<Tile> tiles;
+    for (int b = 0; b < frame.layout.count(); ++b) {
+      EXPECT_TRUE(first.claim(b));
+      tiles.push_back(renderBucket(first, b, stats));
+      EXPECT_FALSE(first.claim(b)) << "claimed once";
+    }
+    for (int round = 0; round < 2; ++round)
+      for (int b = frame.layout.count() - 1; b >= 0; --b)
+        ASSERT_TRUE(sameTile(renderBucket(again, b, stats), tiles[size_t(b)])) << "bucket " << b << ", round " << round;
+    checked = true;
+  });
+  LocalFileSystem files;
+  ASSERT_TRUE(parseRibString(kScene, "<test>", ri, sink, files));
+  EXPECT_TRUE(checked);
+}
+
 TEST(Invariants, BucketSizeChangesOnlyRounding) {
   const FilmImage reference = render(1, 8);
   for (int size : {5, 16, 33}) {

@@ -6,8 +6,11 @@
 
 namespace reyes {
 
-PreparedScene::PreparedScene(const Scene& scene, const FrameContext& frame, RenderStats& stats)
-    : frame_(frame), lists_(size_t(frame.layout.count())) {
+PreparedScene::PreparedScene(const Scene& scene, const FrameContext& frame, RenderStats& stats, bool keepPieces)
+    : frame_(frame),
+      keepPieces_(keepPieces),
+      lists_(size_t(frame.layout.count())),
+      claimed_(new std::atomic<bool>[size_t(frame.layout.count())]()) {
   stats.primitives += scene.surfaces.size();
   roots_.reserve(scene.surfaces.size());
   for (const auto& surface : scene.surfaces) {
@@ -36,7 +39,8 @@ PreparedScene::PreparedScene(const Scene& scene, const FrameContext& frame, Rend
 
 namespace {
 
-void visit(Piece& piece, int i, int j, BucketHider& hider, const FrameContext& frame, RenderStats& stats) {
+void visit(Piece& piece, int i, int j, BucketHider& hider, const FrameContext& frame, bool release,
+           RenderStats& stats) {
   if (hider.occluded(piece.rasterMinX, piece.rasterMinY, piece.rasterMaxX, piece.rasterMaxY, piece.zMin())) {
     stats.occlusionCulled++;
   } else {
@@ -45,14 +49,14 @@ void visit(Piece& piece, int i, int j, BucketHider& hider, const FrameContext& f
         break;
       case Piece::Action::Split:
         for (const auto& child : piece.children())
-          if (child->touchesBucket(i, j)) visit(*child, i, j, hider, frame, stats);
+          if (child->touchesBucket(i, j)) visit(*child, i, j, hider, frame, release, stats);
         break;
       case Piece::Action::Dice:
         if (auto grid = piece.grid(frame, stats)) hider.rasterize(*grid, stats);
         break;
     }
   }
-  piece.release();
+  if (release) piece.release();
 }
 
 }  // namespace
@@ -61,7 +65,7 @@ Tile renderBucket(const PreparedScene& scene, int bucket, RenderStats& stats) {
   const FrameContext& frame = scene.frame();
   const int i = bucket % frame.layout.columns(), j = bucket / frame.layout.columns();
   BucketHider hider(frame, bucket);
-  for (Piece* piece : scene.bucketPieces(bucket)) visit(*piece, i, j, hider, frame, stats);
+  for (Piece* piece : scene.bucketPieces(bucket)) visit(*piece, i, j, hider, frame, !scene.keepsPieces(), stats);
   stats.buckets++;
   return hider.finish(stats);
 }

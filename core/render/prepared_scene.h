@@ -2,6 +2,7 @@
 // The sorted scene: every surface bound, culled and listed in each bucket it
 // touches, nearest first. A render server holds one of these per frame and
 // renders any bucket of it on request.
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -16,15 +17,25 @@ namespace reyes {
 class PreparedScene {
  public:
   // Keeps a reference to scene.surfaces: the scene must outlive this object.
-  PreparedScene(const Scene& scene, const FrameContext& frame, RenderStats& stats);
+  // A scene frees each piece (its grid, its children) once every bucket it
+  // touches has been rendered, so each bucket may be rendered once; with
+  // `keepPieces` nothing is freed and any bucket may be rendered again.
+  PreparedScene(const Scene& scene, const FrameContext& frame, RenderStats& stats, bool keepPieces = false);
 
   const FrameContext& frame() const { return frame_; }
   const std::vector<Piece*>& bucketPieces(int bucket) const { return lists_[size_t(bucket)]; }
+  bool keepsPieces() const { return keepPieces_; }
+  // True the first time it is asked for `bucket`: whether this scene may
+  // still render it (a render server asked twice for a bucket renders the
+  // second time from a scene that keeps its pieces).
+  bool claim(int bucket) const { return !claimed_[size_t(bucket)].exchange(true); }
 
  private:
   const FrameContext& frame_;
+  bool keepPieces_;
   std::vector<std::unique_ptr<Piece>> roots_;
   std::vector<std::vector<Piece*>> lists_;
+  std::unique_ptr<std::atomic<bool>[]> claimed_;
 };
 
 // Renders one bucket of a prepared scene into its Tile: a pure function of the
