@@ -597,6 +597,9 @@ int Dispatcher::run() {
     // The image is encoded on the cores local servers leave free.
     const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
     setImageEncodeThreads(cores - options_.localServers * std::max(1, options_.serverThreads));
+    // The journal records a frame as written once its images are: they must
+    // be on the disk by then, or a power cut would lose a frame --resume skips.
+    setImageSync(true);
     if (options_.localServers > 0)
       localServers_ = std::make_unique<LocalServers>(options_.localServers, localEndpoint_, options_.serverThreads,
                                                      options_.maxArrayBytes, options_.curveKeysDir, options_.quiet);

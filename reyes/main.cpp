@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
   std::string input;
   std::string outputOverride;
   int threads = 0;
-  bool progress = false, quiet = false;
+  bool progress = false, quiet = false, syncImages = false;
   std::string statsPath;
   reyes::ParseLimits limits;
   app.add_option("scene", input, "RIB file to render ('-' reads standard input)")->required();
@@ -75,12 +75,15 @@ int main(int argc, char** argv) {
   app.add_option("--max-array-bytes", limits.maxArrayBytes,
                  "refuse a request whose arrays and values take more memory than this (default 1G; K, M, G suffixes)")
       ->transform(CLI::AsSizeValue(false));
+  app.add_flag("--sync", syncImages,
+               "flush each image to the disk before it replaces its file, so it survives a power cut (10-30 ms per image)");
   app.add_flag("-q,--quiet", quiet, "print errors only");
   CLI11_PARSE(app, argc, argv);
 
   const auto wallStart = Clock::now();
   if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
   reyes::setImageEncodeThreads(int(std::thread::hardware_concurrency()) - threads);
+  reyes::setImageSync(syncImages);
 
   reyes::DiagnosticSink sink([quiet](const reyes::Diagnostic& d) {
     if (quiet && d.severity < reyes::Severity::Error) return;

@@ -69,9 +69,10 @@ AtomicFile::~AtomicFile() {
   if (!committed_ && !temp_.empty()) ::unlink(temp_.c_str());
 }
 
-void AtomicFile::commit() {
+void AtomicFile::commit(Durability durability) {
   if (committed_) return;
-  syncPath(temp_, O_RDONLY);
+  const bool synced = durability == Durability::Synced;
+  if (synced) syncPath(temp_, O_RDONLY);
   if (::rename(temp_.c_str(), target_.c_str()) != 0) {
     const int err = errno;
     ::unlink(temp_.c_str());
@@ -79,6 +80,7 @@ void AtomicFile::commit() {
     fail(errnoText(err));
   }
   committed_ = true;
+  if (!synced) return;
   fs::path dir = fs::path(target_).parent_path();
   syncPath(dir.empty() ? std::string(".") : dir.string(), O_RDONLY | O_DIRECTORY);
 }

@@ -108,5 +108,18 @@ TEST(AtomicFile, RemovesTheTemporaryUnlessCommitted) {
   EXPECT_EQ(dir.entries(), (std::vector<std::string>{"y.bin"}));
 }
 
+TEST(AtomicFile, SyncedCommitReplacesTheTargetLikeARename) {
+  ScratchDir dir;
+  writeFile(dir / "z.bin", "old");
+  {
+    AtomicFile f(dir / "z.bin");
+    writeFile(f.tempPath(), "new");
+    EXPECT_EQ(fileContents(dir / "z.bin"), "old");
+    f.commit(AtomicFile::Durability::Synced);
+  }
+  EXPECT_EQ(fileContents(dir / "z.bin"), "new");
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"z.bin"}));
+}
+
 }  // namespace
 }  // namespace reyes

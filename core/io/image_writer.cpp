@@ -170,6 +170,7 @@ namespace {
 // Applied when a stream opens its file: setting it must not wait for the
 // module to load.
 std::atomic<int> encodeThreads{0};  // 0: one per core
+std::atomic<bool> syncImages{false};
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -178,6 +179,7 @@ std::string lower(std::string s) {
 }  // namespace
 
 void setImageEncodeThreads(int threads) { encodeThreads = std::max(1, threads); }
+void setImageSync(bool sync) { syncImages = sync; }
 
 ImageWriteOptions imageWriteOptionsFrom(const ParamList& displayParams) {
   ImageWriteOptions o;
@@ -333,7 +335,7 @@ void ImageStream::commit() {
   if (!writer.close()) st.failWriter(writer.error());
   st.out.reset();
   if (st.options.beforeCommit) st.options.beforeCommit(st.file->tempPath());
-  st.file->commit();
+  st.file->commit(syncImages ? AtomicFile::Durability::Synced : AtomicFile::Durability::Renamed);
 }
 
 void writeImage(const std::string& path, ImageFormat format, const ImageBuffer& image,

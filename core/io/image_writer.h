@@ -54,6 +54,13 @@ ImageWriteOptions imageWriteOptionsFrom(const ParamList& displayParams);
 // with them.
 void setImageEncodeThreads(int threads);
 
+// Whether images committed after it are flushed to the disk before they
+// replace their target (AtomicFile::Durability::Synced): on for the farm's
+// dispatcher, whose resume journal says a frame's images are written; an
+// option for `reyes` (--sync). Off, an image is still renamed into place
+// whole, so nothing ever sees a partial file.
+void setImageSync(bool sync);
+
 // An image written a band of rows at a time, top first, as the renderer
 // finishes them, to a temporary file that commit() renames over the target
 // (destroyed without commit(), nothing is left behind). The constructor checks

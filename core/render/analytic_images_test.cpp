@@ -67,26 +67,33 @@ TEST(AnalyticImage, EverySamplePatternConvergesToTheDiskCoverage) {
   std::vector<double> truth(size_t(w * h));
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) truth[size_t(y * w + x)] = diskCoverage(x, y, cx + w / 2, h / 2 - cy, radius);
+  // RMSE over four sampling seeds: one image's error is itself noisy.
+  const int kSeeds = 4;
   std::map<std::string, double> rmse;
   for (const char* samples : {"3 3", "4 4"})
     for (const char* pattern : {"cmj", "jittered", "random", "sobol"}) {
-      const std::string rib = pixelCamera(w, h, samples, "\"box\" 1 1") + "Option \"sampling\" \"pattern\" \"" +
-                              pattern + "\"\nWorldBegin\nSurface \"constant\"\nTranslate " + std::to_string(cx) +
-                              " " + std::to_string(cy) + " 5\nDisk 0 " + std::to_string(radius) + " 360\nWorldEnd\n";
-      DiagnosticSink sink;
-      const FilmImage image = onlyFrame(renderRibText(rib, sink));
-      ASSERT_EQ(sink.errorCount(), 0);
       double sumSquared = 0;
-      for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-          const double alpha = image.rgba[size_t(y * w + x) * 4 + 3];
-          sumSquared += (alpha - truth[size_t(y * w + x)]) * (alpha - truth[size_t(y * w + x)]);
-        }
-      rmse[std::string(pattern) + " " + samples] = std::sqrt(sumSquared / (w * h));
+      for (int seed = 0; seed < kSeeds; ++seed) {
+        const std::string rib = pixelCamera(w, h, samples, "\"box\" 1 1") + "Option \"sampling\" \"pattern\" \"" +
+                                pattern + "\" \"seed\" " + std::to_string(seed) +
+                                "\nWorldBegin\nSurface \"constant\"\nTranslate " + std::to_string(cx) + " " +
+                                std::to_string(cy) + " 5\nDisk 0 " + std::to_string(radius) + " 360\nWorldEnd\n";
+        DiagnosticSink sink;
+        const FilmImage image = onlyFrame(renderRibText(rib, sink));
+        ASSERT_EQ(sink.errorCount(), 0);
+        for (int y = 0; y < h; ++y)
+          for (int x = 0; x < w; ++x) {
+            const double alpha = image.rgba[size_t(y * w + x) * 4 + 3];
+            sumSquared += (alpha - truth[size_t(y * w + x)]) * (alpha - truth[size_t(y * w + x)]);
+          }
+      }
+      rmse[std::string(pattern) + " " + samples] = std::sqrt(sumSquared / (w * h * kSeeds));
     }
   for (auto& [name, e] : rmse) EXPECT_LT(e, 0.04) << name;
+  // On an edge, stratified error falls as N^-3/4 and random error as N^-1/2:
+  // 16^(1/4) = 2x apart at 4x4 on average, so the test asks for 1.7x.
   for (const char* stratified : {"cmj", "jittered", "sobol"})
-    EXPECT_LT(2 * rmse[std::string(stratified) + " 4 4"], rmse["random 4 4"]) << stratified;
+    EXPECT_LT(1.7 * rmse[std::string(stratified) + " 4 4"], rmse["random 4 4"]) << stratified;
   EXPECT_LT(rmse["cmj 4 4"], rmse["jittered 4 4"]) << "stratifying the fine axes too helps";
 }
 

@@ -9,7 +9,8 @@ FrameContext::FrameContext(const Options& o, int frame, DiagnosticSink& sink)
       options(o),
       // No motion: no time samples; no depth of field: no lens samples.
       pattern(o.xSamples, o.ySamples, frame, /*needTime=*/o.motionBlocks && o.shutterClose > o.shutterOpen,
-              /*needLens=*/ThinLens(o, camera).active, o.samplePattern, o.sampleSeed),
+              /*needLens=*/ThinLens(o, camera).active, o.samplePattern, o.sampleSeed,
+              SamplePattern::patternsFor(int64_t(camera.xResolution()) * camera.yResolution())),
       taps(filter, pattern),
       diagnostics(sink),
       gridSize(std::max(1, o.gridSize)),

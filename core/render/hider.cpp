@@ -86,7 +86,9 @@ int laneBits(EdgeQuad::Mask m) {
 
 }  // namespace
 
-BucketHider::BucketHider(const FrameContext& frame, int bucket)
+BucketHider::BucketHider(const FrameContext& frame, int bucket) : BucketHider(frame, bucket, /*placeSamples=*/true) {}
+
+BucketHider::BucketHider(const FrameContext& frame, int bucket, bool placeSamples)
     : frame_(frame),
       bucket_(bucket),
       rect_(frame.layout.bucketRect(bucket)),
@@ -99,14 +101,16 @@ BucketHider::BucketHider(const FrameContext& frame, int bucket)
   const size_t samples = size_t(cellColumns_) * size_t(cellRows_);
   // Every cell is written below: no zeroing first.
   samples_ = samples;
-  position_ = std::make_unique_for_overwrite<glm::vec2[]>(samples);
-  cellPixel_ = std::make_unique_for_overwrite<uint32_t[]>(samples);
   cellSample_ = std::make_unique_for_overwrite<uint32_t[]>(samples);
-  nearestZ_.assign(samples, kInfinity);
-  nearest_.assign(samples, glm::vec4(0));
-  firstFragment_.assign(samples, -1);
-  pixelMaxZ_.assign(pixels, kInfinity);
-  pixelDirty_.assign(pixels, 0);
+  if (placeSamples) {
+    position_ = std::make_unique_for_overwrite<glm::vec2[]>(samples);
+    cellPixel_ = std::make_unique_for_overwrite<uint32_t[]>(samples);
+    nearestZ_.assign(samples, kInfinity);
+    nearest_.assign(samples, glm::vec4(0));
+    firstFragment_.assign(samples, -1);
+    pixelMaxZ_.assign(pixels, kInfinity);
+    pixelDirty_.assign(pixels, 0);
+  }
   // Locals, not members, in the loop: the compiler must otherwise reload
   // members after every uint32_t store (they may alias the ints).
   const int nx = nx_, ny = ny_, spp = nx * ny, x0 = rect_.x0, y0 = rect_.y0;
@@ -133,19 +137,32 @@ BucketHider::BucketHider(const FrameContext& frame, int bucket)
           // The pattern puts one sample in each of the pixel's nx x ny strata.
           const SamplePattern::Stratum st = strata[first + uint32_t(k)];
           cell = pixelCells + size_t(st.y) * columns + st.x;
-          position[cell] = glm::vec2(placeInCell(float(x), pixel[k].offset.x, ox, nx, floatNx, cellX + st.x),
-                                     placeInCell(float(y), pixel[k].offset.y, oy, ny, floatNy, cellY + st.y));
+          if (placeSamples)
+            position[cell] = glm::vec2(placeInCell(float(x), pixel[k].offset.x, ox, nx, floatNx, cellX + st.x),
+                                       placeInCell(float(y), pixel[k].offset.y, oy, ny, floatNy, cellY + st.y));
         } else {
           // Sample k takes the pixel's cell k; bounds visit the whole pixel.
           cell = pixelCells + size_t(k / nx) * columns + size_t(k % nx);
-          position[cell] = glm::vec2(float(x) + pixel[k].offset.x, float(y) + pixel[k].offset.y);
+          if (placeSamples) position[cell] = glm::vec2(float(x) + pixel[k].offset.x, float(y) + pixel[k].offset.y);
         }
-        cellPixel[cell] = pixelIndex;
+        if (placeSamples) cellPixel[cell] = pixelIndex;
         cellSample[cell] = first + uint32_t(k);
       }
     }
   }
-  if (frame.motionBlur || frame.lens.active) orderByTime(pixels);
+  if (placeSamples && (frame.motionBlur || frame.lens.active)) orderByTime(pixels);
+}
+
+Tile BucketHider::emptyTile(const FrameContext& frame, int bucket, RenderStats& stats) {
+  if (!frame.taps.available()) return BucketHider(frame, bucket).finish(stats);
+  const auto start = Clock::now();
+  const BucketHider hider(frame, bucket, /*placeSamples=*/false);
+  Tile tile = hider.startTile();
+  hider.filterWithTaps</*kSeesNothing=*/true>(tile);
+  if (frame.wantDepth) tile.depth.assign(size_t(hider.rect_.width()) * size_t(hider.rect_.height()), kInfinity);
+  stats.samples += hider.samples_;
+  stats.filterSeconds += std::chrono::duration<double>(Clock::now() - start).count();
+  return tile;
 }
 
 void BucketHider::orderByTime(size_t pixels) {
@@ -715,8 +732,7 @@ void BucketHider::composite() {
   }
 }
 
-Tile BucketHider::finish(RenderStats& stats) {
-  const auto start = Clock::now();
+Tile BucketHider::startTile() const {
   Tile tile;
   tile.bucket = bucket_;
   tile.bucketRect = rect_;
@@ -724,11 +740,16 @@ Tile BucketHider::finish(RenderStats& stats) {
   const size_t tilePixels = size_t(tile.rect.width()) * size_t(tile.rect.height());
   tile.weightedColor.assign(tilePixels * 4, 0.0f);
   tile.weight.assign(tilePixels, 0.0f);
+  return tile;
+}
 
+Tile BucketHider::finish(RenderStats& stats) {
+  const auto start = Clock::now();
+  Tile tile = startTile();
   // Each sample's value (nearest_) and depth (nearestZ_) after compositing.
   if (!fragments_.empty()) composite();
   if (frame_.taps.available())
-    filterWithTaps(tile);
+    filterWithTaps</*kSeesNothing=*/false>(tile);
   else
     filterDirect(tile);
   if (frame_.wantDepth) {
@@ -750,6 +771,7 @@ typedef float Float4 __attribute__((vector_size(16)));
 // Loops not vectorised by the compiler: a sample reaches two or three pixels
 // per row, too few for vector loops to pay for their alias checks (measured:
 // 1.5x the instructions). Each tap is one SIMD multiply-add instead.
+template <bool kSeesNothing>
 __attribute__((optimize("no-tree-vectorize"))) void BucketHider::filterWithTaps(Tile& tile) const {
   // Spread each sample over the pixels its filter reaches, with the weights
   // precomputed for its place in the pattern. Samples are visited in cell
@@ -772,8 +794,8 @@ __attribute__((optimize("no-tree-vectorize"))) void BucketHider::filterWithTaps(
     const int py = by0 + cy / ny;
     for (int px = bx0; px < bx1; ++px)
       for (int k = 0; k < nx; ++k, ++s) {
-        Float4 value;
-        std::memcpy(&value, &values[s], sizeof value);
+        Float4 value = {0, 0, 0, 0};
+        if constexpr (!kSeesNothing) std::memcpy(&value, &values[s], sizeof value);
         auto add = [&](size_t pixel, float w) {
           Float4 sum;
           std::memcpy(&sum, sums + 4 * pixel, sizeof sum);
@@ -783,7 +805,10 @@ __attribute__((optimize("no-tree-vectorize"))) void BucketHider::filterWithTaps(
         };
         const FilterTaps::Taps t = taps.of(tableSample[s]);
         const int x0 = px + t.x0, y0 = py + t.y0;
-        if (!clip && t.columns == 2 && t.rows == 2) {  // the common case, written out
+        // Near the crop's edge only the samples whose taps leave the tile clip.
+        const bool clipped =
+            clip && (x0 < out.x0 || y0 < out.y0 || x0 + t.columns > out.x1 || y0 + t.rows > out.y1);
+        if (!clipped && t.columns == 2 && t.rows == 2) {  // the common case, written out
           const size_t pixel = size_t(y0 - out.y0) * width + size_t(x0 - out.x0);
           add(pixel, t.wx[0] * t.wy[0]);
           add(pixel + 1, t.wx[1] * t.wy[0]);
@@ -792,7 +817,7 @@ __attribute__((optimize("no-tree-vectorize"))) void BucketHider::filterWithTaps(
           continue;
         }
         int c0 = 0, c1 = t.columns, r0 = 0, r1 = t.rows;
-        if (clip) {
+        if (clipped) {
           c0 = std::max(0, out.x0 - x0), c1 = std::min(t.columns, out.x1 - x0);
           r0 = std::max(0, out.y0 - y0), r1 = std::min(t.rows, out.y1 - y0);
         }

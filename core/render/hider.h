@@ -18,6 +18,11 @@ namespace reyes {
 class BucketHider {
  public:
   BucketHider(const FrameContext& frame, int bucket);
+  // The tile of a bucket no primitive reaches, made without the hider's
+  // per-sample state: every sample sees nothing, so the tile is zero colour
+  // and the filter's weights, summed in finish()'s order: bit for bit the
+  // tile a BucketHider that saw nothing would finish with.
+  static Tile emptyTile(const FrameContext& frame, int bucket, RenderStats& stats);
 
   const PixelRect& rect() const { return rect_; }
   // Tests every micropolygon of the grid against the samples it may cover.
@@ -38,11 +43,17 @@ class BucketHider {
     int next;  // index of the sample's next fragment, -1 at the end
   };
   struct Micropolygon;  // hider.cpp
+  // placeSamples false: only which pattern sample lies in each cell
+  // (cellSample_), all an empty bucket's filtering needs.
+  BucketHider(const FrameContext& frame, int bucket, bool placeSamples);
+  Tile startTile() const;  // the tile's rectangles, its sums zero
   void rasterizeStill(const RasterGrid& grid, RenderStats& stats);
   void rasterizeBlurred(const RasterGrid& grid, RenderStats& stats);
   void sample(size_t s, const Micropolygon& mp, int part, const RasterGrid& grid);
   void orderByTime(size_t pixels);
   void composite();
+  // kSeesNothing: every sample sees nothing (its value is zero, not read).
+  template <bool kSeesNothing>
   void filterWithTaps(Tile& tile) const;
   void filterDirect(Tile& tile) const;
   void hit(size_t sample, float z, const glm::vec3& color, const glm::vec3& opacity, const RasterGrid& grid);

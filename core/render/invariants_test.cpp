@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 
+#include "core/render/hider.h"
 #include "core/render/prepared_scene.h"
 #include "core/render/render_rib.h"
 #include "core/ri/context.h"
@@ -110,6 +112,53 @@ TEST(Invariants, ABucketAskedForAgainGivesTheSameTileFromASceneThatKeepsItsPiece
   LocalFileSystem files;
   ASSERT_TRUE(parseRibString(kScene, "<test>", ri, sink, files));
   EXPECT_TRUE(checked);
+}
+
+template <class T>
+bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(Invariants, AnEmptyBucketsTileIsBitForBitTheTileOfAHiderThatSawNothing) {
+  // Buckets no primitive reaches skip the hider's per-sample state: their
+  // tile must still be the one a hider would finish with, for every filter
+  // (negative lobes, wider than a bucket, not separable), sample count and
+  // pattern, with a crop window, time and lens samples and a depth display.
+  const char* headers[] = {
+      "Format 40 30 1\nPixelSamples 3 3\nPixelFilter \"catmull-rom\" 4 4\nOption \"limits\" \"bucketsize\" [8 8]\n",
+      "Format 37 23 1\nPixelSamples 2 2\nPixelFilter \"gaussian\" 2 2\nCropWindow 0.1 0.8 0.2 0.9\n",
+      "Format 32 32 1\nPixelSamples 1 1\nPixelFilter \"box\" 1 1\nDisplay \"z.exr\" \"file\" \"z\"\n",
+      "Format 24 24 1\nPixelSamples 3 2\nPixelFilter \"sinc\" 3 3\nOption \"sampling\" \"string pattern\" \"sobol\"\n",
+      "Format 24 24 1\nPixelSamples 2 2\nPixelFilter \"mitchell\" 4 4\n",
+      "Format 40 24 1\nPixelSamples 2 2\nPixelFilter \"box\" 18 18\n",
+      "Format 32 24 1\nPixelSamples 4 4\nShutter 0 1\nDepthOfField 2.8 0.5 3\n",
+  };
+  for (const char* header : headers) {
+    SCOPED_TRACE(header);
+    DiagnosticSink sink;
+    int checked = 0;
+    RiContext ri(sink, [&](Scene& scene) {
+      const FrameContext frame(scene.options, scene.frameNumber, sink);
+      RenderStats stats;
+      for (int b = 0; b < frame.layout.count(); ++b) {
+        BucketHider hider(frame, b);
+        const Tile full = hider.finish(stats), empty = BucketHider::emptyTile(frame, b, stats);
+        EXPECT_EQ(empty.bucket, full.bucket);
+        auto same = [](const PixelRect& x, const PixelRect& y) {
+          return x.x0 == y.x0 && x.y0 == y.y0 && x.x1 == y.x1 && x.y1 == y.y1;
+        };
+        EXPECT_TRUE(same(empty.rect, full.rect) && same(empty.bucketRect, full.bucketRect)) << "bucket " << b;
+        EXPECT_TRUE(sameBits(empty.weightedColor, full.weightedColor)) << "bucket " << b;
+        EXPECT_TRUE(sameBits(empty.weight, full.weight)) << "bucket " << b;
+        EXPECT_TRUE(sameBits(empty.depth, full.depth)) << "bucket " << b;
+        ++checked;
+      }
+    });
+    LocalFileSystem files;
+    ASSERT_TRUE(parseRibString(std::string(header) + "WorldBegin\nWorldEnd\n", "<test>", ri, sink, files));
+    EXPECT_GT(checked, 1);
+    EXPECT_EQ(sink.errorCount(), 0);
+  }
 }
 
 TEST(Invariants, BucketSizeChangesOnlyRounding) {

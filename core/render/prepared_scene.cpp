@@ -64,6 +64,10 @@ void visit(Piece& piece, int i, int j, BucketHider& hider, const FrameContext& f
 Tile renderBucket(const PreparedScene& scene, int bucket, RenderStats& stats) {
   const FrameContext& frame = scene.frame();
   const int i = bucket % frame.layout.columns(), j = bucket / frame.layout.columns();
+  if (scene.bucketPieces(bucket).empty()) {
+    stats.buckets++;
+    return BucketHider::emptyTile(frame, bucket, stats);
+  }
   BucketHider hider(frame, bucket);
   for (Piece* piece : scene.bucketPieces(bucket)) visit(*piece, i, j, hider, frame, !scene.keepsPieces(), stats);
   stats.buckets++;

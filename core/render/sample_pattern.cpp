@@ -75,19 +75,20 @@ float fraction24(uint32_t v) { return float(v >> 8) * (1.0f / 16777216.0f); }
 }  // namespace
 
 SamplePattern::SamplePattern(int xSamples, int ySamples, int frame, bool needTime, bool needLens, SampleKind kind,
-                             uint32_t seed)
+                             uint32_t seed, uint32_t patterns)
     : nx_(xSamples < 1 ? 1 : xSamples),
       ny_(ySamples < 1 ? 1 : ySamples),
       kind_(kind),
+      patterns_(std::max(1U, patterns)),
       // Seed 0 leaves the frame's scrambling as it always was (hashMix(0) == 0).
       frameSeed_(hashMix(uint32_t(frame) * 0x9e3779b9U + 0x632be5abU) ^ hashMix(seed * 0x2545f491U)),
       needTime_(needTime),
       needLens_(needLens) {
   const int spp = nx_ * ny_;
-  table_.resize(size_t(kPatterns) * size_t(spp));
+  table_.resize(size_t(patterns_) * size_t(spp));
   strata_.resize(table_.size());
   std::vector<uint8_t> taken(static_cast<size_t>(spp));
-  for (uint32_t p = 0; p < kPatterns; ++p) {
+  for (uint32_t p = 0; p < patterns_; ++p) {
     std::fill(taken.begin(), taken.end(), 0);
     for (int k = 0; k < spp; ++k) {
       const PixelSample s = generate(hashMix(p ^ frameSeed_), k);

@@ -27,8 +27,24 @@ struct PixelSample {
 
 class SamplePattern {
  public:
+  // `patterns`: how many independently scrambled patterns the pixels choose
+  // from (patternsFor() gives a frame's count).
   SamplePattern(int xSamples, int ySamples, int frame, bool needTime, bool needLens,
-                SampleKind kind = SampleKind::CorrelatedMultiJitter, uint32_t seed = 0);
+                SampleKind kind = SampleKind::CorrelatedMultiJitter, uint32_t seed = 0,
+                uint32_t patterns = kMaxPatterns);
+
+  // Each pixel uses one of the patterns, chosen by a hash of its coordinates
+  // and the frame: computing a pattern costs hundreds of hash rounds, choosing
+  // one a single hash. kMaxPatterns of them for a frame of 128x128 pixels or
+  // more; a smaller frame makes one per 8 pixels (at least kMinPatterns), so
+  // no frame reuses a pattern more often than a 128x128 one, and a thumbnail
+  // does not spend its start-up on patterns it would use once or twice.
+  static constexpr uint32_t kMaxPatterns = 2048;
+  static constexpr uint32_t kMinPatterns = 64;
+  static uint32_t patternsFor(int64_t pixels) {
+    return uint32_t(std::clamp<int64_t>(pixels / 8, kMinPatterns, kMaxPatterns));
+  }
+  uint32_t patterns() const { return patterns_; }
   SampleKind kind() const { return kind_; }
   // Every pixel's samples lie one in each cell of its nx x ny grid (checked on
   // the table, not assumed): the hider then looks samples up by cell.
@@ -62,12 +78,8 @@ class SamplePattern {
   PixelSample generate(uint32_t seed, int k) const;
 
  private:
-  // Each pixel uses one of kPatterns independently scrambled patterns, chosen
-  // by a hash of its coordinates and the frame: computing a pattern costs
-  // hundreds of hash rounds, choosing one a single hash.
-  static constexpr uint32_t kPatterns = 2048;
   uint32_t patternOf(int px, int py) const {
-    return hashMix(uint32_t(px) * 0x8da6b343U ^ hashMix(uint32_t(py) * 0xd8163841U ^ frameSeed_)) % kPatterns;
+    return hashMix(uint32_t(px) * 0x8da6b343U ^ hashMix(uint32_t(py) * 0xd8163841U ^ frameSeed_)) % patterns_;
   }
 
   glm::vec2 correlatedMultiJitter(uint32_t pixelSeed, uint32_t s) const;
@@ -77,6 +89,7 @@ class SamplePattern {
 
   int nx_, ny_;
   SampleKind kind_;
+  uint32_t patterns_;
   uint32_t frameSeed_;
   bool needTime_, needLens_;
   bool stratifiedOnGrid_ = true;

@@ -228,5 +228,19 @@ TEST(SamplePattern, EachPixelHasOneSamplePerTimeStratum) {
     }
 }
 
+TEST(SamplePattern, SmallFramesMakeFewerPatternsButNeverReuseOneMoreThanA128SquareFrame) {
+  EXPECT_EQ(SamplePattern::patternsFor(128 * 128), SamplePattern::kMaxPatterns);
+  EXPECT_EQ(SamplePattern::patternsFor(1920 * 1080), SamplePattern::kMaxPatterns);
+  EXPECT_EQ(SamplePattern::patternsFor(64 * 64), 512u);
+  EXPECT_EQ(SamplePattern::patternsFor(1), SamplePattern::kMinPatterns);
+  for (int64_t pixels : {64 * 64, 100 * 37, 128 * 128}) EXPECT_LE(pixels / SamplePattern::patternsFor(pixels), 8);
+  // Every pixel of a small frame still draws from all of its patterns.
+  const SamplePattern pattern(2, 2, 0, false, false, SampleKind::CorrelatedMultiJitter, 0, SamplePattern::patternsFor(64 * 64));
+  std::vector<int> used(pattern.patterns());
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) used[pattern.firstSample(x, y) / 4]++;
+  EXPECT_GT(std::count_if(used.begin(), used.end(), [](int n) { return n > 0; }), int(pattern.patterns()) * 9 / 10);
+}
+
 }  // namespace
 }  // namespace reyes
