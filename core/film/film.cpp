@@ -106,7 +106,10 @@ void Film::resolveRow(const Row& r, float gain, float gamma, float* rgba, float*
     const float w = r.weight[p];
     const float inv = w != 0 ? 1.0f / w : 0.0f;
     for (int c = 0; c < 4; ++c) {
-      float v = r.sum[p * 4 + size_t(c)] * inv;
+      // + 0: a pixel nothing covers is +0, whatever the sign of its weights
+      // (a negative lobe alone makes -0 of it), so buckets nothing reaches
+      // may leave their weights out (renderBucket) without changing a bit.
+      float v = r.sum[p * 4 + size_t(c)] * inv + 0.0f;
       if (c < 3 && !identity) v = v > 0 ? std::pow(gain * v, invGamma) : gain * v;
       rgba[p * 4 + size_t(c)] = v;
     }

@@ -24,6 +24,8 @@ class BucketLayout {
   int bucketWidth() const { return bw_; }
   int bucketHeight() const { return bh_; }
   const PixelRect& crop() const { return crop_; }
+  int marginX() const { return mx_; }  // the filter's reach beyond a bucket
+  int marginY() const { return my_; }
 
   PixelRect bucketRect(int index) const {
     const int i = index % nx_, j = index / nx_;

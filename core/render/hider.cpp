@@ -153,12 +153,28 @@ BucketHider::BucketHider(const FrameContext& frame, int bucket, bool placeSample
   if (placeSamples && (frame.motionBlur || frame.lens.active)) orderByTime(pixels);
 }
 
+namespace {
+
+// The bucket's tile with every sum and weight zero.
+Tile zeroTile(const FrameContext& frame, int bucket) {
+  Tile tile;
+  tile.bucket = bucket;
+  tile.bucketRect = frame.layout.bucketRect(bucket);
+  tile.rect = frame.layout.tileRect(bucket);
+  const size_t tilePixels = size_t(tile.rect.width()) * size_t(tile.rect.height());
+  tile.weightedColor.assign(tilePixels * 4, 0.0f);
+  tile.weight.assign(tilePixels, 0.0f);
+  return tile;
+}
+
+}  // namespace
+
 Tile BucketHider::emptyTile(const FrameContext& frame, int bucket, RenderStats& stats) {
   if (!frame.taps.available()) return BucketHider(frame, bucket).finish(stats);
   const auto start = Clock::now();
   const BucketHider hider(frame, bucket, /*placeSamples=*/false);
-  Tile tile = hider.startTile();
-  hider.filterWithTaps</*kSeesNothing=*/true>(tile);
+  Tile tile = zeroTile(frame, bucket);
+  hider.filterWeightsOnly(tile);
   if (frame.wantDepth) tile.depth.assign(size_t(hider.rect_.width()) * size_t(hider.rect_.height()), kInfinity);
   stats.samples += hider.samples_;
   stats.filterSeconds += std::chrono::duration<double>(Clock::now() - start).count();
@@ -732,24 +748,22 @@ void BucketHider::composite() {
   }
 }
 
-Tile BucketHider::startTile() const {
-  Tile tile;
-  tile.bucket = bucket_;
-  tile.bucketRect = rect_;
-  tile.rect = frame_.layout.tileRect(bucket_);
-  const size_t tilePixels = size_t(tile.rect.width()) * size_t(tile.rect.height());
-  tile.weightedColor.assign(tilePixels * 4, 0.0f);
-  tile.weight.assign(tilePixels, 0.0f);
+Tile BucketHider::blankTile(const FrameContext& frame, int bucket, RenderStats& stats) {
+  Tile tile = zeroTile(frame, bucket);
+  if (frame.wantDepth)
+    tile.depth.assign(size_t(tile.bucketRect.width()) * size_t(tile.bucketRect.height()), kInfinity);
+  stats.samples += size_t(tile.bucketRect.width()) * size_t(tile.bucketRect.height()) *
+                   size_t(std::max(1, frame.options.xSamples) * std::max(1, frame.options.ySamples));
   return tile;
 }
 
 Tile BucketHider::finish(RenderStats& stats) {
   const auto start = Clock::now();
-  Tile tile = startTile();
+  Tile tile = zeroTile(frame_, bucket_);
   // Each sample's value (nearest_) and depth (nearestZ_) after compositing.
   if (!fragments_.empty()) composite();
   if (frame_.taps.available())
-    filterWithTaps</*kSeesNothing=*/false>(tile);
+    filterWithTaps(tile);
   else
     filterDirect(tile);
   if (frame_.wantDepth) {
@@ -771,7 +785,6 @@ typedef float Float4 __attribute__((vector_size(16)));
 // Loops not vectorised by the compiler: a sample reaches two or three pixels
 // per row, too few for vector loops to pay for their alias checks (measured:
 // 1.5x the instructions). Each tap is one SIMD multiply-add instead.
-template <bool kSeesNothing>
 __attribute__((optimize("no-tree-vectorize"))) void BucketHider::filterWithTaps(Tile& tile) const {
   // Spread each sample over the pixels its filter reaches, with the weights
   // precomputed for its place in the pattern. Samples are visited in cell
@@ -794,8 +807,8 @@ __attribute__((optimize("no-tree-vectorize"))) void BucketHider::filterWithTaps(
     const int py = by0 + cy / ny;
     for (int px = bx0; px < bx1; ++px)
       for (int k = 0; k < nx; ++k, ++s) {
-        Float4 value = {0, 0, 0, 0};
-        if constexpr (!kSeesNothing) std::memcpy(&value, &values[s], sizeof value);
+        Float4 value;
+        std::memcpy(&value, &values[s], sizeof value);
         auto add = [&](size_t pixel, float w) {
           Float4 sum;
           std::memcpy(&sum, sums + 4 * pixel, sizeof sum);
@@ -824,6 +837,32 @@ __attribute__((optimize("no-tree-vectorize"))) void BucketHider::filterWithTaps(
         for (int r = r0; r < r1; ++r) {
           const size_t pixel = size_t(y0 + r - out.y0) * width + size_t(x0 - out.x0);
           for (int c = c0; c < c1; ++c) add(pixel + size_t(c), t.wx[c] * t.wy[r]);
+        }
+      }
+  }
+}
+
+__attribute__((optimize("no-tree-vectorize"))) void BucketHider::filterWeightsOnly(Tile& tile) const {
+  // filterWithTaps() with every value zero: its sums stay +0 (w * 0 is -0 for
+  // a negative lobe, and +0 + -0 is +0), and each pixel adds the same weights
+  // in the same order, so the weights are the same bits.
+  const FilterTaps& taps = frame_.taps;
+  const PixelRect& out = tile.rect;
+  const size_t width = size_t(out.width());
+  float* const weights = tile.weight.data();
+  const uint32_t* const tableSample = cellSample_.get();
+  size_t s = 0;
+  for (int cy = 0; cy < cellRows_; ++cy) {
+    const int py = rect_.y0 + cy / ny_;
+    for (int px = rect_.x0; px < rect_.x1; ++px)
+      for (int k = 0; k < nx_; ++k, ++s) {
+        const FilterTaps::Taps t = taps.of(tableSample[s]);
+        const int x0 = px + t.x0, y0 = py + t.y0;
+        const int c0 = std::max(0, out.x0 - x0), c1 = std::min(t.columns, out.x1 - x0);
+        const int r0 = std::max(0, out.y0 - y0), r1 = std::min(t.rows, out.y1 - y0);
+        for (int r = r0; r < r1; ++r) {
+          float* const row = weights + size_t(y0 + r - out.y0) * width + size_t(x0 - out.x0);
+          for (int c = c0; c < c1; ++c) row[c] += t.wx[c] * t.wy[r];
         }
       }
   }

@@ -23,6 +23,9 @@ class BucketHider {
   // and the filter's weights, summed in finish()'s order: bit for bit the
   // tile a BucketHider that saw nothing would finish with.
   static Tile emptyTile(const FrameContext& frame, int bucket, RenderStats& stats);
+  // Zero sums and zero weights (and no depth): for a bucket whose pixels, and
+  // its tile's, no primitive reaches (PreparedScene::nothingNear).
+  static Tile blankTile(const FrameContext& frame, int bucket, RenderStats& stats);
 
   const PixelRect& rect() const { return rect_; }
   // Tests every micropolygon of the grid against the samples it may cover.
@@ -46,15 +49,13 @@ class BucketHider {
   // placeSamples false: only which pattern sample lies in each cell
   // (cellSample_), all an empty bucket's filtering needs.
   BucketHider(const FrameContext& frame, int bucket, bool placeSamples);
-  Tile startTile() const;  // the tile's rectangles, its sums zero
   void rasterizeStill(const RasterGrid& grid, RenderStats& stats);
   void rasterizeBlurred(const RasterGrid& grid, RenderStats& stats);
   void sample(size_t s, const Micropolygon& mp, int part, const RasterGrid& grid);
   void orderByTime(size_t pixels);
   void composite();
-  // kSeesNothing: every sample sees nothing (its value is zero, not read).
-  template <bool kSeesNothing>
   void filterWithTaps(Tile& tile) const;
+  void filterWeightsOnly(Tile& tile) const;  // every sample sees nothing
   void filterDirect(Tile& tile) const;
   void hit(size_t sample, float z, const glm::vec3& color, const glm::vec3& opacity, const RasterGrid& grid);
 

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <random>
 
+#include "core/film/film.h"
 #include "core/render/hider.h"
 #include "core/render/prepared_scene.h"
 #include "core/render/render_rib.h"
@@ -158,6 +159,47 @@ TEST(Invariants, AnEmptyBucketsTileIsBitForBitTheTileOfAHiderThatSawNothing) {
     ASSERT_TRUE(parseRibString(std::string(header) + "WorldBegin\nWorldEnd\n", "<test>", ri, sink, files));
     EXPECT_GT(checked, 1);
     EXPECT_EQ(sink.errorCount(), 0);
+  }
+}
+
+TEST(Invariants, EmptyBucketsShortcutsLeaveTheImageBitForBitAsTheHiderMakesIt) {
+  // A sparse frame: most buckets list no piece, some of them next to one that
+  // does. Filters with negative lobes, one as wide as several buckets.
+  const char* filters[] = {"\"catmull-rom\" 4 4", "\"gaussian\" 2 2", "\"box\" 18 18"};
+  for (const char* filter : filters) {
+    SCOPED_TRACE(filter);
+    const std::string rib = std::string("Format 96 72 1\nPixelSamples 2 2\nPixelFilter ") + filter +
+                            "\nOption \"limits\" \"bucketsize\" [8 8]\nProjection \"perspective\" \"fov\" [45]\n"
+                            "Display \"x.exr\" \"file\" \"rgbaz\"\nTranslate 0 0 6\nWorldBegin\n"
+                            "AttributeBegin Translate -1.6 -1.1 0 Color [1 0.3 0.2] Sphere 0.3 -0.3 0.3 360 AttributeEnd\n"
+                            "AttributeBegin Translate 1.5 0.9 0 Opacity [0.5 0.5 0.5] Disk 0 0.2 360 AttributeEnd\n"
+                            "WorldEnd\n";
+    DiagnosticSink sink;
+    int blank = 0, weightsOnly = 0;
+    RiContext ri(sink, [&](Scene& scene) {
+      const FrameContext frame(scene.options, scene.frameNumber, sink);
+      RenderStats stats;
+      PreparedScene prepared(scene, frame, stats, /*keepPieces=*/true);
+      auto film = [&] {
+        return std::make_unique<Film>(frame.camera.xResolution(), frame.camera.yResolution(), frame.camera.cropRect(),
+                                      frame.layout.count(), frame.wantDepth);
+      };
+      auto fast = film(), slow = film();
+      for (int b = 0; b < frame.layout.count(); ++b) {
+        if (prepared.bucketPieces(b).empty()) ++(prepared.nothingNear(b) ? blank : weightsOnly);
+        ASSERT_TRUE(fast->add(renderBucket(prepared, b, stats)));
+        ASSERT_TRUE(slow->add(renderBucketThroughTheHider(prepared, b, stats)));
+      }
+      const FilmImage a = fast->resolve(1, 1), b = slow->resolve(1, 1);
+      EXPECT_TRUE(sameBits(a.rgba, b.rgba));
+      EXPECT_TRUE(sameBits(a.depth, b.depth));
+      EXPECT_GT(*std::max_element(a.rgba.begin(), a.rgba.end()), 0.1f) << "the primitives are in the frame";
+    });
+    LocalFileSystem files;
+    ASSERT_TRUE(parseRibString(rib, "<test>", ri, sink, files));
+    EXPECT_EQ(sink.errorCount(), 0);
+    EXPECT_GT(weightsOnly, 0) << "empty buckets next to a primitive";
+    if (std::string(filter).find("18") == std::string::npos) EXPECT_GT(blank, 0) << "empty buckets far from any";
   }
 }
 

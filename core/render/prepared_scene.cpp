@@ -35,6 +35,29 @@ PreparedScene::PreparedScene(const Scene& scene, const FrameContext& frame, Rend
   for (const Piece* piece : sorted) forEachBucket(*piece, [&](size_t b) { ++counts[b]; });
   for (size_t b = 0; b < lists_.size(); ++b) lists_[b].reserve(counts[b]);
   for (Piece* piece : sorted) forEachBucket(*piece, [&](size_t b) { lists_[b].push_back(piece); });
+  findBucketsWithNothingNear();
+}
+
+void PreparedScene::findBucketsWithNothingNear() {
+  // Two tiles overlap when their buckets are less than a bucket and both
+  // margins apart: within reachI columns and reachJ rows of each other.
+  const BucketLayout& layout = frame_.layout;
+  const int columns = layout.columns(), rows = layout.rows();
+  const int reachI = 2 * layout.marginX() / layout.bucketWidth() + 1;
+  const int reachJ = 2 * layout.marginY() / layout.bucketHeight() + 1;
+  // Summed-area table of the buckets that list a piece.
+  std::vector<int> sum(size_t(columns + 1) * size_t(rows + 1), 0);
+  auto at = [&](int i, int j) -> int& { return sum[size_t(j) * size_t(columns + 1) + size_t(i)]; };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i)
+      at(i + 1, j + 1) = at(i, j + 1) + at(i + 1, j) - at(i, j) + (lists_[size_t(j * columns + i)].empty() ? 0 : 1);
+  nothingNear_.assign(lists_.size(), 0);
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i) {
+      const int i0 = std::max(0, i - reachI), i1 = std::min(columns, i + reachI + 1);
+      const int j0 = std::max(0, j - reachJ), j1 = std::min(rows, j + reachJ + 1);
+      nothingNear_[size_t(j * columns + i)] = at(i1, j1) - at(i0, j1) - at(i1, j0) + at(i0, j0) == 0;
+    }
 }
 
 namespace {
@@ -62,12 +85,15 @@ void visit(Piece& piece, int i, int j, BucketHider& hider, const FrameContext& f
 }  // namespace
 
 Tile renderBucket(const PreparedScene& scene, int bucket, RenderStats& stats) {
+  if (!scene.bucketPieces(bucket).empty()) return renderBucketThroughTheHider(scene, bucket, stats);
+  stats.buckets++;
+  return scene.nothingNear(bucket) ? BucketHider::blankTile(scene.frame(), bucket, stats)
+                                   : BucketHider::emptyTile(scene.frame(), bucket, stats);
+}
+
+Tile renderBucketThroughTheHider(const PreparedScene& scene, int bucket, RenderStats& stats) {
   const FrameContext& frame = scene.frame();
   const int i = bucket % frame.layout.columns(), j = bucket / frame.layout.columns();
-  if (scene.bucketPieces(bucket).empty()) {
-    stats.buckets++;
-    return BucketHider::emptyTile(frame, bucket, stats);
-  }
   BucketHider hider(frame, bucket);
   for (Piece* piece : scene.bucketPieces(bucket)) visit(*piece, i, j, hider, frame, !scene.keepsPieces(), stats);
   stats.buckets++;

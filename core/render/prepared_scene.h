@@ -3,6 +3,7 @@
 // touches, nearest first. A render server holds one of these per frame and
 // renders any bucket of it on request.
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -25,21 +26,33 @@ class PreparedScene {
   const FrameContext& frame() const { return frame_; }
   const std::vector<Piece*>& bucketPieces(int bucket) const { return lists_[size_t(bucket)]; }
   bool keepsPieces() const { return keepPieces_; }
+  // No piece is listed in this bucket nor in any bucket whose tile overlaps
+  // its tile: every pixel its tile covers resolves to zero.
+  bool nothingNear(int bucket) const { return nothingNear_[size_t(bucket)]; }
   // True the first time it is asked for `bucket`: whether this scene may
   // still render it (a render server asked twice for a bucket renders the
   // second time from a scene that keeps its pieces).
   bool claim(int bucket) const { return !claimed_[size_t(bucket)].exchange(true); }
 
  private:
+  void findBucketsWithNothingNear();
+
   const FrameContext& frame_;
   bool keepPieces_;
   std::vector<std::unique_ptr<Piece>> roots_;
   std::vector<std::vector<Piece*>> lists_;
+  std::vector<uint8_t> nothingNear_;
   std::unique_ptr<std::atomic<bool>[]> claimed_;
 };
 
 // Renders one bucket of a prepared scene into its Tile: a pure function of the
-// scene, the frame and the bucket index.
+// scene, the frame and the bucket index. A bucket no piece reaches gets the
+// filter's weights alone (BucketHider::emptyTile), and not even those when
+// nothingNear(): its pixels resolve to zero with or without them, and no
+// neighbour's pixel needs them. The image is the one
+// renderBucketThroughTheHider() gives, bit for bit.
 Tile renderBucket(const PreparedScene& scene, int bucket, RenderStats& stats);
+// Every bucket through the hider, empty or not (what renderBucket is tested against).
+Tile renderBucketThroughTheHider(const PreparedScene& scene, int bucket, RenderStats& stats);
 
 }  // namespace reyes
