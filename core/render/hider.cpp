@@ -200,6 +200,14 @@ void BucketHider::orderByTime(size_t pixels) {
   for (size_t s = 0; s < samples_; ++s) timeOrder_[next[slotOf(s)]++] = uint32_t(s);
 }
 
+float BucketHider::dissolveNumber(size_t s) const {
+  // The pixel's coordinates and the sample's place in the pattern table.
+  const uint32_t pixel = cellPixel_[s], width = uint32_t(rect_.width());
+  const uint32_t x = uint32_t(rect_.x0) + pixel % width, y = uint32_t(rect_.y0) + pixel / width;
+  const uint32_t h = hashMix(x * 0x9e3779b1U ^ hashMix(y * 0x85ebca77U ^ hashMix(cellSample_[s] + 0x27d4eb2fU)));
+  return float(h >> 8) * (1.0f / 16777216.0f);
+}
+
 void BucketHider::hit(size_t s, float z, const glm::vec3& color, const glm::vec3& opacity, const RasterGrid& grid) {
   if (grid.opaque) {
     nearestZ_[s] = z;
@@ -332,6 +340,7 @@ struct BucketHider::Micropolygon {
 // triangle that holds it and keep it if it is nearer. Shared by still and
 // moving micropolygons.
 inline void BucketHider::sample(size_t s, const Micropolygon& mp, int part, const RasterGrid& grid) {
+  if (grid.dissolved() && !grid.keeps(dissolveNumber(s))) return;
   const glm::vec2 p = position_[s];
   const Triangle& tri = mp.triangleAt(p, part);
   if (tri.invArea == 0) return;

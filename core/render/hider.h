@@ -57,6 +57,8 @@ class BucketHider {
   void filterWithTaps(Tile& tile) const;
   void filterWeightsOnly(Tile& tile) const;  // every sample sees nothing
   void filterDirect(Tile& tile) const;
+  // A number in [0, 1) of the sample's pixel and place alone (DetailRange's dissolve).
+  float dissolveNumber(size_t sample) const;
   void hit(size_t sample, float z, const glm::vec3& color, const glm::vec3& opacity, const RasterGrid& grid);
 
   // Farthest nearest-opaque depth of the pixel's samples. Inline: occluded()

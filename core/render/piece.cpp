@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/geometry/surface_motion.h"
+#include "core/render/detail_level.h"
 
 namespace reyes {
 
@@ -103,6 +104,8 @@ std::unique_ptr<Piece> Piece::make(const Surface& surface, const UvRect& uv, con
 }
 
 std::unique_ptr<Piece> Piece::makeRoot(const Surface& surface, const FrameContext& frame) {
+  // A level of detail this frame does not show is never bound or diced.
+  if (detailLevel(surface.attributes(), frame.camera, frame.options.relativeDetail).importance <= 0) return nullptr;
   auto piece = make(surface, UvRect{}, motionBound(surface, UvRect{}), 0, frame);
   if (piece) piece->needsOuterSeams_ = true;
   return piece;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/geometry/surface_motion.h"
+#include "core/render/detail_level.h"
 #include "core/shading/shader.h"
 #include "core/util/quote.h"
 
@@ -177,6 +178,9 @@ std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const U
   out->nu = nu;
   out->nv = nv;
   out->matte = attrs.matte;
+  const DetailLevel level = detailLevel(attrs, frame.camera, frame.options.relativeDetail);
+  out->detailImportance = level.importance;
+  out->detailFadingIn = level.fadingIn;
   out->smooth = attrs.smoothShading;
   out->cullBackFaces = attrs.sides == 1;
   // With outward normals (no orientation flip) a front-facing micropolygon

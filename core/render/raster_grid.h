@@ -28,6 +28,15 @@ struct RasterGrid {
   // its own front and are skipped.
   bool cullHiddenBackFaces = false;
   float outsideSign = 1;
+  // DetailRange: the share of samples this level keeps (1: all) and whether
+  // it is fading in. Sample s, with a number u in [0, 1) that depends on its
+  // pixel and place alone, is kept by a level fading out when u < importance
+  // and by one fading in when u >= 1 - importance: two levels whose
+  // transitions meet (importances summing to 1) share every sample once.
+  float detailImportance = 1;
+  bool detailFadingIn = false;
+  bool dissolved() const { return detailImportance < 1; }
+  bool keeps(float u) const { return detailFadingIn ? u >= 1 - detailImportance : u < detailImportance; }
   // Motion blur: the vertices' raster positions at each time key, as
   // fractions of the shutter (0 first, 1 last, increasing), linear between
   // them; keyRaster[0] is raster. Empty while the grid does not move. A

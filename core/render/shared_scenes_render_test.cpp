@@ -23,9 +23,9 @@ const char* kSupported[] = {
     "aqsis/testing/regression/RIBs/MotionBlur/cam_mb.rib",
     "aqsis/testing/regression/RIBs/DepthOfField/dof.rib",
     "openrender/examples/rib/camera-dof.rib",
+    "aqsis/testing/regression/RIBs/Misc/detail.rib",
     // Rendered without the feature they exercise (warned and ignored):
     "aqsis/testing/regression/RIBs/SolidModeling/csg_test.rib",  // union of the solids
-    "aqsis/testing/regression/RIBs/Misc/detail.rib",             // every detail level
 };
 
 class SharedScene : public ::testing::TestWithParam<const char*> {};

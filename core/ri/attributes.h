@@ -1,5 +1,6 @@
 #pragma once
 // The attribute state that primitives share (shared_ptr<const Attributes>).
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,6 +48,14 @@ struct Attributes {
   // (motion or defocus) is shaded at 1 + motionFactor * b / 16 times its
   // shading rate (0: not at all).
   float motionFactor = 0;
+  // Level of detail: the corners of the Detail bound in camera space, and
+  // the DetailRange (minvisible, lowertransition, uppertransition,
+  // maxvisible). The renderer turns them into an importance with the frame's
+  // camera (core/render/detail_level.h).
+  bool hasDetail = false;
+  std::array<glm::vec3, 8> detailCorners{};
+  bool hasDetailRange = false;
+  std::array<float, 4> detailRange{};
 };
 
 }  // namespace reyes

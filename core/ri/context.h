@@ -198,6 +198,9 @@ class RiContext : public RequestHandler {
   void shadingRate(RequestArgs& args);
   void shadingInterpolation(RequestArgs& args);
   void matte(RequestArgs& args);
+  // detail_requests.cpp
+  void detail(RequestArgs& args);
+  void detailRange(RequestArgs& args);
   void sides(RequestArgs& args);
   void orientation(RequestArgs& args);
   void reverseOrientation(RequestArgs& args);
