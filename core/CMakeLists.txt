@@ -14,6 +14,8 @@ function(reyes_layer name)
   list(FILTER sources EXCLUDE REGEX "_test\\.cpp$")
   # io/<name>_writer.cpp are the image file modules libreyes_<name>.so, below.
   list(FILTER sources EXCLUDE REGEX "/io/(exr|tiff|png|oiio)_writer\\.cpp$")
+  # texture/oiio_texture_module.cpp is the module libreyes_texture.so, below.
+  list(FILTER sources EXCLUDE REGEX "/texture/oiio_texture_module\\.cpp$")
   # ri/params.cpp belongs to reyes_base, not reyes_ri.
   if(NOT name STREQUAL "reyes_base")
     list(FILTER sources EXCLUDE REGEX "/ri/params\\.cpp$")
@@ -38,12 +40,24 @@ target_link_libraries(reyes_geometry PUBLIC reyes_base)
 # Built-in shaders and lights over grids.
 reyes_layer(reyes_shading shading)
 target_link_libraries(reyes_shading PUBLIC reyes_geometry)
+# Texture lookups, shadow-map filtering and the Make* requests' files. The
+# OpenImageIO code is the module libreyes_texture.so, loaded with dlopen on
+# the first texture a frame reads or makes (texture/texture_module.h).
+reyes_layer(reyes_texture texture)
+target_link_libraries(reyes_texture PUBLIC reyes_base PRIVATE ${CMAKE_DL_LIBS})
+add_library(reyes_texture_module MODULE texture/oiio_texture_module.cpp)
+target_include_directories(reyes_texture_module PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(reyes_texture_module PRIVATE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(reyes_texture_module PRIVATE PkgConfig::OIIO glm::glm)
+set_target_properties(reyes_texture_module PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin PREFIX "lib"
+                                                      OUTPUT_NAME reyes_texture CXX_VISIBILITY_PRESET hidden)
+add_dependencies(reyes_texture reyes_texture_module)
 # The Shading Language: preprocessor (libmcpp), compiler, byte-code format and
 # the grid interpreter behind the shading interfaces.
 find_library(MCPP_LIBRARY mcpp REQUIRED)
 find_path(MCPP_INCLUDE_DIR mcpp_lib.h REQUIRED)
 reyes_layer(reyes_sl sl)
-target_link_libraries(reyes_sl PUBLIC reyes_shading PRIVATE ${MCPP_LIBRARY})
+target_link_libraries(reyes_sl PUBLIC reyes_shading reyes_texture PRIVATE ${MCPP_LIBRARY})
 target_include_directories(reyes_sl PRIVATE ${MCPP_INCLUDE_DIR})
 # Where the standard shaders (shaders/*.sl) are compiled to at build time.
 target_compile_definitions(reyes_sl PRIVATE NETREYES_STANDARD_SHADER_DIR="${CMAKE_BINARY_DIR}/shaders")

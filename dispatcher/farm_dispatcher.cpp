@@ -619,6 +619,18 @@ int Dispatcher::run() {
     }
     if (!package_.frames.empty()) waitForServers(size_t(std::max(1, options_.minServers)), "starting");
     for (const FramePlan& plan : package_.frames) {
+      try {
+        // Textures and shadow maps the RIB makes before this frame (from
+        // the images of the frames before it), shipped with the scene.
+        if (std::any_of(package_.textures.begin(), package_.textures.end(),
+                        [&](const TexturePlan& t) { return t.beforeFrame == plan.index; })) {
+          FarmTimeline::Busy busy(timeline_, "make textures");
+          makePlannedTextures(package_, plan.index);
+        }
+      } catch (const RibError& e) {
+        sink_.report(e.diagnostic());
+        code = 1;
+      }
       if (alreadyWritten(plan)) continue;
       try {
         renderFrame(plan);

@@ -13,6 +13,7 @@
 #include "core/ri/procedurals.h"
 #include "core/rib/filesystem.h"
 #include "core/rib/parser.h"
+#include "core/texture/texture_context.h"
 #include "farm/content_hash.h"
 #include "farm/scene_hash.h"
 
@@ -102,6 +103,22 @@ ScenePackage packageScene(const std::string& path, DiagnosticSink& sink, const P
   ri.setProceduralInput(std::shared_ptr<FileSystem>(&files, [](FileSystem*) {}), limits);
   RecordingShaderFiles shaderFiles(files);
   ri.setShaderFiles(&shaderFiles);
+  // Make* requests are planned, not run: their inputs may be images a frame
+  // writes. The textures shaders name are shipped, those made here aside.
+  std::set<std::string> made;
+  ri.setTextureMaker([&](const MakeTextureJob& job, const FileLoc& loc) {
+    package.textures.push_back({uint32_t(package.frames.size()), job, loc});
+    made.insert(fs::path(job.output).lexically_normal().string());
+  });
+  ri.observeTextureNames([&](const std::string& name, TextureContext& textures) {
+    for (const std::string& candidate : textureCandidates(name, textures.searchPath(), textures.ribDirectory())) {
+      if (made.count(fs::path(candidate).lexically_normal().string())) return;
+      std::error_code ec;
+      if (!fs::is_regular_file(candidate, ec)) continue;
+      files.read(candidate);
+      return;
+    }
+  });
   std::string mainPath = path;
   if (path == "-") {
     mainPath = "<stdin>";
@@ -127,6 +144,33 @@ ScenePackage packageScene(const std::string& path, DiagnosticSink& sink, const P
   }
   package.scene.set_hash(sceneHash(package.scene));
   return package;
+}
+
+void makePlannedTextures(ScenePackage& package, uint32_t frameIndex) {
+  for (const TexturePlan& plan : package.textures) {
+    if (plan.beforeFrame != frameIndex) continue;
+    const char* request = plan.job.kind == MakeTextureJob::Kind::Shadow ? "MakeShadow"
+                          : plan.job.kind == MakeTextureJob::Kind::Texture ? "MakeTexture"
+                          : plan.job.kind == MakeTextureJob::Kind::LatLongEnvironment ? "MakeLatLongEnvironment"
+                                                                                      : "MakeCubeFaceEnvironment";
+    std::string error;
+    try {
+      if (!textureModule().make(plan.job, &error)) throw RibError(plan.loc, request, error);
+    } catch (const std::runtime_error& e) {
+      throw RibError(plan.loc, request, e.what());
+    }
+    LocalFileSystem disk;
+    std::optional<std::string> contents = disk.read(plan.job.output);
+    if (!contents) throw RibError(plan.loc, request, "cannot read " + plan.job.output + " back");
+    wire::SceneFile* file = nullptr;
+    for (auto& f : *package.scene.mutable_files())
+      if (f.path() == plan.job.output) file = &f;
+    if (!file) file = package.scene.add_files();
+    file->set_path(plan.job.output);
+    file->set_hash(contentHash(*contents));
+    file->set_contents(std::move(*contents));
+  }
+  package.scene.set_hash(sceneHash(package.scene));
 }
 
 }  // namespace reyes::farm

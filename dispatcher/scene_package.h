@@ -8,6 +8,7 @@
 
 #include "core/rib/parser.h"
 #include "core/scene/options.h"
+#include "core/texture/texture_module.h"
 #include "core/util/diagnostics.h"
 #include "farm/protocol.h"
 
@@ -20,16 +21,34 @@ struct FramePlan {
   FileLoc worldEndLoc;
 };
 
+// A texture or shadow map a Make* request makes, before the frame of index
+// `beforeFrame` (it may read an image an earlier frame writes).
+struct TexturePlan {
+  uint32_t beforeFrame = 0;
+  MakeTextureJob job;
+  FileLoc loc;
+};
+
 struct ScenePackage {
   wire::Scene scene;  // every file read, with their hashes and the scene hash
   std::vector<FramePlan> frames;
+  std::vector<TexturePlan> textures;  // in the RIB's order
   bool readable = true;  // no syntax error stopped the parse
 };
 
 // `path` "-" reads standard input. Throws std::runtime_error when the file
 // cannot be read, or when the scene reads a file of `withheldDirectory` (the
 // dispatcher's CURVE keys: never shipped, whatever path or link names them).
+// The files a scene reads include the texture files its shaders name (any
+// string a shader is given or defaults to that names a file on the texture
+// search path), except those a Make* request of the scene makes: the
+// dispatcher makes them (makePlannedTextures) and adds them.
 ScenePackage packageScene(const std::string& path, DiagnosticSink& sink, const ParseLimits& limits = {},
                           const std::string& withheldDirectory = {});
+
+// Makes the textures planned before frame `frameIndex` and adds them to the
+// package's files (a new scene hash, which the servers load for the frames
+// that follow). Throws RibError naming the request when one cannot be made.
+void makePlannedTextures(ScenePackage& package, uint32_t frameIndex);
 
 }  // namespace reyes::farm

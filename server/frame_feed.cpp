@@ -6,6 +6,7 @@
 #include "core/rib/memory_filesystem.h"
 #include "core/rib/parser.h"
 #include "core/util/process_time.h"
+#include "server/shipped_textures.h"
 
 namespace reyes::farm {
 
@@ -61,6 +62,10 @@ void FrameFeed::parse(wire::Scene files, const ParseLimits& limits, DiagnosticSi
   });
   ri.setProceduralInput(shipped, limits);
   ri.setShaderFiles(&shaders);
+  // Textures: only those shipped. Make* requests were run by the dispatcher,
+  // which shipped what they made.
+  ri.setTextureFiles(std::make_shared<ShippedTextureFiles>(shipped, ShippedTextureFiles::defaultCacheDirectory()));
+  ri.setTextureMaker([](const MakeTextureJob&, const FileLoc&) {});
   try {
     parseRibString(mainText, files.main_path(), ri, sink, fs, limits);
   } catch (const StopParsing&) {

@@ -1,5 +1,6 @@
-/* The painted plastic surface (RISpec 3.2 Appendix A). Its texture lookup
-   waits for the texture system: with no texturename it is plastic. */
+/* The painted plastic surface (RISpec 3.2 Appendix A): plastic whose
+   colour is multiplied by the texture `texturename` at (s, t); with no
+   texturename it is plastic. */
 surface paintedplastic(float Ka = 1; float Kd = .5; float Ks = .5; float roughness = .1;
                        color specularcolor = 1; string texturename = "";) {
   normal Nf = faceforward(normalize(N), I);

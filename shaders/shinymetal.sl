@@ -1,5 +1,6 @@
-/* The shiny metal surface (RISpec 3.2 Appendix A). Its environment lookup
-   waits for the texture system: with no texturename it is metal. */
+/* The shiny metal surface (RISpec 3.2 Appendix A): metal plus the
+   environment map `texturename` in the reflected direction (world space);
+   with no texturename it is metal. */
 surface shinymetal(float Ka = 1; float Ks = 1; float Kr = 1; float roughness = .1; string texturename = "";) {
   normal Nf = faceforward(normalize(N), I);
   vector V = -normalize(I);

@@ -23,6 +23,9 @@ reyes_layer_tests(base_tests reyes_base util)
 reyes_layer_tests(rib_tests reyes_rib rib)
 reyes_layer_tests(geometry_tests reyes_geometry geometry)
 reyes_layer_tests(shading_tests reyes_shading shading)
+reyes_layer_tests(texture_tests reyes_texture texture)
+# The texture tests make their images through OpenImageIO.
+target_link_libraries(texture_tests PRIVATE PkgConfig::OIIO)
 reyes_layer_tests(sl_tests reyes_sl sl)
 if(TARGET sl_tests)
   target_compile_definitions(sl_tests PRIVATE NETREYES_SHADER_DIR="${CMAKE_BINARY_DIR}/shaders")
@@ -86,7 +89,7 @@ set_tests_properties(network PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 
 # The render farm end to end (real processes on loopback). Debian's python3
 # (where python3-zmq is installed) runs it; three CTest entries so -j2 splits it.
-foreach(group Images Faults BadInput)
+foreach(group Images Textures Faults BadInput)
   add_test(NAME farm_${group} COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/integration/farm_test.py
            $<TARGET_FILE_DIR:reyes-dispatch> ${PROJECT_SOURCE_DIR} ${group})
   set_tests_properties(farm_${group} PROPERTIES TIMEOUT 240)

@@ -1,6 +1,11 @@
 #include "core/io/display_output.h"
 
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
 #include "core/film/frame_name.h"
+#include "core/scene/camera.h"
 #include "core/io/image_buffer.h"
 #include "core/io/image_format.h"
 #include "core/io/quantize.h"
@@ -35,6 +40,33 @@ ImageBuffer channelsFor(const std::vector<std::string>& channels, const PixelRec
   return out;
 }
 
+// The matrices a depth map keeps: camera from world, and from world to the
+// image's [-1, 1] square (x right, y up), the screen window included.
+void depthMapMatrices(const Options& options, DepthMap& map) {
+  const Camera camera(options);
+  const glm::vec3 origin = camera.rasterFromCamera({0.0f, 0.0f, 1.0f});
+  const double sx = 2.0 * camera.xScale() / camera.xResolution(), ox = 2.0 * origin.x / camera.xResolution() - 1.0;
+  const double sy = -2.0 * camera.yScale() / camera.yResolution(), oy = 1.0 - 2.0 * origin.y / camera.yResolution();
+  glm::dmat4 screenFromCamera(0.0);  // glm: [column][row]
+  screenFromCamera[0][0] = sx;
+  screenFromCamera[1][1] = sy;
+  if (camera.perspective()) {
+    screenFromCamera[2][0] = ox;
+    screenFromCamera[2][1] = oy;
+    screenFromCamera[2][3] = 1.0;  // w = z
+  } else {
+    screenFromCamera[3][0] = ox;
+    screenFromCamera[3][1] = oy;
+    screenFromCamera[3][3] = 1.0;
+  }
+  screenFromCamera[2][2] = 1.0;
+  const glm::dmat4 screenFromWorld = screenFromCamera * options.cameraFromWorld;
+  for (int k = 0; k < 16; ++k) {
+    map.worldToCamera[size_t(k)] = float((&options.cameraFromWorld[0][0])[k]);
+    map.worldToScreen[size_t(k)] = float((&screenFromWorld[0][0])[k]);
+  }
+}
+
 }  // namespace
 
 DisplayStreams::DisplayStreams(const Options& options, int frame, const std::string& overridePath, int xResolution,
@@ -51,6 +83,16 @@ DisplayStreams::DisplayStreams(const Options& options, int frame, const std::str
     if (display.type == "framebuffer")
       sink.warnOnce("framebuffer", {}, "Display",
                     "no framebuffer device here: writing " + quote(d.path) + " as an image file instead");
+    if (display.type == "zfile" || display.type == "shadow") {
+      d.depthMap = true;
+      d.shadowTexture = display.type == "shadow";
+      d.map.width = xResolution;
+      d.map.height = yResolution;
+      d.map.depth.assign(size_t(xResolution) * size_t(yResolution), std::numeric_limits<float>::infinity());
+      depthMapMatrices(options, d.map);
+      displays_.push_back(std::move(d));
+      continue;
+    }
     ImageBuffer header;
     header.width = crop.width();
     header.height = crop.height();
@@ -124,9 +166,18 @@ void DisplayStreams::writeLoop() {
     changed_.notify_all();
     try {
       const auto start = std::chrono::steady_clock::now();
-      for (Display& d : displays_)
+      for (Display& d : displays_) {
+        if (d.depthMap) {
+          if (chunk.depth.empty()) continue;
+          const size_t w = size_t(crop_.width());
+          for (int y = chunk.y0; y < chunk.y1; ++y)
+            std::copy_n(&chunk.depth[size_t(y - chunk.y0) * w], w,
+                        &d.map.depth[size_t(y) * size_t(d.map.width) + size_t(crop_.x0)]);
+          continue;
+        }
         d.stream->write(channelsFor(d.channels, crop_, xres_, yres_, chunk.y0, chunk.y1, chunk.rgba.data(),
                                     chunk.depth.empty() ? nullptr : chunk.depth.data()));
+      }
       if (observer_) observer_(Event::Wrote, start, std::chrono::steady_clock::now());
       std::lock_guard lock(mutex_);
       wroteBand_ = true;
@@ -145,7 +196,12 @@ std::vector<std::string> DisplayStreams::commit() {
   if (error_) std::rethrow_exception(error_);
   std::vector<std::string> written;
   for (Display& d : displays_) {
-    d.stream->commit();
+    if (d.depthMap) {
+      std::string error;
+      if (!textureModule().writeDepthMap(d.map, d.path, d.shadowTexture, &error)) throw std::runtime_error(error);
+    } else {
+      d.stream->commit();
+    }
     written.push_back(d.path);
   }
   return written;

@@ -15,6 +15,7 @@
 #include "core/film/film.h"
 #include "core/io/image_writer.h"
 #include "core/scene/options.h"
+#include "core/texture/texture_module.h"
 #include "core/util/diagnostics.h"
 
 namespace reyes {
@@ -55,6 +56,10 @@ class DisplayStreams final : public FilmRows {
     std::string path, mode;
     std::vector<std::string> channels;
     std::unique_ptr<ImageStream> stream;
+    // Display "zfile" and "shadow": the depth kept whole, written at commit()
+    // through the texture module with the camera's matrices.
+    bool depthMap = false, shadowTexture = false;
+    DepthMap map;
   };
   void writeLoop();
   void stop();

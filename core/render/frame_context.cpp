@@ -15,6 +15,16 @@ FrameContext::FrameContext(const Options& o, int frame, DiagnosticSink& sink)
       gridSize(std::max(1, o.gridSize)),
       eyeSplitLimit(std::max(0, o.eyeSplits)),
       motionBlur(o.motionBlocks && o.shutterClose > o.shutterOpen),
-      lens(o, camera) {}
+      lens(o, camera) {
+  const std::string filter = o.hiderParams.getString("depthfilter", "min");
+  if (filter == "max") depthFilter = DepthFilter::Max;
+  else if (filter == "average") depthFilter = DepthFilter::Average;
+  else if (filter == "midpoint")
+    sink.warnOnce("depthfilter midpoint", {}, "Hider",
+                  "depthfilter \"midpoint\" is not supported yet; \"min\" is used (shadow() biases by the "
+                  "receiver's slope instead)");
+  else if (filter != "min")
+    sink.warnOnce("depthfilter", {}, "Hider", "unknown depthfilter \"" + filter + "\"; \"min\" is used");
+}
 
 }  // namespace reyes

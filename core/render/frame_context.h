@@ -11,6 +11,9 @@
 
 namespace reyes {
 
+// Hider "hidden" "depthfilter": how a pixel's depth comes from its samples'.
+enum class DepthFilter { Min, Max, Average };
+
 struct FrameContext : FrameLayout {
   FrameContext(const Options& options, int frame, DiagnosticSink& sink);
 
@@ -24,6 +27,7 @@ struct FrameContext : FrameLayout {
   // Sample times are fractions of [shutterOpen, shutterClose].
   bool motionBlur;
   ThinLens lens;  // depth of field; lens.active false: a pinhole
+  DepthFilter depthFilter = DepthFilter::Min;
   // A RIB time as a fraction of the shutter interval.
   float shutterFraction(double t) const {
     return motionBlur ? float((t - options.shutterOpen) / (double(options.shutterClose) - options.shutterOpen)) : 0.0f;

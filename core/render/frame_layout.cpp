@@ -10,7 +10,7 @@ int filterMargin(float radius) { return std::max(0, int(std::ceil(radius - 0.5f)
 
 bool displaysWantDepth(const Options& o) {
   for (auto& d : o.displays)
-    if (d.mode.find('z') != std::string::npos) return true;
+    if (d.mode.find('z') != std::string::npos || d.type == "zfile" || d.type == "shadow") return true;
   return false;
 }
 }  // namespace

@@ -732,15 +732,38 @@ Tile BucketHider::finish(RenderStats& stats) {
   else
     filterDirect(tile);
   if (frame_.wantDepth) {
-    tile.depth.assign(size_t(rect_.width()) * size_t(rect_.height()), kInfinity);
-    for (size_t s = 0; s < samples_; ++s) {
-      float& d = tile.depth[pixelOf(s)];
-      d = std::min(d, nearestZ_[s]);
-    }
+    depthOfPixels(tile);
   }
   stats.samples += samples_;
   stats.filterSeconds += std::chrono::duration<double>(Clock::now() - start).count();
   return tile;
+}
+
+void BucketHider::depthOfPixels(Tile& tile) const {
+  const size_t pixels = size_t(rect_.width()) * size_t(rect_.height());
+  switch (frame_.depthFilter) {
+    case DepthFilter::Min:
+      tile.depth.assign(pixels, kInfinity);
+      for (size_t s = 0; s < samples_; ++s) tile.depth[pixelOf(s)] = std::min(tile.depth[pixelOf(s)], nearestZ_[s]);
+      break;
+    case DepthFilter::Max:
+      // A sample that sees nothing is infinitely far.
+      tile.depth.assign(pixels, -kInfinity);
+      for (size_t s = 0; s < samples_; ++s) tile.depth[pixelOf(s)] = std::max(tile.depth[pixelOf(s)], nearestZ_[s]);
+      break;
+    case DepthFilter::Average: {
+      // Of the samples that see something; infinity where none does.
+      std::vector<float> count(pixels, 0.0f);
+      tile.depth.assign(pixels, 0.0f);
+      for (size_t s = 0; s < samples_; ++s)
+        if (nearestZ_[s] < kInfinity) {
+          tile.depth[pixelOf(s)] += nearestZ_[s];
+          count[pixelOf(s)] += 1.0f;
+        }
+      for (size_t p = 0; p < pixels; ++p) tile.depth[p] = count[p] > 0 ? tile.depth[p] / count[p] : kInfinity;
+      break;
+    }
+  }
 }
 
 // Four lanes of (r, g, b, a) in one SIMD register (GCC and Clang vector

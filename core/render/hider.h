@@ -45,6 +45,8 @@ class BucketHider {
   void composite();
   void filterWithTaps(Tile& tile) const;
   void filterDirect(Tile& tile) const;
+  // Each pixel's depth from its samples', as the depthfilter says.
+  void depthOfPixels(Tile& tile) const;
   void hit(size_t sample, float z, const glm::vec3& color, const glm::vec3& opacity, const RasterGrid& grid);
 
   // Farthest nearest-opaque depth of the pixel's samples. Inline: occluded()

@@ -114,6 +114,9 @@ void RiContext::worldBegin(RequestArgs& args) {
   pushBlock(BlockKind::World, args.loc());
   cameraFromWorld_ = ctm_;
   cameraFromWorldMotion_ = ctmMotion_;  // a motion block before WorldBegin moves the camera
+  options_.cameraFromWorld = cameraFromWorld_;
+  // The world's textures: a new cache, so a map made since the last frame is read anew.
+  textures_ = makeTextureContext(args.loc());
   inWorld_ = true;
   surfaces_.clear();
   instancedRequests_ = 0;

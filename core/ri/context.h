@@ -34,6 +34,7 @@
 #include "core/scene/scene.h"
 #include "core/sl/shader_search.h"
 #include "core/sl/sl_shader.h"
+#include "core/texture/texture_context.h"
 #include "core/util/diagnostics.h"
 
 namespace reyes {
@@ -90,6 +91,16 @@ class RiContext : public RequestHandler {
   // Where Surface and LightSource read Shading Language shaders (not owned;
   // null: the local disk).
   void setShaderFiles(sl::ShaderFiles* files) { shaderFiles_ = files; }
+  // Where shaders read texture files (null: the local disk).
+  void setTextureFiles(std::shared_ptr<TextureFiles> files) { textureFiles_ = std::move(files); }
+  // Where the Make* requests read and write (null: the local disk, made at
+  // once). The farm's dispatcher makes them; its servers skip them.
+  using TextureMaker = std::function<void(const MakeTextureJob&, const FileLoc&)>;
+  void setTextureMaker(TextureMaker maker) { textureMaker_ = std::move(maker); }
+  // Sees every string a Shading Language shader is given or defaults to,
+  // with the world's textures: the dispatcher ships the files they name.
+  using TextureNameObserver = std::function<void(const std::string&, TextureContext&)>;
+  void observeTextureNames(TextureNameObserver observer) { textureNames_ = std::move(observer); }
 
  private:
   // What each request is, for the checks made before its handler runs.
@@ -248,9 +259,23 @@ class RiContext : public RequestHandler {
   void declare(RequestArgs& args);
   // unsupported_requests.cpp
   void unsupported(RequestArgs& args);
+  // texture_requests.cpp
+  void makeTexture(RequestArgs& args);
+  void makeLatLongEnvironment(RequestArgs& args);
+  void makeCubeFaceEnvironment(RequestArgs& args);
+  void makeShadow(RequestArgs& args);
+  void runTextureJob(const MakeTextureJob& job, RequestArgs& args);
+  // The textures of a world begun at `loc` (its file's directory is the
+  // default texture search path).
+  std::shared_ptr<TextureContext> makeTextureContext(const FileLoc& loc) const;
+  void noteTextureNames(const sl::Program& program, const ParamList& params) const;
 
   DiagnosticSink& sink_;
   sl::ShaderFiles* shaderFiles_ = nullptr;
+  std::shared_ptr<TextureFiles> textureFiles_;
+  TextureMaker textureMaker_;
+  TextureNameObserver textureNames_;
+  mutable std::shared_ptr<TextureContext> textures_;  // of the current world
   FrameHandler onWorldEnd_;
   RiLimits limits_;
   DeclarationTable declarations_;

@@ -251,13 +251,14 @@ void RiContext::option(RequestArgs& args) {
       args.fail(params.find("gridsize")->loc, "the grid size must be between 1 and 16777216");
     if (eyeSplits < 0 || eyeSplits > 1000)
       args.fail(params.find("eyesplits")->loc, "eye splits must be between 0 and 1000");
+    const double textureMemory = params.getFloat("texturememory", double(options_.textureMemoryKiB));
+    if (!(textureMemory >= 1024 && textureMemory <= double(int64_t(1) << 40)))
+      args.fail(params.find("texturememory")->loc, "the texture memory must be between 1024 and 2^40 KiB");
     options_.bucketWidth = int(bucket[0]);
     options_.bucketHeight = int(bucket[1]);
     options_.gridSize = int(gridSize);
     options_.eyeSplits = int(eyeSplits);
-    if (const Param* p = params.find("texturememory"))
-      sink_.warnOnce("Option limits texturememory", p->loc, args.name(),
-                     "\"limits\" \"texturememory\" is not supported; ignored");
+    options_.textureMemoryKiB = int64_t(textureMemory);
     params.find("othreshold");
     params.find("zthreshold");
   } else if (name == "sampling") {
@@ -282,6 +283,8 @@ void RiContext::option(RequestArgs& args) {
       p.used = true;
       if (p.name == "archive" && p.strings.size() == 1) {
         options_.archiveSearchPath = expandSearchPath(p.strings[0], options_.archiveSearchPath);
+      } else if (p.name == "texture" && p.strings.size() == 1) {
+        options_.textureSearchPath = expandSearchPath(p.strings[0], options_.textureSearchPath);
       } else if (p.name == "shader" && p.strings.size() == 1) {
         // "&" is the path before this request.
         std::string path = p.strings[0], previous = options_.shaderSearchPath.empty() ? "&" : options_.shaderSearchPath;

@@ -179,12 +179,12 @@ TEST(OptionsRequests, OptionErrorsAndWarnings) {
       "t.rib:1:17: error: Option: parameter \"bucketsize\" (uniform integer[2]) needs a multiple of 2 values, got 1",
       "t.rib:2:17: error: Option: bucket sizes must be between 1 and 4096",
       "t.rib:3:17: error: Option: parameter \"gridsize\" (uniform integer) expects integers, got 1.5",
+      "t.rib:6:17: error: Option: the texture memory must be between 1024 and 2^40 KiB",
   };
   EXPECT_EQ(run.errors(), errors);
   std::vector<std::string> warnings = {
       "t.rib:4:1: warning: Option: unknown option \"frobnicate\"; ignored",
       "t.rib:5:17: warning: Option: parameter \"colour\" is not used by Option \"limits\"; ignored",
-      "t.rib:6:17: warning: Option: \"limits\" \"texturememory\" is not supported; ignored",
   };
   EXPECT_EQ(run.warnings(), warnings);
   EXPECT_EQ(run.ri().options().bucketWidth, 16);

@@ -42,9 +42,22 @@ sl::ShaderSetup RiContext::slSetup() const {
   setup.cameraFromShader = ctm_;
   setup.cameraFromWorld = cameraFromWorld_;
   setup.namedSpaces = coordinateSystems_;
+  if (!textures_) textures_ = makeTextureContext(FileLoc{});
+  setup.textures = textures_;
   // Run-time errors go through the shading context to the renderer (the
   // sink of a server's parse is gone by the time it renders).
   return setup;
+}
+
+void RiContext::noteTextureNames(const sl::Program& program, const ParamList& params) const {
+  if (!textureNames_) return;
+  for (const sl::ParamInfo& pa : program.params) {
+    const sl::Register& r = program.regs[size_t(pa.reg)];
+    if (r.type.base != sl::Base::String) continue;
+    const Param* p = params.find(r.name);
+    for (const std::string& value : p && p->decl.isString() ? p->strings : pa.defaultStrings)
+      if (!value.empty()) textureNames_(value, *textures_);
+  }
 }
 
 // Surface "name" ...parameterlist...
@@ -54,8 +67,10 @@ void RiContext::surface(RequestArgs& args) {
   ParamList params = args.params();
   std::shared_ptr<const SurfaceShader> shader = makeSurfaceShader(name, params, args.loc());
   if (!shader)
-    if (auto program = findSlShader(name, "surface", options_.shaderSearchPath, shaderFiles_, at, args))
+    if (auto program = findSlShader(name, "surface", options_.shaderSearchPath, shaderFiles_, at, args)) {
       shader = sl::makeSlSurface(program, params, slSetup(), args.loc());
+      noteTextureNames(*program, params);
+    }
   if (!shader) args.fail(at, "unknown surface shader " + quote(name) + "; the current surface is kept");
   warnUnusedParams(params, args.name(), quote(name), sink_);
   editAttributes().surface = std::move(shader);
@@ -74,8 +89,10 @@ void RiContext::lightSource(RequestArgs& args) {
                    "area lights are not supported yet; treated as a LightSource");
   std::shared_ptr<const LightShader> light = makeLightShader(name, params, ctm_, args.loc());
   if (!light)
-    if (auto program = findSlShader(name, "light", options_.shaderSearchPath, shaderFiles_, at, args))
+    if (auto program = findSlShader(name, "light", options_.shaderSearchPath, shaderFiles_, at, args)) {
       light = sl::makeSlLight(program, params, slSetup(), args.loc());
+      noteTextureNames(*program, params);
+    }
   if (!light) args.fail(at, "unknown light shader " + quote(name) + "; ignored");
   warnUnusedParams(params, args.name(), quote(name), sink_);
   lights_.push_back(light);

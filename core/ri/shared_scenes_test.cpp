@@ -33,6 +33,9 @@ TEST(SharedScenes, RunThroughTheInterface) {
       ++frames;
       surfaces += s.surfaces.size();
     });
+    // Nothing is rendered, so the depth maps a MakeShadow reads are never
+    // written: the Make* requests are checked, not run.
+    ri.setTextureMaker([](const MakeTextureJob&, const FileLoc&) {});
     LocalFileSystem disk;
     EXPECT_TRUE(parseRibFile(entry.path().string(), ri, sink, disk)) << entry.path();
     for (const Diagnostic& d : sink.all())

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "core/ri/params.h"
 #include "core/scene/sample_kind.h"
 
@@ -67,6 +69,13 @@ struct Options {
   // relative ReadArchive path is looked for, in order; "" is the including
   // file's directory. Empty: that alone.
   std::vector<std::string> archiveSearchPath;
+  // Option "searchpath" "texture", expanded likewise ("" is the RIB's
+  // directory; empty: that alone), and Option "limits" "texturememory" (KiB).
+  std::vector<std::string> textureSearchPath;
+  int64_t textureMemoryKiB = 256 * 1024;
+  // The transform current at WorldBegin: depth maps record it (Display
+  // "zfile" and "shadow").
+  glm::dmat4 cameraFromWorld{1.0};
 };
 
 }  // namespace reyes

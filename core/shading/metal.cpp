@@ -1,8 +1,8 @@
 // surface metal(float Ka = 1; float Ks = 1; float roughness = .1;)
 //   Nf = faceforward(normalize(N), I); V = -normalize(I); Oi = Os;
 //   Ci = Os * Cs * (Ka*ambient() + Ks*specular(Nf, V, roughness));
-// shinymetal is metal here: there is no environment mapping yet, and the
-// specification says the two are then identical.
+// shinymetal with no environment map is metal (with one it is
+// shaders/shinymetal.sl: shader_factory.cpp).
 #include <vector>
 
 #include "core/shading/builtin_shaders.h"
@@ -50,7 +50,7 @@ std::shared_ptr<const SurfaceShader> makeMetalSurface(const ShaderParams& p) {
   const float roughness = p.getFloat("roughness", 0.1f);
   if (roughness < 0.0f) p.fail("roughness", "must not be negative, got " + std::to_string(roughness));
   if (p.shader() == "shinymetal") {
-    p.getFloat("Kr", 1.0f);  // known parameters without an effect (no environment maps)
+    p.getFloat("Kr", 1.0f);  // known parameters without an effect when there is no map
     p.getString("texturename", "");
   }
   return std::make_shared<MetalSurface>(p.shader(), Ka, Ks, roughness);

@@ -3,8 +3,8 @@
 //   Nf = faceforward(normalize(N), I); V = -normalize(I); Oi = Os;
 //   Ci = Os * (Cs * (Ka*ambient() + Kd*diffuse(Nf)) +
 //              specularcolor * Ks*specular(Nf, V, roughness));
-// paintedplastic is plastic here: there is no texture mapping yet, and the
-// specification says the two are then identical.
+// paintedplastic with no texture is plastic (with a texture it is
+// shaders/paintedplastic.sl: shader_factory.cpp).
 #include <vector>
 
 #include "core/shading/builtin_shaders.h"
@@ -56,7 +56,7 @@ std::shared_ptr<const SurfaceShader> makePlasticSurface(const ShaderParams& p) {
   const float roughness = p.getFloat("roughness", 0.1f);
   if (roughness < 0.0f) p.fail("roughness", "must not be negative, got " + std::to_string(roughness));
   const glm::vec3 specularColor = p.getColor("specularcolor", glm::vec3(1.0f));
-  if (p.shader() == "paintedplastic") p.getString("texturename", "");  // known, no effect yet
+  if (p.shader() == "paintedplastic") p.getString("texturename", "");  // empty: no texture
   return std::make_shared<PlasticSurface>(p.shader(), Ka, Kd, Ks, roughness, specularColor);
 }
 

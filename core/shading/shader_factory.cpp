@@ -6,6 +6,12 @@ namespace reyes {
 
 std::shared_ptr<const SurfaceShader> makeSurfaceShader(const std::string& name, const ParamList& params,
                                                        const FileLoc& loc) {
+  // With a texture, paintedplastic and shinymetal are the Shading Language
+  // ones (shaders/*.sl); without, they are plastic and metal.
+  if (name == "paintedplastic" || name == "shinymetal")
+    if (const Param* t = params.find("texturename"); t && t->decl.isString() && !t->strings.empty() &&
+                                                     !t->strings[0].empty())
+      return nullptr;
   const ShaderParams p(params, "Surface", name, loc);
   if (name == "constant") return makeConstantSurface(p);
   if (name == "matte") return makeMatteSurface(p);

@@ -1,4 +1,5 @@
 #include "core/sl/builtins.h"
+#include "core/sl/texture_builtins.h"
 
 #include <algorithm>
 #include <deque>
@@ -23,6 +24,7 @@ Base baseOfCode(char code) {
     case 'n': return Base::Normal;
     case 'm': return Base::Matrix;
     case 's': return Base::String;
+    case 'A': return Base::Float;  // a float array (textureinfo's "resolution")
     default: return Base::Void;
   }
 }
@@ -438,17 +440,6 @@ void gPrintf(Machine& M, const Instruction& in, const Mask& m) {
   }
 }
 
-void gTextureMissing(Machine& M, const Instruction& in, const Mask& m) {
-  std::string name = M.program().callees[size_t(in.callee)];
-  name = name.substr(0, name.find('('));
-  M.fail(in, name + "() is not supported yet (texture lookups come with the texture system); the result is 0");
-  const Register& D = M.program().regs[size_t(in.dst)];
-  for (int c = 0; c < D.components(); ++c) {
-    float* d = M.ptr(in.dst, 0, c);
-    for (size_t i = 0; i < (D.varying ? M.size() : 1); ++i) d[i] = 0.0f;
-  }
-}
-
 void gRandom(Machine& M, const Instruction& in, const Mask& m) {
   // Seeded by the vertex's position, so a grid shades the same wherever it is rendered.
   const ShadingGrid* g = M.env().grid;
@@ -693,24 +684,7 @@ std::vector<Builtin> makeTable() {
     t.push_back({"format", 's', varargSigs.back().c_str(), nullptr, gFormat});
     t.push_back({"printf", 'x', varargSigs.back().c_str(), nullptr, gPrintf});
   }
-  // Texture lookups: compiled now, an error at render time until the texture system.
-  static std::deque<std::string> texSigs;
-  for (const char* fn : {"texture", "environment", "shadow"}) {
-    for (const char* base : {"s", "sp", "sf", "sff", "spp", "spppp", "sffffffff", "spf", "sfff"}) {
-      for (char ret : {'f', 'c'}) {
-        texSigs.push_back(base);
-        t.push_back({fn, ret, texSigs.back().c_str(), nullptr, gTextureMissing});
-      }
-      for (const char* opt : {"sf", "sfsf", "ss", "sfsfsf"}) {
-        texSigs.push_back(std::string(base) + opt);
-        t.push_back({fn, 'f', texSigs.back().c_str(), nullptr, gTextureMissing});
-        t.push_back({fn, 'c', texSigs.back().c_str(), nullptr, gTextureMissing});
-      }
-    }
-  }
-  t.push_back({"textureinfo", 'f', "ssf!", nullptr, gTextureMissing});
-  t.push_back({"textureinfo", 'f', "ssp!", nullptr, gTextureMissing});
-  t.push_back({"textureinfo", 'f', "ssm!", nullptr, gTextureMissing});
+  addTextureBuiltins(t);
   return t;
 }
 

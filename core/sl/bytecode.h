@@ -19,7 +19,7 @@
 namespace reyes::sl {
 
 // Bump when the meaning or layout of anything below changes.
-inline constexpr uint32_t kBytecodeVersion = 1;
+inline constexpr uint32_t kBytecodeVersion = 2;  // 2: texture calls take a channel
 inline constexpr char kBytecodeMagic[4] = {'R', 'S', 'L', 'B'};
 inline constexpr const char* kBytecodeExtension = ".slb";
 

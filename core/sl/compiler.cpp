@@ -5,6 +5,7 @@
 #include <set>
 
 #include "core/sl/builtins.h"
+#include "core/sl/texture_builtins.h"
 #include "core/sl/error.h"
 #include "core/sl/lexer.h"
 #include "core/sl/machine.h"
@@ -498,6 +499,7 @@ class Codegen {
 
   // ---- calls ----
   static int matchScore(char code, const Type& t) {
+    if (code == 'A') return t.base == Base::Float && t.arrayLength == 2 ? 0 : -1;
     if (t.isArray()) return -1;
     const Base b = baseOfCode(code);
     if (b == t.base) return 0;
@@ -611,6 +613,15 @@ class Codegen {
       args.push_back(gen(*a));
     }
     if (const Function* f = findUser(e.text, args)) return inlineCall(*f, e, args);
+    // texture("map"[channel], ...): the channel goes in as the second argument, 0 when none.
+    if (isTextureLookup(e.text) && !args.empty()) {
+      Val channel{constFloat(0.0f), Type{Base::Float, 0}, false};
+      const Expr& first = *e.args[0];
+      if (first.kind == Expr::Index && args[0].type.base == Base::String && !args[0].type.isArray())
+        channel = convert(gen(*first.args[1]), Type{Base::Float, 0}, first.args[1]->loc);
+      args.insert(args.begin() + 1, channel);
+      exprs.insert(exprs.begin() + 1, exprs[0]);
+    }
     // spline(t, knots[]) and spline(basis, t, knots[]): the array's elements as the knots.
     if (e.text == "spline" && !args.empty() && args.back().type.isArray()) {
       const Val arr = args.back();

@@ -200,14 +200,15 @@ TEST(SlInterpreter, ArrayIndexOutOfRangeIsReportedOnceAndShadingGoesOn) {
       << message;
 }
 
-TEST(SlInterpreter, TextureIsAnErrorNamingShaderAndFile) {
+TEST(SlInterpreter, TextureWithoutATextureSystemIsAnErrorNamingShaderAndFile) {
   auto p = compileText("surface tex(string map = \"a.tx\";) {\n  Ci = color texture(map, s, t);\n}\n", "tex.sl");
   std::string message;
   ShaderSetup setup;
   setup.report = [&](const FileLoc& loc, const std::string& m) { message = loc.toString() + ": " + m; };
   ShadingGrid g = flatGrid(2, 2);
   shade(*slSurface(p, {}, setup), g, {});
-  EXPECT_NE(message.find("tex.sl:2:14: surface shader \"tex\": texture() is not supported yet"), std::string::npos)
+  EXPECT_NE(message.find("tex.sl:2:14: surface shader \"tex\": texture(\"a.tx\"): no texture system here"),
+            std::string::npos)
       << message;
 }
 
@@ -254,7 +255,7 @@ TEST(SlInterpreter, ALightsErrorReachesTheRendererUnderABuiltInSurface) {
     if (grid == 0) {
       EXPECT_NE(ctx.errors()[0].loc.toString().find("shadowed.sl:2:39"), std::string::npos)
           << ctx.errors()[0].loc.toString();
-      EXPECT_NE(ctx.errors()[0].message.find("light shader \"shadowed\": shadow() is not supported yet"),
+      EXPECT_NE(ctx.errors()[0].message.find("light shader \"shadowed\": shadow(\"s.map\"): no texture system here"),
                 std::string::npos)
           << ctx.errors()[0].message;
     }

@@ -17,6 +17,7 @@ namespace reyes {
 class ShadingContext;
 class ShadingGrid;
 class LightShader;
+class TextureContext;
 }  // namespace reyes
 
 namespace reyes::sl {
@@ -29,6 +30,9 @@ struct Environment {
   const ShadingGrid* grid = nullptr;
   glm::dmat4 cameraFromShader{1.0};
   glm::dmat4 cameraFromWorld{1.0};
+  // texture(), environment(), shadow() and textureinfo() read through it;
+  // null: every lookup is an error.
+  TextureContext* textures = nullptr;
   // camera-from-space for a named coordinate system; false if unknown.
   std::function<bool(const std::string&, glm::dmat4&)> namedSpace;
   // Runs for the first run-time error of this grid (the interpreter goes on).

@@ -82,6 +82,7 @@ class Instance {
     env.grid = grid;
     env.cameraFromShader = setup_.cameraFromShader;
     env.cameraFromWorld = setup_.cameraFromWorld;
+    env.textures = setup_.textures.get();
     const auto* spaces = &setup_.namedSpaces;
     env.namedSpace = [spaces](const std::string& name, glm::dmat4& m) {
       auto it = spaces->find(name);

@@ -13,6 +13,7 @@
 #include "core/ri/params.h"
 #include "core/shading/shader.h"
 #include "core/sl/bytecode.h"
+#include "core/texture/texture_context.h"
 
 namespace reyes::sl {
 
@@ -25,6 +26,7 @@ struct ShaderSetup {
   glm::dmat4 cameraFromShader{1.0};
   glm::dmat4 cameraFromWorld{1.0};
   std::map<std::string, glm::dmat4> namedSpaces;  // camera-from-space
+  std::shared_ptr<TextureContext> textures;        // of the world block
   std::function<void(const FileLoc&, const std::string&)> report;
 };
 

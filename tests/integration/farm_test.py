@@ -581,6 +581,87 @@ class Images(FarmCase):
                 self.assertFalse(os.path.exists(out))
 
 
+# Textures and shadow maps across passes: frame 1 renders a spot light's
+# depth map, MakeShadow and MakeTexture run between the frames, frame 2
+# reads both and a texture named directly. The dispatcher makes the maps
+# and ships them; the servers never read its disk (they run elsewhere).
+TEXTURED = """MakeTexture "checker.tif" "checker.tx" "periodic" "periodic" "gaussian" 2 2
+FrameBegin 1
+  Format 128 128 1
+  PixelSamples 1 1
+  PixelFilter "box" 1 1
+  Option "limits" "bucketsize" [16 16]
+  Display "light.z" "zfile" "z"
+  Projection "perspective" "fov" [60]
+  Translate 0 0 6
+  WorldBegin
+    Translate 0 0 -1 Sphere 0.6 -0.6 0.6 360
+    Translate 0 0 3 Polygon "P" [-3 -3 0  3 -3 0  3 3 0  -3 3 0]
+  WorldEnd
+FrameEnd
+MakeShadow "light.z" "light.shd"
+FrameBegin 2
+  Format 96 72 1
+  PixelSamples 3 3
+  Option "limits" "bucketsize" [8 8]
+  Display "beauty.exr" "openexr" "rgba"
+  Projection "perspective" "fov" [50]
+  Rotate -20 0 1 0
+  Translate 0 0 6
+  WorldBegin
+    LightSource "ambientlight" 1 "intensity" [0.2]
+    LightSource "shadowspot" 2 "from" [0 0 -6] "to" [0 0 0] "coneangle" [0.5] "intensity" [40]
+      "shadowname" ["light.shd"] "uniform float blur" [0.01]
+    AttributeBegin
+      Surface "paintedplastic" "texturename" ["named.tif"]
+      Translate 0 0 -1 Sphere 0.6 -0.6 0.6 360
+    AttributeEnd
+    Surface "paintedplastic" "texturename" ["checker.tx"]
+    Translate 0 0 2 Polygon "P" [-3 -3 0  3 -3 0  3 3 0  -3 3 0] "st" [0 0 4 0 4 4 0 4]
+  WorldEnd
+FrameEnd
+"""
+
+
+class Textures(FarmCase):
+    def make_scene(self, where):
+        os.makedirs(where)
+        for cmd in (["oiiotool", "--pattern", "checker:width=8:height=8", "64x64", "3", "-o",
+                     os.path.join(where, "checker.tif")],
+                    ["oiiotool", "--pattern", "fill:top=1,0.5,0:bottom=0,0.3,1", "32x32", "3", "-o",
+                     os.path.join(where, "named.tif")]):
+            subprocess.run(cmd, check=True, capture_output=True)
+        rib = os.path.join(where, "textured.rib")
+        with open(rib, "w") as f:
+            f.write(TEXTURED)
+        return rib
+
+    def test_textures_and_shadow_passes_give_the_reyes_image(self):
+        ref_dir, farm_dir = os.path.join(self.tmp, "ref"), os.path.join(self.tmp, "farm")
+        rib = self.make_scene(ref_dir)
+        r = subprocess.run([tool("reyes"), rib, "--threads", "2"], capture_output=True, text=True, timeout=120,
+                           cwd=ref_dir)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("error", r.stderr)
+        farm_rib = self.make_scene(farm_dir)
+        p = Process([tool("reyes-dispatch"), farm_rib, "--listen", "tcp://127.0.0.1:*", "--min-servers", "2"],
+                    cwd=farm_dir)
+        self.processes.append(p)
+        endpoint = p.wait_for(r"listening on (tcp://\S+)").group(1)
+        servers = [self.server(endpoint) for _ in range(2)]
+        self.assertEqual(p.wait(), 0, p.text())
+        self.assertNotIn("error", p.text())
+        for name in ("light.z", "light.shd", "checker.tx", "beauty.exr"):
+            self.assertTrue(os.path.exists(os.path.join(farm_dir, name)), name)
+        same_pixels(self, os.path.join(ref_dir, "beauty.exr"), os.path.join(farm_dir, "beauty.exr"))
+        for srv in servers:
+            self.assertNotIn("error", srv.text())
+        # The shadow and the textures are there: the picture is not flat.
+        stats = subprocess.run(["oiiotool", "--stats", os.path.join(farm_dir, "beauty.exr")], capture_output=True,
+                               text=True).stdout
+        self.assertNotIn("Constant: Yes", stats)
+
+
 class Faults(FarmCase):
     @classmethod
     def setUpClass(cls):

@@ -1,0 +1,62 @@
+#include "core/texture/texture_context.h"
+
+#include <filesystem>
+
+namespace reyes {
+
+std::optional<std::string> LocalTextureFiles::localPath(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) return path;
+  return std::nullopt;
+}
+
+std::vector<std::string> textureCandidates(const std::string& name, const std::vector<std::string>& searchPath,
+                                           const std::string& ribDirectory) {
+  if (name.empty()) return {};
+  if (name[0] == '/') return {name};
+  std::vector<std::string> out;
+  auto in = [&](const std::string& dir) {
+    if (dir.empty()) return name;
+    return dir.back() == '/' ? dir + name : dir + "/" + name;
+  };
+  // The default: the RIB's directory, then the working directory (where
+  // Display and the Make* requests write).
+  if (searchPath.empty()) {
+    out.push_back(in(ribDirectory));
+    if (!ribDirectory.empty() && ribDirectory != ".") out.push_back(name);
+    return out;
+  }
+  for (const std::string& dir : searchPath) out.push_back(in(dir.empty() ? ribDirectory : dir));
+  return out;
+}
+
+TextureContext::TextureContext(TextureSystemSettings settings, std::vector<std::string> searchPath,
+                               std::string ribDirectory, std::shared_ptr<TextureFiles> files)
+    : settings_(settings),
+      searchPath_(std::move(searchPath)),
+      ribDirectory_(std::move(ribDirectory)),
+      files_(files ? std::move(files) : std::make_shared<LocalTextureFiles>()) {}
+
+std::optional<std::string> TextureContext::resolve(const std::string& name) {
+  std::lock_guard lock(mutex_);
+  auto it = resolved_.find(name);
+  if (it != resolved_.end()) return it->second;
+  std::optional<std::string> found;
+  for (const std::string& candidate : textureCandidates(name, searchPath_, ribDirectory_))
+    if ((found = files_->localPath(candidate))) break;
+  resolved_[name] = found;
+  return found;
+}
+
+TextureLookups& TextureContext::lookups() {
+  std::lock_guard lock(mutex_);
+  if (!lookups_) lookups_ = textureModule().lookups(settings_);
+  return *lookups_;
+}
+
+const TextureLookups* TextureContext::lookupsIfMade() const {
+  std::lock_guard lock(mutex_);
+  return lookups_.get();
+}
+
+}  // namespace reyes

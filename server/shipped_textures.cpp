@@ -1,0 +1,45 @@
+#include "server/shipped_textures.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "farm/content_hash.h"
+
+namespace reyes::farm {
+
+namespace fs = std::filesystem;
+
+ShippedTextureFiles::ShippedTextureFiles(std::shared_ptr<MemoryFileSystem> shipped, std::string cacheDirectory)
+    : shipped_(std::move(shipped)), cache_(std::move(cacheDirectory)) {}
+
+std::string ShippedTextureFiles::defaultCacheDirectory() {
+  return (fs::temp_directory_path() / ("netreyes-textures-" + std::to_string(::getuid()))).string();
+}
+
+std::optional<std::string> ShippedTextureFiles::localPath(const std::string& path) {
+  std::optional<std::string> contents = shipped_->read(path);
+  if (!contents) return std::nullopt;
+  // Named by content: a file already there holds these bytes (it was
+  // renamed into place whole), whichever server or scene wrote it.
+  const fs::path local = fs::path(cache_) / (contentHash(*contents) + fs::path(path).extension().string());
+  std::lock_guard lock(mutex_);
+  std::error_code ec;
+  if (fs::is_regular_file(local, ec)) return local.string();
+  fs::create_directories(cache_, ec);
+  const fs::path tmp = local.string() + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out.write(contents->data(), std::streamsize(contents->size()));
+    if (!out) return std::nullopt;
+  }
+  fs::rename(tmp, local, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    return std::nullopt;
+  }
+  return local.string();
+}
+
+}  // namespace reyes::farm
