@@ -626,6 +626,7 @@ int Dispatcher::run() {
                         [&](const TexturePlan& t) { return t.beforeFrame == plan.index; })) {
           FarmTimeline::Busy busy(timeline_, "make textures");
           makePlannedTextures(package_, plan.index);
+          sceneBytes_.clear();  // the scene sent from now on is the new one
         }
       } catch (const RibError& e) {
         sink_.report(e.diagnostic());
