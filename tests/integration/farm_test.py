@@ -661,6 +661,24 @@ class Textures(FarmCase):
                                text=True).stdout
         self.assertNotIn("Constant: Yes", stats)
 
+    def test_the_vase_renders_its_shadow_passes_and_beauty_frame_as_reyes_does(self):
+        vase = os.path.join(SRC, "..", "shared", "scenes", "aqsis", "testing", "regression", "RIBs", "Scenes",
+                            "vase.rib")
+        if not os.path.exists(vase):
+            self.skipTest(vase + " is not there")
+        ref_dir, farm_dir = os.path.join(self.tmp, "ref"), os.path.join(self.tmp, "farm")
+        os.makedirs(ref_dir)
+        os.makedirs(farm_dir)
+        r = subprocess.run([tool("reyes"), vase, "--threads", "2", "-q"], capture_output=True, text=True,
+                           timeout=120, cwd=ref_dir)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = subprocess.run([tool("reyes-dispatch"), vase, "--local", "2", "-q"], capture_output=True, text=True,
+                           timeout=120, cwd=farm_dir)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        for name in ("shad1.map", "shad2.map"):
+            self.assertTrue(os.path.exists(os.path.join(farm_dir, name)), name)
+        same_pixels(self, os.path.join(ref_dir, "vase.tif"), os.path.join(farm_dir, "vase.tif"))
+
 
 class Faults(FarmCase):
     @classmethod
