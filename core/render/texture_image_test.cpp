@@ -152,6 +152,30 @@ TEST(TextureImage, ChannelSelectionReadsTheChannelAsked) {
   EXPECT_NEAR(channel(images[0], 4, 4, 2), 0.125f, 1e-4);  // no channel 5: the fill
 }
 
+TEST(TextureImage, TextureinfoAnswersWhatTheFileHolds) {
+  Scratch dir;
+  writeImage(dir / "wide.exr", 48, 16, 3, std::vector<float>(48 * 16 * 3, 0.5f));
+  std::ofstream(dir / "info.sl") << "surface info(string map = \"\") {\n"
+                                    "  uniform float res[2] = {0, 0}; uniform float ch = 0; uniform string kind = \"\";\n"
+                                    "  float found = textureinfo(map, \"resolution\", res);\n"
+                                    "  textureinfo(map, \"channels\", ch);\n"
+                                    "  textureinfo(map, \"type\", kind);\n"
+                                    "  float missing = textureinfo(\"nosuchfile\", \"channels\", ch);\n"
+                                    "  Ci = color(res[0] + res[1] / 100, ch + (kind == \"texture\" ? 0.5 : 0), found - missing);\n"
+                                    "  Oi = 1;\n}\n";
+  std::vector<std::string> errors;
+  auto images = render("Option \"searchpath\" \"shader\" [\"" + dir.str() + ":@\"]\n"
+                       "Option \"searchpath\" \"texture\" [\"" + dir.str() + "\"]\nFormat 8 8 1\n"
+                       "Projection \"orthographic\"\nWorldBegin\nSurface \"info\" \"string map\" \"wide.exr\"\n"
+                       "Translate 0 0 5\nPatch \"bilinear\" \"P\" [-2 2 0  2 2 0  -2 -2 0  2 -2 0]\nWorldEnd\n",
+                       &errors);
+  ASSERT_EQ(images.size(), 1u);
+  EXPECT_TRUE(errors.empty()) << errors.front();
+  EXPECT_NEAR(channel(images[0], 4, 4, 0), 48.16f, 1e-4);
+  EXPECT_NEAR(channel(images[0], 4, 4, 1), 3.5f, 1e-6);
+  EXPECT_NEAR(channel(images[0], 4, 4, 2), 1.0f, 1e-6);
+}
+
 TEST(TextureImage, AMinifiedCheckerConvergesToGreyWithoutAliasingOrSeams) {
   Scratch dir;
   // A checker of 8x8-texel squares, 256 texels, tiled 256 times each way
@@ -313,6 +337,37 @@ namespace {
 std::string fileText(const std::string& path) {
   std::ifstream in(path);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST(ShadowImage, ShadowPointTakesTheMapOfTheFaceItsRayLeavesBy) {
+  Scratch dir;
+  // A point light at the origin; its +z face's map (a 90-degree camera
+  // looking along +z: the identity) sees a square at z = 2, x and y in
+  // [-0.5, 0.5], whose shadow on the plane z = 4 is x and y in [-1, 1].
+  const std::string map = dir / "pz.z", shd = dir / "pz.shd";
+  const std::string plane = "Patch \"bilinear\" \"P\" [-2 2 4  2 2 4  -2 -2 4  2 -2 4]\n";
+  auto beauty = [&](const std::string& face) {
+    return "FrameBegin 2\nFormat 128 128 1\nProjection \"orthographic\"\nScreenWindow -2 2 -2 2\nPixelSamples 2 2\n"
+           "WorldBegin\nLightSource \"shadowpoint\" 1 \"intensity\" 16 \"" + face + "\" \"" + shd + "\"\n"
+           "Surface \"matte\" \"Ka\" 0 \"Kd\" 1\n" + plane + "WorldEnd\nFrameEnd\n";
+  };
+  std::vector<std::string> errors;
+  auto images = render("FrameBegin 1\nFormat 128 128 1\nProjection \"perspective\" \"fov\" 90\nPixelSamples 1 1\n"
+                       "PixelFilter \"box\" 1 1\nDisplay \"" + map + "\" \"zfile\" \"z\"\nWorldBegin\n"
+                       "Patch \"bilinear\" \"P\" [-0.5 0.5 2  0.5 0.5 2  -0.5 -0.5 2  0.5 -0.5 2]\n" + plane +
+                       "WorldEnd\nFrameEnd\nMakeShadow \"" + map + "\" \"" + shd + "\"\n" +
+                       beauty("string sfpz") + beauty("string sfnz"), &errors);
+  ASSERT_EQ(images.size(), 3u);
+  EXPECT_TRUE(errors.empty()) << errors.front();
+  // World x (and y) to columns (rows): (x + 2) * 32.
+  const FilmImage &pz = images[1], &nz = images[2];
+  for (int x : {40, 64, 88}) EXPECT_LT(channel(pz, x, 64, 0), 0.01f) << x;  // |x| < 0.75: in shadow
+  for (int x : {8, 28, 100, 120}) {                                         // |x| > 1.1: lit, as with no map
+    EXPECT_GT(channel(pz, x, 64, 0), 0.3f) << x;
+    EXPECT_NEAR(channel(pz, x, 64, 0), channel(nz, x, 64, 0), 1e-6) << x;
+  }
+  // The -z face's map is never looked up for rays along +z.
+  EXPECT_GT(channel(nz, 64, 64, 0), 0.9f);
 }
 
 TEST(ShadowImage, TheVaseRendersItsShadowPassesThenItsBeautyFrame) {

@@ -24,6 +24,8 @@ int fuzzRiBytes(const uint8_t* data, size_t size) {
       bool mayCompile() const override { return false; }
     } noShaders;
     ri.setShaderFiles(&noShaders);
+    // Make* requests are checked, never run: a fuzzer writes no files.
+    ri.setTextureMaker([](const MakeTextureJob&, const FileLoc&) {});
     parseRibString(text, "fuzz.rib", ri, sink, files, fuzzParseLimits());
   } catch (...) {
     // Only memory exhaustion could get here; a fuzzer reports it on its own.

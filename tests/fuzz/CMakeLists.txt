@@ -33,10 +33,12 @@ endfunction()
 # The parser: util, rib and the parameter lists (ri/params.cpp).
 layer_sources(parser_sources util rib)
 add_library(fuzz_parser STATIC ${parser_sources} ${NETREYES_ROOT}/core/ri/params.cpp)
-# The RenderMan interface on top: ri, geometry, shading and the Shading
+# The RenderMan interface on top: ri, geometry, shading, textures (without
+# their OpenImageIO module, which is only loaded by a lookup) and the Shading
 # Language (the fuzzed entry of sl_fuzzer starts after its preprocessor, libmcpp).
-layer_sources(ri_sources ri geometry shading sl)
+layer_sources(ri_sources ri geometry shading sl texture)
 list(FILTER ri_sources EXCLUDE REGEX "/ri/params\\.cpp$")
+list(FILTER ri_sources EXCLUDE REGEX "/texture/oiio_texture_module\\.cpp$")
 add_library(fuzz_ri STATIC ${ri_sources})
 foreach(lib fuzz_parser fuzz_ri)
   target_include_directories(${lib} PUBLIC ${NETREYES_ROOT})
@@ -44,7 +46,7 @@ foreach(lib fuzz_parser fuzz_ri)
   target_link_libraries(${lib} PUBLIC glm::glm)
 endforeach()
 find_library(MCPP_LIBRARY mcpp REQUIRED)
-target_link_libraries(fuzz_ri PUBLIC fuzz_parser ${MCPP_LIBRARY})
+target_link_libraries(fuzz_ri PUBLIC fuzz_parser ${MCPP_LIBRARY} ${CMAKE_DL_LIBS})
 target_link_libraries(fuzz_parser PUBLIC ZLIB::ZLIB)
 
 add_executable(rib_fuzzer rib_fuzzer.cpp)

@@ -7,6 +7,7 @@ Usage: farm_test.py BUILD_BIN_DIR SOURCE_DIR [unittest args, e.g. -k Faults]
 Every image is compared with the one the single-process `reyes` writes, to
 the bit (idiff -fail 0 on the float EXR pixels).
 """
+import hashlib
 import json
 import os
 import random
@@ -656,6 +657,13 @@ class Textures(FarmCase):
         same_pixels(self, os.path.join(ref_dir, "beauty.exr"), os.path.join(farm_dir, "beauty.exr"))
         for srv in servers:
             self.assertNotIn("error", srv.text())
+        # The servers read the files they were shipped: each one's local
+        # copy, named by its content hash.
+        cache = os.path.join(tempfile.gettempdir(), f"netreyes-textures-{os.getuid()}")
+        for name in ("named.tif", "checker.tx", "light.shd"):
+            with open(os.path.join(farm_dir, name), "rb") as f:
+                digest = hashlib.blake2b(f.read(), digest_size=32).hexdigest()
+            self.assertTrue(os.path.exists(os.path.join(cache, digest + os.path.splitext(name)[1])), name)
         # The shadow and the textures are there: the picture is not flat.
         stats = subprocess.run(["oiiotool", "--stats", os.path.join(farm_dir, "beauty.exr")], capture_output=True,
                                text=True).stdout
