@@ -59,6 +59,8 @@ class BucketHider {
   void filterDirect(Tile& tile) const;
   // A number in [0, 1) of the sample's pixel and place alone (DetailRange's dissolve).
   float dissolveNumber(size_t sample) const;
+  // Each pixel's depth from its samples', as the depthfilter says.
+  void depthOfPixels(Tile& tile) const;
   void hit(size_t sample, float z, const glm::vec3& color, const glm::vec3& opacity, const RasterGrid& grid);
 
   // Farthest nearest-opaque depth of the pixel's samples. Inline: occluded()
