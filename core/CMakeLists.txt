@@ -35,6 +35,12 @@ target_link_libraries(reyes_rib PUBLIC reyes_base PRIVATE ZLIB::ZLIB)
 # Primitives, bounds, dicing.
 reyes_layer(reyes_geometry geometry)
 target_link_libraries(reyes_geometry PUBLIC reyes_base)
+# OpenSubdiv (Debian's libosd-dev) evaluates subdivision limit surfaces.
+# Found by hand: its CMake package names static libraries Debian does not ship.
+find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/bfr/surface.h REQUIRED)
+find_library(OPENSUBDIV_CPU_LIBRARY osdCPU REQUIRED)
+target_include_directories(reyes_geometry PUBLIC ${OPENSUBDIV_INCLUDE_DIR})
+target_link_libraries(reyes_geometry PRIVATE ${OPENSUBDIV_CPU_LIBRARY})
 # Built-in shaders and lights over grids.
 reyes_layer(reyes_shading shading)
 target_link_libraries(reyes_shading PUBLIC reyes_geometry)

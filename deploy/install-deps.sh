@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev libtiff-dev libpng-dev libdeflate-dev
   libglm-dev libtbb-dev libcli11-dev libfmt-dev libmcpp-dev
-  libgtest-dev libgmock-dev
+  libgtest-dev libgmock-dev libosd-dev
   libzmq3-dev cppzmq-dev libsodium-dev libprotobuf-dev protobuf-compiler zlib1g-dev
   clang libclang-rt-14-dev valgrind strace
   slurm-wlm munge iproute2

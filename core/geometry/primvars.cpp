@@ -27,6 +27,11 @@ void Primvar::evaluate(const float* u, const float* v, size_t n, float* out) con
       }
       return;
     }
+    case Interp::Custom: {
+      if (!source) break;
+      source->evaluate(u, v, n, out);
+      return;
+    }
     case Interp::Bicubic: {
       if (values.size() < 16 * c) break;
       for (size_t k = 0; k < n; ++k) {

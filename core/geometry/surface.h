@@ -80,6 +80,12 @@ class Surface {
     return nullptr;
   }
 
+  // Whether the seam of side k of the whole surface (v = 0, v = 1, u = 0,
+  // u = 1) is always bisected at least once: the neighbour across it has a
+  // vertex at the side's midpoint that the seam's polyline must share (a
+  // subdivision quad beside an n-gon's sub-faces). False by default.
+  virtual bool seamBisectedAtMidpoint(int side) const { return false; }
+
   // A conservative camera-space bound of the piece r. The default samples the
   // piece on a lattice and pads by the measured deviation from flatness.
   virtual Bound3 bound(const UvRect& r) const;

@@ -45,10 +45,10 @@ void Seam::ofSurface(const Surface& surface, std::shared_ptr<const Seam> out[4])
   const float corners[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
   glm::vec3 p[4];
   for (int k = 0; k < 4; ++k) surface.evaluatePositions(&corners[k][0], &corners[k][1], 1, &p[k]);
-  out[0] = std::make_shared<Seam>(true, 0.0f, 0.0f, 1.0f, p[0], p[1]);
-  out[1] = std::make_shared<Seam>(true, 1.0f, 0.0f, 1.0f, p[2], p[3]);
-  out[2] = std::make_shared<Seam>(false, 0.0f, 0.0f, 1.0f, p[0], p[2]);
-  out[3] = std::make_shared<Seam>(false, 1.0f, 0.0f, 1.0f, p[1], p[3]);
+  out[0] = std::make_shared<Seam>(true, 0.0f, 0.0f, 1.0f, p[0], p[1], surface.seamBisectedAtMidpoint(0));
+  out[1] = std::make_shared<Seam>(true, 1.0f, 0.0f, 1.0f, p[2], p[3], surface.seamBisectedAtMidpoint(1));
+  out[2] = std::make_shared<Seam>(false, 0.0f, 0.0f, 1.0f, p[0], p[2], surface.seamBisectedAtMidpoint(2));
+  out[3] = std::make_shared<Seam>(false, 1.0f, 0.0f, 1.0f, p[1], p[3], surface.seamBisectedAtMidpoint(3));
 }
 
 void Seam::expand(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,
@@ -60,8 +60,8 @@ void Seam::expand(const SeamMetric& metric, int node, float a, float b, const gl
   // vertex at every bisection point, and about one edge apart. Then also
   // while the chord strays from the surface (rasterSag).
   const float length = rasterLength(metric.camera, pa, pm, pb);
-  const bool bisect = length > 2 * metric.edge || (std::isfinite(length) &&
-                                                   rasterSag(metric.camera, pa, pm, pb) > kMaxSag * metric.edge);
+  const bool bisect = (depth == 0 && bisectAtMidpoint_) || length > 2 * metric.edge ||
+                      (std::isfinite(length) && rasterSag(metric.camera, pa, pm, pb) > kMaxSag * metric.edge);
   if (depth >= kMaxDepth || !bisect) {
     nodes_[size_t(node)].child = kLeaf;
     return;

@@ -36,8 +36,11 @@ struct SeamMetric {
 
 class Seam {
  public:
-  Seam(bool alongU, float fixed, float t0, float t1, const glm::vec3& p0, const glm::vec3& p1)
-      : alongU(alongU), fixed(fixed), t0(t0), t1(t1), p0(p0), p1(p1) {}
+  // bisectAtMidpoint: the whole seam is bisected at least once, whatever
+  // its length (Surface::seamBisectedAtMidpoint).
+  Seam(bool alongU, float fixed, float t0, float t1, const glm::vec3& p0, const glm::vec3& p1,
+       bool bisectAtMidpoint = false)
+      : alongU(alongU), fixed(fixed), t0(t0), t1(t1), p0(p0), p1(p1), bisectAtMidpoint_(bisectAtMidpoint) {}
   Seam(const Seam&) = delete;
   Seam& operator=(const Seam&) = delete;
 
@@ -84,6 +87,7 @@ class Seam {
   float finestLeaf(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,
                    float lo, float hi, float coarsest, int depth) const;
 
+  const bool bisectAtMidpoint_;
   mutable std::mutex mutex_;
   mutable std::vector<Node> nodes_;  // nodes_[0] is [t0, t1]
 };

@@ -23,6 +23,8 @@ const char* kSupported[] = {
     "aqsis/testing/regression/RIBs/MotionBlur/cam_mb.rib",
     "aqsis/testing/regression/RIBs/DepthOfField/dof.rib",
     "openrender/examples/rib/camera-dof.rib",
+    "aqsis/testing/regression/RIBs/Subdivision/subdiv2.rib",
+    "aqsis/testing/regression/RIBs/Subdivision/subdiv3.rib",
     // Rendered without the feature they exercise (warned and ignored):
     "aqsis/testing/regression/RIBs/SolidModeling/csg_test.rib",  // union of the solids
     "aqsis/testing/regression/RIBs/Misc/detail.rib",             // every detail level
@@ -54,6 +56,28 @@ INSTANTIATE_TEST_SUITE_P(Conformance, SharedScene, ::testing::ValuesIn(kSupporte
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return name;
                          });
+
+// Every shared scene with a SubdivisionMesh renders it: no diagnostic about
+// the request (what else they need, custom shaders or displacement, may
+// still be warned about), and the mesh covers part of the image.
+TEST(SharedSceneSubdivision, MeshesRenderWithoutWarnings) {
+  for (const char* scene : {"aqsis/testing/regression/RIBs/Subdivision/subdiv2.rib",
+                            "aqsis/testing/regression/RIBs/Subdivision/subdiv3.rib",
+                            "aqsis/testing/regression/RIBs/Subdivision/sds_displacement.rib",
+                            "aqsis/examples/scenes/microbe/microbe.rib"}) {
+    const std::filesystem::path path = std::filesystem::path(NETREYES_SHARED_SCENES) / scene;
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (../shared/scenes is not here)";
+    DiagnosticSink sink;
+    const RibRenderResult r = renderRibFile(path.string(), sink, 2);
+    EXPECT_TRUE(r.readable) << scene;
+    for (const Diagnostic& d : sink.all())
+      if (d.request.find("SubdivisionMesh") != std::string::npos) ADD_FAILURE() << scene << ": " << d.format();
+    ASSERT_GE(r.frames.size(), 1u) << scene;
+    double covered = 0;
+    for (size_t p = 3; p < r.frames[0].image.rgba.size(); p += 4) covered += r.frames[0].image.rgba[p];
+    EXPECT_GT(covered, 100) << scene;
+  }
+}
 
 }  // namespace
 }  // namespace reyes

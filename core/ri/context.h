@@ -233,6 +233,12 @@ class RiContext : public RequestHandler {
   void pointsGeneralPolygons(RequestArgs& args);
   void points(RequestArgs& args);
   void curves(RequestArgs& args);
+  // subdivision_requests.cpp
+  void subdivisionMesh(RequestArgs& args);
+  // nu_patch_requests.cpp
+  void nuPatch(RequestArgs& args);
+  // named_geometry_requests.cpp
+  void geometry(RequestArgs& args);
   // procedurals.cpp
   void procedural(RequestArgs& args);
   std::shared_ptr<const ProceduralState> proceduralState() const;

@@ -530,6 +530,47 @@ class Images(FarmCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             same_pixels(self, ref, out)
 
+    def test_subdivision_meshes_nupatches_and_the_teapot_give_the_reyes_image(self):
+        # Limit surfaces evaluated on every server (creases, a hole, smooth
+        # face-varying colour, n-gon sub-faces), a rational NuPatch and
+        # Geometry "teapot": the image is reyes's, bit for bit.
+        rib = self.write("subdiv.rib", (
+            'Format 96 72 1\nPixelSamples 3 3\nOption "limits" "bucketsize" [8 8]\n'
+            'Projection "perspective" "fov" [45]\nTranslate 0 0 6\nWorldBegin\n'
+            'LightSource "distantlight" 1 "from" [-1 1 -1] "to" [0 0 0]\nSurface "plastic"\n'
+            'AttributeBegin\nTranslate -1.2 0.6 0\nRotate 30 1 1 0\nScale 0.7 0.7 0.7\n'
+            'SubdivisionMesh "catmull-clark" [4 4 4 4 4 4] [0 3 2 1 4 5 6 7 0 1 5 4 2 3 7 6 0 4 7 3 1 2 6 5]\n'
+            '  ["crease" "hole" "facevaryinginterpolateboundary"] [5 1 1 0 1 0] [4 5 6 7 4 3 2]\n'
+            '  [2.5] "P" [-1 -1 -1  1 -1 -1  1 1 -1  -1 1 -1  -1 -1 1  1 -1 1  1 1 1  -1 1 1]\n'
+            '  "facevarying color Cs" [' + ' '.join(['1 0 0'] * 8 + ['0 1 0'] * 8 + ['0 0 1'] * 8) + ']\n'
+            'AttributeEnd\n'
+            'AttributeBegin\nTranslate 1.2 0.6 0\nRotate 50 1 0 0\n'
+            'SubdivisionMesh "catmull-clark" [5 4 4 4 4 4 5] [0 1 2 3 4  0 5 6 1  1 6 7 2  2 7 8 3  3 8 9 4  4 9 5 0'
+            '  9 8 7 6 5]\n'
+            '  "P" [1 0 -0.5  0.31 0.95 -0.5  -0.81 0.59 -0.5  -0.81 -0.59 -0.5  0.31 -0.95 -0.5'
+            '  1 0 0.5  0.31 0.95 0.5  -0.81 0.59 0.5  -0.81 -0.59 0.5  0.31 -0.95 0.5]\n'
+            'AttributeEnd\n'
+            'AttributeBegin\nTranslate -1.2 -1.2 0\nRotate -90 1 0 0\nScale 0.35 0.35 0.35\nGeometry "teapot"\nAttributeEnd\n'
+            'AttributeBegin\nTranslate 1.2 -1 0\nRotate -60 1 0 0\n'
+            'NuPatch 9 3 [0 0 0 0.25 0.25 0.5 0.5 0.75 0.75 1 1 1] 0 1 2 2 [0 0 1 1] 0 1 "Pw" ['
+            '  0.8 0 0 1  0.5657 0.5657 0 0.7071  0 0.8 0 1  -0.5657 0.5657 0 0.7071  -0.8 0 0 1'
+            '  -0.5657 -0.5657 0 0.7071  0 -0.8 0 1  0.5657 -0.5657 0 0.7071  0.8 0 0 1'
+            '  0.3 0 0.4 1  0.2121 0.2121 0.2828 0.7071  0 0.3 0.4 1  -0.2121 0.2121 0.2828 0.7071  -0.3 0 0.4 1'
+            '  -0.2121 -0.2121 0.2828 0.7071  0 -0.3 0.4 1  0.2121 -0.2121 0.2828 0.7071  0.3 0 0.4 1]\n'
+            'AttributeEnd\nWorldEnd\n'))
+        ref = os.path.join(self.tmp, "ref.exr")
+        r = subprocess.run([tool("reyes"), rib, "-o", ref, "--threads", "2"], capture_output=True, text=True,
+                           timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("warning", r.stderr)
+        self.assertNotIn("error", r.stderr)
+        for n in (1, 3):
+            out = os.path.join(self.tmp, f"subdiv{n}.exr")
+            r = subprocess.run([tool("reyes-dispatch"), rib, "-o", out, "--local", str(n), "-q"],
+                               capture_output=True, text=True, timeout=120)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            same_pixels(self, ref, out)
+
     def test_run_program_is_refused_by_the_dispatcher(self):
         rib = self.write("prog.rib", 'WorldBegin\nProcedural "RunProgram" ["gen.sh" ""] [0 1 0 1 0 1]\nWorldEnd\n')
         r = subprocess.run([tool("reyes-dispatch"), rib, "-o", os.path.join(self.tmp, "p.exr"), "--local", "1", "-q"],
