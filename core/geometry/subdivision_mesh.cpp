@@ -23,7 +23,6 @@
 #include <cmath>
 #include <cfloat>
 #include <cstdint>
-#include <cstring>
 #include <numeric>
 #include <unordered_set>
 
