@@ -49,8 +49,8 @@ bench-error: build
 bench-skip: build
 	python3 tests/bench/skip_unneeded.py
 
-# A million points and 100,000 cubic hairs: time and peak memory at two
-# image sizes (out/bench/primitives_benchmark.md).
+# A million points, 100,000 cubic hairs and a 100,000-face subdivision mesh:
+# time and peak memory at two image sizes (out/bench/primitives_benchmark.md).
 bench-primitives: build
 	python3 tests/bench/primitives_benchmark.py
 
