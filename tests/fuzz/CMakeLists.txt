@@ -44,7 +44,11 @@ foreach(lib fuzz_parser fuzz_ri)
   target_link_libraries(${lib} PUBLIC glm::glm)
 endforeach()
 find_library(MCPP_LIBRARY mcpp REQUIRED)
-target_link_libraries(fuzz_ri PUBLIC fuzz_parser ${MCPP_LIBRARY})
+# Subdivision meshes (core/geometry/subdivision_*.cpp) evaluate through OpenSubdiv.
+find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/bfr/surface.h REQUIRED)
+find_library(OPENSUBDIV_CPU_LIBRARY osdCPU REQUIRED)
+target_include_directories(fuzz_ri PUBLIC ${OPENSUBDIV_INCLUDE_DIR})
+target_link_libraries(fuzz_ri PUBLIC fuzz_parser ${MCPP_LIBRARY} ${OPENSUBDIV_CPU_LIBRARY})
 target_link_libraries(fuzz_parser PUBLIC ZLIB::ZLIB)
 
 add_executable(rib_fuzzer rib_fuzzer.cpp)
