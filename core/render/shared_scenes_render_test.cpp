@@ -7,6 +7,9 @@
 #include <filesystem>
 
 #include "core/render/render_rib.h"
+#include "core/ri/context.h"
+#include "core/rib/filesystem.h"
+#include "core/rib/parser.h"
 
 namespace reyes {
 namespace {
@@ -24,6 +27,8 @@ const char* kSupported[] = {
     "aqsis/testing/regression/RIBs/DepthOfField/dof.rib",
     "openrender/examples/rib/camera-dof.rib",
     "aqsis/testing/regression/RIBs/Misc/detail.rib",
+    "aqsis/testing/regression/RIBs/Subdivision/subdiv2.rib",
+    "aqsis/testing/regression/RIBs/Subdivision/subdiv3.rib",
     // Rendered without the feature they exercise (warned and ignored):
     "aqsis/testing/regression/RIBs/SolidModeling/csg_test.rib",  // union of the solids
 };
@@ -54,6 +59,35 @@ INSTANTIATE_TEST_SUITE_P(Conformance, SharedScene, ::testing::ValuesIn(kSupporte
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return name;
                          });
+
+// Every shared scene with a SubdivisionMesh builds it with no diagnostic
+// about the request (what else they need, custom shaders or displacement,
+// may still be warned about); the three small ones render it too (microbe,
+// 480x360 at 8x8 samples with depth of field, takes minutes).
+TEST(SharedSceneSubdivision, MeshesBuildAndRenderWithoutWarnings) {
+  for (const char* scene : {"aqsis/testing/regression/RIBs/Subdivision/subdiv2.rib",
+                            "aqsis/testing/regression/RIBs/Subdivision/subdiv3.rib",
+                            "aqsis/testing/regression/RIBs/Subdivision/sds_displacement.rib",
+                            "aqsis/examples/scenes/microbe/microbe.rib"}) {
+    const std::filesystem::path path = std::filesystem::path(NETREYES_SHARED_SCENES) / scene;
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (../shared/scenes is not here)";
+    DiagnosticSink sink;
+    size_t surfaces = 0;
+    RiContext ri(sink, [&](Scene& s) { surfaces += s.surfaces.size(); });
+    LocalFileSystem disk;
+    EXPECT_TRUE(parseRibFile(path.string(), ri, sink, disk)) << scene;
+    for (const Diagnostic& d : sink.all())
+      if (d.request.find("SubdivisionMesh") != std::string::npos) ADD_FAILURE() << scene << ": " << d.format();
+    EXPECT_GT(surfaces, 0u) << scene;
+    if (std::string(scene).find("microbe") != std::string::npos) continue;
+    DiagnosticSink renderSink;
+    const RibRenderResult r = renderRibFile(path.string(), renderSink, 2);
+    ASSERT_GE(r.frames.size(), 1u) << scene;
+    double covered = 0;
+    for (size_t p = 3; p < r.frames[0].image.rgba.size(); p += 4) covered += r.frames[0].image.rgba[p];
+    EXPECT_GT(covered, 100) << scene;
+  }
+}
 
 }  // namespace
 }  // namespace reyes
