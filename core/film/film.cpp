@@ -1,5 +1,7 @@
 #include "core/film/film.h"
 
+#include "core/film/imager.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -99,18 +101,21 @@ void Film::accumulate(const Tile& tile) {
   }
 }
 
-void Film::resolveRow(const Row& r, float gain, float gamma, float* rgba, float* depth) const {
+void Film::resolveRow(const Row& r, int y, float gain, float gamma, float* rgba, float* depth) const {
   const bool identity = gain == 1 && gamma == 1;
   const float invGamma = gamma > 0 ? 1.0f / gamma : 1.0f;
   for (size_t p = 0; p < r.weight.size(); ++p) {
     const float w = r.weight[p];
     const float inv = w != 0 ? 1.0f / w : 0.0f;
-    for (int c = 0; c < 4; ++c) {
-      float v = r.sum[p * 4 + size_t(c)] * inv;
-      if (c < 3 && !identity) v = v > 0 ? std::pow(gain * v, invGamma) : gain * v;
-      rgba[p * 4 + size_t(c)] = v;
-    }
+    for (int c = 0; c < 4; ++c) rgba[p * 4 + size_t(c)] = r.sum[p * 4 + size_t(c)] * inv;
   }
+  if (imager_) applyImager(*imager_, crop_.x0, y, int(r.weight.size()), rgba);
+  if (!identity)
+    for (size_t p = 0; p < r.weight.size(); ++p)
+      for (int c = 0; c < 3; ++c) {
+        float& v = rgba[p * 4 + size_t(c)];
+        v = v > 0 ? std::pow(gain * v, invGamma) : gain * v;
+      }
   if (depth) std::copy(r.depth.begin(), r.depth.end(), depth);
 }
 
@@ -124,7 +129,7 @@ void Film::sendCompleteRows() {
   std::vector<float> rgba(size_t(end - first) * width * 4), depth(wantDepth_ ? size_t(end - first) * width : 0);
   for (int y = first; y < end; ++y) {
     const size_t k = size_t(y - first);
-    resolveRow(row(y), gain_, gamma_, &rgba[k * width * 4], wantDepth_ ? &depth[k * width] : nullptr);
+    resolveRow(row(y), y, gain_, gamma_, &rgba[k * width * 4], wantDepth_ ? &depth[k * width] : nullptr);
   }
   rows_.erase(rows_.begin(), rows_.begin() + (end - first));
   firstRow_ = end;
@@ -157,7 +162,7 @@ FilmImage Film::resolve(float gain, float gamma) const {
   if (wantDepth_) image.depth.assign(width * height, std::numeric_limits<float>::infinity());
   for (size_t k = 0; k < rows_.size() && k < height; ++k) {
     const size_t y = size_t(firstRow_ - crop_.y0) + k;
-    resolveRow(rows_[k], gain, gamma, &image.rgba[y * width * 4], wantDepth_ ? &image.depth[y * width] : nullptr);
+    resolveRow(rows_[k], firstRow_ + int(k), gain, gamma, &image.rgba[y * width * 4], wantDepth_ ? &image.depth[y * width] : nullptr);
   }
   return image;
 }

@@ -12,11 +12,15 @@
 #include <mutex>
 #include <vector>
 
+#include <memory>
+
 #include "core/render/bucket_layout.h"
 #include "core/render/tile.h"
 #include "core/scene/camera.h"
 
 namespace reyes {
+
+class ImagerShader;
 
 // The resolved image over the crop rectangle: premultiplied RGBA after
 // exposure, and depth when asked for.
@@ -57,6 +61,10 @@ class Film {
   // gamma) to colour. Call when complete(), on a Film that does not stream.
   FilmImage resolve(float gain, float gamma) const;
 
+  // RiImager: runs on every resolved pixel, one row at a time, after the
+  // filter and before the exposure (core/film/imager.h). Set before any tile.
+  void setImager(std::shared_ptr<const ImagerShader> imager) { imager_ = std::move(imager); }
+
  private:
   struct Row {
     std::vector<float> sum;     // 4 per pixel
@@ -65,10 +73,11 @@ class Film {
   };
   Row& row(int y);  // creates the rows down to y
   void accumulate(const Tile& tile);
-  void resolveRow(const Row& r, float gain, float gamma, float* rgba, float* depth) const;
+  void resolveRow(const Row& r, int y, float gain, float gamma, float* rgba, float* depth) const;
   void sendCompleteRows();
 
   int xres_, yres_;
+  std::shared_ptr<const ImagerShader> imager_;
   PixelRect crop_;
   int bucketCount_;
   bool wantDepth_;

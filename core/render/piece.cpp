@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/geometry/surface_motion.h"
+#include "core/render/displace.h"
 
 namespace reyes {
 
@@ -124,7 +125,7 @@ void Piece::decide(const FrameContext& frame, RenderStats& stats) {
   }
   // Made here rather than in makeRoot: only the process that renders the
   // piece pays for them, and every use of the seams comes after decide().
-  if (needsOuterSeams_) Seam::ofSurface(*surface_, seams_);
+  if (needsOuterSeams_) Seam::ofSurface(*surface_, seams_, &frame.diagnostics);
   const Camera& camera = frame.camera;
   const float nearClip = camera.nearClip();
 
@@ -136,6 +137,13 @@ void Piece::decide(const FrameContext& frame, RenderStats& stats) {
   }
   glm::vec3 P[kLattice * kLattice];
   surface_->evaluateLatticePositions(us, kLattice, vs, kLattice, P);
+  // Extreme displacement: measure the surface as the shader leaves it, so
+  // that what it stretches is diced finer (and split where it crosses the
+  // eye plane).
+  if (surface_->attributes().extremeDisplacement && displaces(*surface_))
+    for (int j = 0; j < kLattice; ++j)
+      for (int i = 0; i < kLattice; ++i)
+        P[j * kLattice + i] = displacedSurfacePoint(*surface_, us[i], vs[j], &frame.diagnostics);
 
   bool finite = true;
   glm::vec3 R[kLattice * kLattice];
@@ -270,7 +278,7 @@ float Piece::blurShadingFactor(const glm::vec3* P, const glm::vec3* R, const boo
 void Piece::splitInto(bool alongU, float fraction, bool eyeSplit, const FrameContext& frame) {
   UvRect a = uv_, b = uv_;
   // The split line is a new seam; its ends lie on this piece's seams.
-  const SeamMetric metric{*surface_, frame.camera, edge_};
+  const SeamMetric metric{*surface_, frame.camera, edge_, &frame.diagnostics};
   std::shared_ptr<const Seam> seamsA[4] = {seams_[0], seams_[1], seams_[2], seams_[3]};
   std::shared_ptr<const Seam> seamsB[4] = {seams_[0], seams_[1], seams_[2], seams_[3]};
   // Split along u at u = mid: the new seam runs in v, its ends lie on the
@@ -283,8 +291,14 @@ void Piece::splitInto(bool alongU, float fraction, bool eyeSplit, const FrameCon
   glm::vec3 p0, p1;
   seams_[ends]->positions(metric, &mid, 1, &p0);
   seams_[ends + 1]->positions(metric, &mid, 1, &p1);
-  const auto seam = alongU ? std::make_shared<const Seam>(false, mid, uv_.v0, uv_.v1, p0, p1)
-                           : std::make_shared<const Seam>(true, mid, uv_.u0, uv_.u1, p0, p1);
+  // Displaced, the new seam's ends are where the seams they lie on put them.
+  glm::vec3 d0 = p0, d1 = p1;
+  if (displaces(*surface_)) {
+    seams_[ends]->displacedPositions(metric, &mid, 1, &d0);
+    seams_[ends + 1]->displacedPositions(metric, &mid, 1, &d1);
+  }
+  const auto seam = alongU ? std::make_shared<const Seam>(false, mid, uv_.v0, uv_.v1, p0, p1, d0, d1)
+                           : std::make_shared<const Seam>(true, mid, uv_.u0, uv_.u1, p0, p1, d0, d1);
   seamsA[alongU ? 3 : 1] = seam;
   seamsB[alongU ? 2 : 0] = seam;
   for (int side = 0; side < 2; ++side) {

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/geometry/surface_motion.h"
+#include "core/render/displace.h"
 #include "core/shading/shader.h"
 #include "core/util/quote.h"
 
@@ -37,26 +38,49 @@ float windingOf(const std::vector<glm::vec3>& r, int nu, int i, int j) {
   return (abx * acy - aby * acx) + (acx * ady - acy * adx);
 }
 
-// Moves the grid's boundary vertices onto the piece's seams, so that grids
-// diced at different rates on either side of a seam meet without cracks.
-void placeOnSeams(const Surface& surface, const UvRect& uv, const std::shared_ptr<const Seam> seams[4], bool snap,
-                  float edge, const FrameContext& frame, ShadingGrid& grid) {
-  const int nu = grid.nu, nv = grid.nv;
-  const SeamMetric metric{surface, frame.camera, edge};
-  thread_local std::vector<float> ts;
-  thread_local std::vector<glm::vec3> ps;
-  auto place = [&](const Seam& seam, int count, float t0, float t1, auto index) {
+// The parameters of a grid's boundary vertices along its four seams (v = v0,
+// v = v1, u = u0, u = u1): lattice values, snapped to the seams' bisection
+// points for a piece cut off a midpoint.
+struct SeamParameters {
+  std::vector<float> ts[4];
+};
+
+void seamParameters(const UvRect& uv, int nu, int nv, const std::shared_ptr<const Seam> seams[4], bool snap,
+                    const SeamMetric& metric, SeamParameters& out) {
+  for (int side = 0; side < 4; ++side) {
+    const bool alongU = side < 2;
+    const int count = alongU ? nu : nv;
+    const float t0 = alongU ? uv.u0 : uv.v0, t1 = alongU ? uv.u1 : uv.v1;
+    std::vector<float>& ts = out.ts[side];
     ts.resize(size_t(count));
-    ps.resize(size_t(count));
     for (int k = 0; k < count; ++k) ts[size_t(k)] = Surface::latticeValue(t0, t1, k, count);
-    if (snap) seam.snap(metric, ts.data(), count);
-    seam.positions(metric, ts.data(), count, ps.data());
-    for (int k = 0; k < count; ++k) grid.P[index(k)] = ps[size_t(k)];
-  };
-  place(*seams[0], nu, uv.u0, uv.u1, [&](int i) { return grid.index(i, 0); });
-  place(*seams[1], nu, uv.u0, uv.u1, [&](int i) { return grid.index(i, nv - 1); });
-  place(*seams[2], nv, uv.v0, uv.v1, [&](int j) { return grid.index(0, j); });
-  place(*seams[3], nv, uv.v0, uv.v1, [&](int j) { return grid.index(nu - 1, j); });
+    if (snap) seams[side]->snap(metric, ts.data(), count);
+  }
+}
+
+size_t boundaryIndex(const ShadingGrid& grid, int side, int k) {
+  switch (side) {
+    case 0: return grid.index(k, 0);
+    case 1: return grid.index(k, grid.nv - 1);
+    case 2: return grid.index(0, k);
+    default: return grid.index(grid.nu - 1, k);
+  }
+}
+
+// Moves the grid's boundary vertices onto the piece's seams, so that grids
+// diced at different rates on either side of a seam meet without cracks:
+// onto the seams of the undisplaced surface, or (displaced) of the displaced one.
+void placeOnSeams(const std::shared_ptr<const Seam> seams[4], const SeamParameters& params, const SeamMetric& metric,
+                  bool displaced, ShadingGrid& grid) {
+  thread_local std::vector<glm::vec3> ps;
+  for (int side = 0; side < 4; ++side) {
+    const std::vector<float>& ts = params.ts[side];
+    const int count = int(ts.size());
+    ps.resize(ts.size());
+    if (displaced) seams[side]->displacedPositions(metric, ts.data(), count, ps.data());
+    else seams[side]->positions(metric, ts.data(), count, ps.data());
+    for (int k = 0; k < count; ++k) grid.P[boundaryIndex(grid, side, k)] = ps[size_t(k)];
+  }
 }
 
 // The lights that may reach the grid (a ball around its vertices): a light
@@ -151,20 +175,163 @@ size_t projectMotion(const MotionOffsets& motion, const ShadingGrid& grid, const
   return visible;
 }
 
+// ---- The steps, in PRMan's order (Advanced RenderMan, section 6.2) ----
+
+// 1. Dice: the piece's vertices, its boundary on its seams.
+void dice(const Surface& surface, const UvRect& uv, int nu, int nv, const std::shared_ptr<const Seam> seams[4],
+          const SeamParameters& params, const SeamMetric& metric, ShadingGrid& grid) {
+  surface.dice(uv, nu, nv, grid);
+  if (seams[0]) placeOnSeams(seams, params, metric, /*displaced=*/false, grid);
+}
+
+// 2. Displace: the displacement shader moves P (and may set N); the boundary
+// is then put on the displaced seams, which both grids along a seam share, so
+// a split stays closed; then N and Ng follow the displaced P.
+void displace(const Surface& surface, const std::shared_ptr<const Seam> seams[4], const SeamParameters& params,
+              const SeamMetric& metric, const FrameContext& frame, ShadingGrid& grid) {
+  thread_local std::vector<glm::vec3> before;
+  before = grid.P.values;
+  const bool setN = runDisplacement(surface, grid, frame.diagnostics);
+  if (seams[0]) placeOnSeams(seams, params, metric, /*displaced=*/true, grid);
+  normalsAfterDisplacement(surface, setN, grid);
+  checkDisplacementBound(surface, before, grid.P.values, frame.diagnostics);
+}
+
+// 3. Project: raster positions (at every time key of a moving grid);
+// vertices in front of the near plane or behind the far plane clip their
+// micropolygons. Returns the number of vertices that can be seen.
+size_t project(const Surface& surface, const ShadingGrid& grid, const MotionOffsets& motion, const FrameContext& frame,
+               RasterGrid& out) {
+  const Camera& camera = frame.camera;
+  const size_t n = grid.size();
+  out.raster.resize(n);
+  const float nearClip = camera.nearClip(), farClip = camera.farClip();
+  size_t visible = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const glm::vec3& p = grid.P[k];
+    if (!(p.z >= nearClip) || !(p.z <= farClip) || !finite(p)) {
+      out.raster[k] = glm::vec3(std::numeric_limits<float>::quiet_NaN(), 0, p.z);
+      out.clipped = true;
+      continue;
+    }
+    out.raster[k] = camera.rasterFromCamera(p);
+    ++visible;
+  }
+  if (surface.motion() && frame.motionBlur) visible = projectMotion(motion, grid, frame, out);
+  return visible;
+}
+
+// 4. Cull what faces away: Sides 1 culls it; so does an opaque closed surface
+// seen from outside, whose far side is hidden by its near side. As in PRMan
+// this comes before surface shading, which a culled grid never pays for.
+// True when no micropolygon is left facing the eye.
+bool facesAway(const Surface& surface, const ShadingGrid& grid, const FrameContext& frame, RasterGrid& out) {
+  const Attributes& attrs = surface.attributes();
+  // Displaced, the surface is no longer convex: a micropolygon folded over a
+  // bump's crest can wind backwards where its other half is in front.
+  float outsideWinding;
+  if (!displaces(surface) && surface.closedConvex(&outsideWinding) &&
+      (!frame.camera.perspective() || surface.eyeOutside(glm::dvec3(0.0)))) {
+    out.cullHiddenBackFaces = true;
+    out.outsideSign = outsideWinding;
+  }
+  // Will the shader leave the grid opaque? The standard shaders set Oi = Os.
+  bool opaqueForSure = attrs.surface->opacityIsOs() && !attrs.atmosphere;
+  for (size_t k = 0; opaqueForSure && k < grid.Os.values.size(); ++k)
+    opaqueForSure = grid.Os.values[k].x >= 1 && grid.Os.values[k].y >= 1 && grid.Os.values[k].z >= 1;
+  const bool cullFacingAway = out.cullBackFaces || (out.cullHiddenBackFaces && opaqueForSure);
+  if (!cullFacingAway) return false;
+  const float awaySign = out.cullBackFaces ? out.frontSign : out.outsideSign;
+  const int nu = grid.nu, nv = grid.nv;
+  // A moving grid may turn to face the eye during the shutter.
+  std::vector<const std::vector<glm::vec3>*> keys{&out.raster};
+  for (size_t key = 1; key < out.keyRaster.size(); ++key) keys.push_back(&out.keyRaster[key]);
+  for (const std::vector<glm::vec3>* r : keys)
+    for (int j = 0; j + 1 < nv; ++j)
+      for (int i = 0; i + 1 < nu; ++i)
+        if (windingOf(*r, nu, i, j) * awaySign > 0) return false;
+  return true;
+}
+
+// 5. The surface shader, with the lights that may reach the grid. Returns
+// the number of non-finite values it replaced itself.
+size_t shadeSurface(const Surface& surface, ShadingGrid& grid, const FrameContext& frame) {
+  const Attributes& attrs = surface.attributes();
+  const size_t n = grid.size();
+  if (frame.camera.perspective()) {
+    grid.I.values = grid.P.values;
+  } else {
+    grid.I.setVarying(n);
+    for (size_t k = 0; k < n; ++k) grid.I[k] = glm::vec3(0, 0, grid.P[k].z);
+  }
+  ShadingContext ctx(grid, lightsReaching(attrs.lights, grid));
+  attrs.surface->shade(ctx);
+  for (const auto& e : ctx.errors()) frame.diagnostics.error(e.loc, "", e.message);
+  return ctx.nonFiniteCount();
+}
+
+// 6. The atmosphere (a volume shader between the surface and the eye):
+// changes Ci and Oi.
+size_t shadeAtmosphere(const Surface& surface, ShadingGrid& grid, const FrameContext& frame) {
+  const VolumeShader* atmosphere = surface.attributes().atmosphere.get();
+  if (!atmosphere) return 0;
+  static const std::vector<std::shared_ptr<const LightShader>> noLights;
+  ShadingContext ctx(grid, surface.attributes().lights.empty() ? noLights : lightsReaching(surface.attributes().lights, grid));
+  atmosphere->shade(ctx);
+  for (const auto& e : ctx.errors()) frame.diagnostics.error(e.loc, "", e.message);
+  return ctx.nonFiniteCount();
+}
+
+// 7. Bust: the shaded colours into the grid the hider samples, with the NaN
+// guard. Returns whether any value was not usable.
+bool bust(const ShadingGrid& grid, RasterGrid& out) {
+  const size_t n = grid.size();
+  out.Ci.resize(n);
+  out.Oi.resize(n);
+  bool nonFinite = false;
+  for (size_t k = 0; k < n; ++k) {
+    glm::vec3 c = grid.Ci[k], o = grid.Oi[k];
+    if (!usable(c) || !usable(o)) {
+      nonFinite = true;
+      c = glm::vec3(0);
+      o = usable(o) ? o : glm::vec3(1);
+    }
+    o = glm::clamp(o, glm::vec3(0), glm::vec3(1));
+    out.Ci[k] = c;
+    out.Oi[k] = o;
+    if (o.x < 1 || o.y < 1 || o.z < 1) out.opaque = false;
+  }
+  return nonFinite;
+}
+
 }  // namespace
 
 std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const UvRect& uv, int nu, int nv,
                                                  const std::shared_ptr<const Seam> seams[4], bool snapToSeams,
                                                  float edge, const FrameContext& frame, RenderStats& stats) {
-  const auto diceStart = Clock::now();
+  auto start = Clock::now();
   const Attributes& attrs = surface.attributes();
   // One grid per thread, reused: dice() resets every variable it fills, and
   // reusing the arrays saves allocating and clearing them for every grid.
   thread_local ShadingGrid grid;
-  surface.dice(uv, nu, nv, grid);
-  if (seams[0]) placeOnSeams(surface, uv, seams, snapToSeams, edge, frame, grid);
+  thread_local SeamParameters params;
+  const SeamMetric metric{surface, frame.camera, edge, &frame.diagnostics};
+  if (seams[0]) seamParameters(uv, std::max(nu, 2), std::max(nv, 2), seams, snapToSeams, metric, params);
+  dice(surface, uv, nu, nv, seams, params, metric, grid);
   const size_t n = grid.size();
-  // A moving surface is shaded where it is when the shutter opens.
+
+  if (displaces(surface)) {
+    stats.splitDiceSeconds += secondsSince(start);
+    start = Clock::now();
+    displace(surface, seams, params, metric, frame, grid);
+    stats.shadeSeconds += secondsSince(start);
+    start = Clock::now();
+  } else if (attrs.displacement) {
+    runDisplacement(surface, grid, frame.diagnostics);  // a shader that only sets N (a bump)
+  }
+
+  // A moving surface is shaded where it is when the shutter opens; its
+  // displacement moves with it.
   MotionOffsets motion;
   if (surface.motion()) {
     motion = motionOffsets(surface, *surface.motion(), uv, nu, nv);
@@ -183,93 +350,21 @@ std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const U
   // winds positively in raster space (y down); the flip reverses that.
   out->frontSign = surface.rightHanded() ? -1.0f : 1.0f;
 
-  // Project; vertices in front of the near plane or behind the far plane clip
-  // their micropolygons.
-  const Camera& camera = frame.camera;
-  out->raster.resize(n);
-  const float nearClip = camera.nearClip(), farClip = camera.farClip();
-  size_t visible = 0;
-  for (size_t k = 0; k < n; ++k) {
-    const glm::vec3& p = grid.P[k];
-    if (!(p.z >= nearClip) || !(p.z <= farClip) || !finite(p)) {
-      out->raster[k] = glm::vec3(std::numeric_limits<float>::quiet_NaN(), 0, p.z);
-      out->clipped = true;
-      continue;
-    }
-    out->raster[k] = camera.rasterFromCamera(p);
-    ++visible;
-  }
-  if (surface.motion() && frame.motionBlur) visible = projectMotion(motion, grid, frame, *out);
-  float outsideWinding;
-  if (surface.closedConvex(&outsideWinding) && (!camera.perspective() || surface.eyeOutside(glm::dvec3(0.0)))) {
-    out->cullHiddenBackFaces = true;
-    out->outsideSign = outsideWinding;
-  }
-  if (visible == 0) {
+  if (project(surface, grid, motion, frame, *out) == 0 || facesAway(surface, grid, frame, *out)) {
     stats.culled++;
-    stats.splitDiceSeconds += secondsSince(diceStart);
+    stats.splitDiceSeconds += secondsSince(start);
     return nullptr;
-  }
-  // Will the shader leave the grid opaque? The standard shaders set Oi = Os.
-  bool opaqueForSure = attrs.surface->opacityIsOs();
-  for (size_t k = 0; opaqueForSure && k < grid.Os.values.size(); ++k)
-    opaqueForSure = grid.Os.values[k].x >= 1 && grid.Os.values[k].y >= 1 && grid.Os.values[k].z >= 1;
-  // Sides 1 culls what faces away; so does an opaque closed convex surface
-  // seen from outside, whose far side is hidden by its near side.
-  const bool cullFacingAway = out->cullBackFaces || (out->cullHiddenBackFaces && opaqueForSure);
-  const float awaySign = out->cullBackFaces ? out->frontSign : out->outsideSign;
-  if (cullFacingAway) {
-    bool anyFront = false;
-    // A moving grid may turn to face the eye during the shutter.
-    const std::vector<glm::vec3>* firstKey = &out->raster;
-    std::vector<const std::vector<glm::vec3>*> keys{firstKey};
-    for (size_t key = 1; key < out->keyRaster.size(); ++key) keys.push_back(&out->keyRaster[key]);
-    for (const std::vector<glm::vec3>* r : keys)
-      for (int j = 0; j + 1 < nv && !anyFront; ++j)
-        for (int i = 0; i + 1 < nu; ++i)
-          if (windingOf(*r, nu, i, j) * awaySign > 0) {
-            anyFront = true;
-            break;
-          }
-    if (!anyFront) {
-      stats.culled++;
-      stats.splitDiceSeconds += secondsSince(diceStart);
-      return nullptr;
-    }
   }
   stats.diced++;
   stats.micropolygons += uint64_t(nu - 1) * uint64_t(nv - 1);
-  stats.splitDiceSeconds += secondsSince(diceStart);
+  stats.splitDiceSeconds += secondsSince(start);
 
-  // Shade the whole grid.
   const auto shadeStart = Clock::now();
-  if (camera.perspective()) {
-    grid.I.values = grid.P.values;
-  } else {
-    grid.I.setVarying(n);
-    for (size_t k = 0; k < n; ++k) grid.I[k] = glm::vec3(0, 0, grid.P[k].z);
-  }
-  ShadingContext ctx(grid, lightsReaching(attrs.lights, grid));
-  attrs.surface->shade(ctx);
+  size_t replaced = shadeSurface(surface, grid, frame);
+  replaced += shadeAtmosphere(surface, grid, frame);
   stats.shadedVertices += n;
-  for (const auto& e : ctx.errors()) frame.diagnostics.error(e.loc, "", e.message);
-
-  out->Ci.resize(n);
-  out->Oi.resize(n);
   // A shader may have replaced non-finite values itself (and said so).
-  bool nonFinite = ctx.nonFiniteCount() > 0;
-  for (size_t k = 0; k < n; ++k) {
-    glm::vec3 c = grid.Ci[k], o = grid.Oi[k];
-    if (!usable(c) || !usable(o)) {
-      nonFinite = true;
-      c = glm::vec3(0);
-      o = usable(o) ? o : glm::vec3(1);
-    }
-    o = glm::clamp(o, glm::vec3(0), glm::vec3(1));
-    out->Ci[k] = c;
-    out->Oi[k] = o;
-    if (o.x < 1 || o.y < 1 || o.z < 1) out->opaque = false;
-  }
+  const bool nonFinite = bust(grid, *out) || replaced > 0;
   if (nonFinite) {
     stats.nonFiniteShading++;
     frame.diagnostics.warnOnce(

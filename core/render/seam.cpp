@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/render/displace.h"
+
 namespace reyes {
 
 namespace {
@@ -41,14 +43,18 @@ constexpr float kMaxSag = 1.0f / 32;
 
 }  // namespace
 
-void Seam::ofSurface(const Surface& surface, std::shared_ptr<const Seam> out[4]) {
+void Seam::ofSurface(const Surface& surface, std::shared_ptr<const Seam> out[4], DiagnosticSink* sink) {
   const float corners[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
-  glm::vec3 p[4];
-  for (int k = 0; k < 4; ++k) surface.evaluatePositions(&corners[k][0], &corners[k][1], 1, &p[k]);
-  out[0] = std::make_shared<Seam>(true, 0.0f, 0.0f, 1.0f, p[0], p[1]);
-  out[1] = std::make_shared<Seam>(true, 1.0f, 0.0f, 1.0f, p[2], p[3]);
-  out[2] = std::make_shared<Seam>(false, 0.0f, 0.0f, 1.0f, p[0], p[2]);
-  out[3] = std::make_shared<Seam>(false, 1.0f, 0.0f, 1.0f, p[1], p[3]);
+  glm::vec3 p[4], d[4];
+  const bool displaced = displaces(surface);
+  for (int k = 0; k < 4; ++k) {
+    surface.evaluatePositions(&corners[k][0], &corners[k][1], 1, &p[k]);
+    d[k] = displaced ? displacedSurfacePoint(surface, corners[k][0], corners[k][1], sink) : p[k];
+  }
+  out[0] = std::make_shared<Seam>(true, 0.0f, 0.0f, 1.0f, p[0], p[1], d[0], d[1]);
+  out[1] = std::make_shared<Seam>(true, 1.0f, 0.0f, 1.0f, p[2], p[3], d[2], d[3]);
+  out[2] = std::make_shared<Seam>(false, 0.0f, 0.0f, 1.0f, p[0], p[2], d[0], d[2]);
+  out[3] = std::make_shared<Seam>(false, 1.0f, 0.0f, 1.0f, p[1], p[3], d[1], d[3]);
 }
 
 void Seam::expand(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,
@@ -99,6 +105,44 @@ void Seam::positions(const SeamMetric& metric, const float* ts, int n, glm::vec3
   std::lock_guard<std::mutex> lock(mutex_);
   if (nodes_.empty()) nodes_.resize(1);
   place(metric, 0, t0, t1, p0, p1, ts, 0, n - 1, 0, out);
+}
+
+// place() on the displaced surface: the same tree (bisected by the
+// undisplaced surface, so both sides see the same one), with each bisection
+// point displaced once and cached.
+void Seam::placeDisplaced(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa,
+                          const glm::vec3& pb, const glm::vec3& da, const glm::vec3& db, const float* ts, int first,
+                          int last, int depth, glm::vec3* out) const {
+  while (first <= last && ts[first] == a) out[first++] = da;
+  while (last >= first && ts[last] == b) out[last--] = db;
+  if (first > last) return;
+  expand(metric, node, a, b, pa, pb, depth);
+  Node& n = nodes_[size_t(node)];
+  if (n.child == kLeaf) {
+    const float inv = 1.0f / (b - a);
+    for (int k = first; k <= last; ++k) {
+      const float f = (ts[k] - a) * inv;
+      out[k] = da + f * (db - da);
+    }
+    return;
+  }
+  const float m = 0.5f * (a + b);
+  if (!n.displacedKnown) {
+    n.displacedMid = displacedSurfacePoint(metric.surface, alongU ? m : fixed, alongU ? fixed : m, metric.diagnostics);
+    n.displacedKnown = true;
+  }
+  const Node copy = n;  // nodes_ may grow below
+  int split = first;
+  while (split <= last && ts[split] < m) ++split;
+  placeDisplaced(metric, copy.child, a, m, pa, copy.mid, da, copy.displacedMid, ts, first, split - 1, depth + 1, out);
+  placeDisplaced(metric, copy.child + 1, m, b, copy.mid, pb, copy.displacedMid, db, ts, split, last, depth + 1, out);
+}
+
+void Seam::displacedPositions(const SeamMetric& metric, const float* ts, int n, glm::vec3* out) const {
+  if (n <= 0) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (nodes_.empty()) nodes_.resize(1);
+  placeDisplaced(metric, 0, t0, t1, p0, p1, d0, d1, ts, 0, n - 1, 0, out);
 }
 
 void Seam::collect(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,

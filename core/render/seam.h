@@ -23,6 +23,7 @@
 
 #include "core/geometry/surface.h"
 #include "core/scene/camera.h"
+#include "core/util/diagnostics.h"
 
 namespace reyes {
 
@@ -32,12 +33,16 @@ struct SeamMetric {
   const Surface& surface;
   const Camera& camera;
   float edge;  // the micropolygon edge length in pixels
+  DiagnosticSink* diagnostics = nullptr;  // for a displacement shader's errors
 };
 
 class Seam {
  public:
-  Seam(bool alongU, float fixed, float t0, float t1, const glm::vec3& p0, const glm::vec3& p1)
-      : alongU(alongU), fixed(fixed), t0(t0), t1(t1), p0(p0), p1(p1) {}
+  // d0, d1: the ends displaced (core/render/displace.h), as the seams they
+  // lie on place them; p0, p1 on an undisplaced surface.
+  Seam(bool alongU, float fixed, float t0, float t1, const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& d0,
+       const glm::vec3& d1)
+      : alongU(alongU), fixed(fixed), t0(t0), t1(t1), p0(p0), p1(p1), d0(d0), d1(d1) {}
   Seam(const Seam&) = delete;
   Seam& operator=(const Seam&) = delete;
 
@@ -45,12 +50,19 @@ class Seam {
   const float fixed;     // the fixed parameter
   const float t0, t1;    // the seam's extent in the varying parameter
   const glm::vec3 p0, p1;  // camera-space positions of its ends
+  const glm::vec3 d0, d1;  // the same, displaced
 
   // The four seams of a whole surface: v = 0, v = 1, u = 0, u = 1.
-  static void ofSurface(const Surface& surface, std::shared_ptr<const Seam> out[4]);
+  static void ofSurface(const Surface& surface, std::shared_ptr<const Seam> out[4], DiagnosticSink* sink);
 
   // Positions of the seam at parameters ts[0..n) (increasing, within [t0, t1]).
   void positions(const SeamMetric& metric, const float* ts, int n, glm::vec3* out) const;
+  // The same on the displaced surface: the ends and bisection points
+  // displaced one by one (displacedSurfacePoint, a function of (u, v)
+  // alone), straight lines between them. Every grid along the seam takes
+  // its boundary from here, so both sides of a split stay joined however
+  // the shader moves them. Needs displaces(metric.surface).
+  void displacedPositions(const SeamMetric& metric, const float* ts, int n, glm::vec3* out) const;
 
   // Moves the inner parameters of ts[0..n) (n equal steps over a piece's
   // extent; the ends stay) so that every bisection point strictly inside the
@@ -70,6 +82,8 @@ class Seam {
   struct Node {
     glm::vec3 mid;        // the surface at the node's midpoint
     int child = kUnknown;  // index of the first of two children, or kLeaf / kUnknown
+    glm::vec3 displacedMid;        // mid, displaced, once displacedKnown
+    bool displacedKnown = false;
   };
   static constexpr int kUnknown = -1, kLeaf = 0;
   static constexpr int kMaxDepth = 40;
@@ -79,6 +93,9 @@ class Seam {
               int depth) const;
   void place(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,
              const float* ts, int first, int last, int depth, glm::vec3* out) const;
+  void placeDisplaced(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,
+                      const glm::vec3& da, const glm::vec3& db, const float* ts, int first, int last, int depth,
+                      glm::vec3* out) const;
   void collect(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb, float lo,
                float hi, int depth, std::vector<float>& out) const;
   float finestLeaf(const SeamMetric& metric, int node, float a, float b, const glm::vec3& pa, const glm::vec3& pb,

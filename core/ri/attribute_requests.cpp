@@ -2,6 +2,7 @@
 // sides, orientation, patch bases, implementation-specific Attribute).
 #include <cmath>
 
+#include "core/geometry/camera_transform.h"
 #include "core/ri/context.h"
 #include "core/ri/number_format.h"
 #include "core/ri/request_args.h"
@@ -29,6 +30,8 @@ DeclarationTable attributeDeclarations(const std::string& name) {
     add("coordinatesystem", "uniform string");
   } else if (name == "identifier") {
     add("name", "uniform string");
+  } else if (name == "displacement") {
+    add("extremedisplacement", "uniform integer");
   }
   return table;
 }
@@ -137,11 +140,43 @@ void RiContext::attribute(RequestArgs& args) {
   ParamList params = args.params(UndeclaredParams::InferType, &known);
   if (name == "displacementbound") {
     double sphere = params.getFloat("sphere", attributes_->displacementBound);
-    std::string space = params.getString("coordinatesystem", attributes_->displacementBoundSpace);
+    const Param* spaceParam = params.find("coordinatesystem");
+    std::string space = params.getString("coordinatesystem", "object");
     if (!(sphere >= 0)) args.fail(params.find("sphere")->loc, "the displacement bound must not be negative");
+    sphere = std::min(sphere, 1e30);
+    // A sphere in a space other than the primitive's own is taken to camera
+    // space now, while that space is known: its radius grows by the largest
+    // stretch of camera-from-space. "object" waits for the primitive's
+    // transform (Surface::setCameraFromObject).
+    glm::dmat4 cameraFromSpace(1.0);
+    bool known = true;
+    if (space == "camera" || space == "current" || space == "eye") {
+    } else if (space == "world") {
+      cameraFromSpace = cameraFromWorld_;
+    } else if (space == "shader") {
+      cameraFromSpace = ctm_;
+    } else if (space != "object") {
+      auto it = coordinateSystems_.find(space);
+      if (it == coordinateSystems_.end()) known = false;
+      else cameraFromSpace = it->second;
+    }
+    if (!known)
+      args.fail(spaceParam ? spaceParam->loc : args.loc(),
+                "unknown coordinate system " + quote(space) +
+                    " for the displacement bound (object, shader, world, camera, current or a CoordinateSystem); "
+                    "the bound is unchanged");
     Attributes& a = editAttributes();
-    a.displacementBound = float(std::min(sphere, 1e30));
-    a.displacementBoundSpace = space;
+    if (space == "object") {
+      a.displacementBound = float(sphere);
+      a.displacementBoundSpace = "object";
+    } else {
+      const double stretch = largestSingularValue(glm::dmat3(cameraFromSpace));
+      a.displacementBound = float(std::min(sphere * stretch * (1.0 + 1e-6), 1e30));
+      a.displacementBoundSpace = "camera";
+    }
+  } else if (name == "displacement") {
+    const double extreme = params.getFloat("extremedisplacement", attributes_->extremeDisplacement ? 1 : 0);
+    editAttributes().extremeDisplacement = extreme != 0;
   } else if (name == "identifier") {
     std::string identifier = params.getString("name", attributes_->name);
     editAttributes().name = identifier;

@@ -145,8 +145,45 @@ TEST(AttributeRequests, DisplacementBoundAndIdentifier) {
   EXPECT_TRUE(run.warnings().empty()) << run.firstWarning();
   const Attributes& a = run.ri().attributes();
   EXPECT_EQ(a.displacementBound, 0.5f);
-  EXPECT_EQ(a.displacementBoundSpace, "world");
+  EXPECT_EQ(a.displacementBoundSpace, "object") << "a bound without a coordinate system is in object space";
   EXPECT_EQ(a.name, "Plane");
+}
+
+// A bound in any space but the primitive's own is taken to camera space at
+// the request: scaled by the largest stretch of camera-from-that-space.
+TEST(AttributeRequests, DisplacementBoundInNamedSpaces) {
+  auto bound = [](const std::string& space, float* radius) {
+    RiRun run("Scale 3 3 3\nWorldBegin\nScale 2 1 1\nCoordinateSystem \"wide\"\nIdentity\nScale 0.5 0.5 0.5\n"
+              "Attribute \"displacementbound\" \"sphere\" [1] \"coordinatesystem\" [\"" + space + "\"]\n",
+              /*closeAtEnd=*/false);
+    EXPECT_TRUE(run.errors().empty()) << space << ": " << run.firstError();
+    *radius = run.ri().attributes().displacementBound;
+    return run.ri().attributes().displacementBoundSpace;
+  };
+  float r = 0;
+  EXPECT_EQ(bound("object", &r), "object");
+  EXPECT_FLOAT_EQ(r, 1.0f);
+  EXPECT_EQ(bound("camera", &r), "camera");
+  EXPECT_NEAR(r, 1.0f, 1e-5f);
+  EXPECT_EQ(bound("world", &r), "camera");
+  EXPECT_NEAR(r, 3.0f, 1e-5f);  // camera from world scales by 3
+  EXPECT_EQ(bound("wide", &r), "camera");
+  EXPECT_NEAR(r, 6.0f, 1e-5f);  // 3 (camera) x 2 (the widest axis of "wide")
+  EXPECT_EQ(bound("shader", &r), "camera");
+  EXPECT_NEAR(r, 1.5f, 1e-5f);  // the current transform: 3 x 0.5
+
+  RiRun bad("Attribute \"displacementbound\" \"sphere\" [1] \"coordinatesystem\" [\"nowhere\"]\n");
+  EXPECT_NE(bad.firstError().find("unknown coordinate system \"nowhere\" for the displacement bound"),
+            std::string::npos)
+      << bad.firstError();
+  EXPECT_EQ(bad.ri().attributes().displacementBound, 0.0f);
+}
+
+TEST(AttributeRequests, ExtremeDisplacement) {
+  RiRun run("Attribute \"displacement\" \"extremedisplacement\" [1]\n", /*closeAtEnd=*/false);
+  EXPECT_TRUE(run.errors().empty()) << run.firstError();
+  EXPECT_TRUE(run.warnings().empty()) << run.firstWarning();
+  EXPECT_TRUE(run.ri().attributes().extremeDisplacement);
 }
 
 TEST(AttributeRequests, UnknownAttributesWarnOnce) {

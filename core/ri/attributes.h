@@ -12,6 +12,8 @@ namespace reyes {
 
 class SurfaceShader;
 class LightShader;
+class DisplacementShader;
+class VolumeShader;
 
 struct Attributes {
   glm::vec3 color{1.0f};
@@ -19,6 +21,9 @@ struct Attributes {
   std::shared_ptr<const SurfaceShader> surface;  // never null once built by ri (defaultsurface)
   // Lights switched on for this primitive (LightSource / Illuminate).
   std::vector<std::shared_ptr<const LightShader>> lights;
+  // Displacement and Atmosphere: null when none is bound.
+  std::shared_ptr<const DisplacementShader> displacement;
+  std::shared_ptr<const VolumeShader> atmosphere;
   float shadingRate = 1.0f;     // micropolygon area in pixels
   // ShadingInterpolation: "smooth" unless a scene says "constant" (the RI
   // spec names "constant"; tests/bench/error_vs_time.py measured smooth at
@@ -40,8 +45,15 @@ struct Attributes {
   Basis vBasis = Basis::bezier();
   int uStep = 3;
   int vStep = 3;
-  float displacementBound = 0.0f;           // Attribute "displacementbound" "sphere"
+  // Attribute "displacementbound" "sphere": how far a displacement shader
+  // may move a point, in "object" space (taken to camera space with the
+  // primitive) or already in "camera" space (ri converts every other space).
+  float displacementBound = 0.0f;
   std::string displacementBoundSpace = "object";
+  // Attribute "displacement" "extremedisplacement" (Advanced RenderMan 6.4.5):
+  // the dicing rate is measured on the displaced surface, so micropolygons a
+  // strong displacement stretches are diced finer.
+  bool extremeDisplacement = false;
   std::string name;                         // Attribute "identifier" "name"
   // GeometricApproximation "motionfactor": a primitive blurred over b pixels
   // (motion or defocus) is shaded at 1 + motionFactor * b / 16 times its

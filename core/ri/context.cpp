@@ -68,6 +68,9 @@ const RiContext::RequestEntry* RiContext::findRequest(const std::string& name) {
       {"Basis", {&RiContext::basis, K::Attribute}},
       {"Surface", {&RiContext::surface, K::Attribute}},
       {"Illuminate", {&RiContext::illuminate, K::Attribute}},
+      {"Displacement", {&RiContext::displacement, K::Attribute}},
+      {"Atmosphere", {&RiContext::atmosphere, K::Attribute}},
+      {"Imager", {&RiContext::imager, K::Option}},
       {"LightSource", {&RiContext::lightSource, K::Light}},
       {"AreaLightSource", {&RiContext::lightSource, K::Light}},
       // Transformations and coordinate systems.
@@ -107,11 +110,8 @@ const RiContext::RequestEntry* RiContext::findRequest(const std::string& name) {
       {"MotionEnd", {&RiContext::motionEnd, K::Motion}},
       {"Declare", {&RiContext::declare, K::Declaration}},
       // RenderMan requests not rendered yet: accepted, warned about once, ignored.
-      {"Displacement", {&RiContext::unsupported, K::Unsupported}},
-      {"Atmosphere", {&RiContext::unsupported, K::Unsupported}},
       {"Interior", {&RiContext::unsupported, K::Unsupported}},
       {"Exterior", {&RiContext::unsupported, K::Unsupported}},
-      {"Imager", {&RiContext::unsupported, K::Unsupported}},
       {"DepthOfField", {&RiContext::depthOfField, K::Option}},
       {"PixelVariance", {&RiContext::unsupported, K::Unsupported}},
       {"ColorSamples", {&RiContext::unsupported, K::Unsupported}},

@@ -205,6 +205,9 @@ class RiContext : public RequestHandler {
   // shader_requests.cpp
   void surface(RequestArgs& args);
   void lightSource(RequestArgs& args);
+  void displacement(RequestArgs& args);
+  void atmosphere(RequestArgs& args);
+  void imager(RequestArgs& args);
   void illuminate(RequestArgs& args);
   // transform_requests.cpp
   void identity(RequestArgs& args);

@@ -1,7 +1,8 @@
 // Shaders: Surface, LightSource / AreaLightSource and Illuminate, through the
 // built-in shader factories of core/shading, or, for a name that is not
 // built in, a Shading Language shader found on the shader search path
-// (core/sl/shader_search.h).
+// (core/sl/shader_search.h). Displacement, Atmosphere and Imager take
+// Shading Language shaders only; the name "null" binds none.
 #include <algorithm>
 
 #include "core/ri/context.h"
@@ -42,6 +43,8 @@ sl::ShaderSetup RiContext::slSetup() const {
   setup.cameraFromShader = ctm_;
   setup.cameraFromWorld = cameraFromWorld_;
   setup.namedSpaces = coordinateSystems_;
+  setup.nearClip = options_.nearClip;
+  setup.farClip = options_.farClip;
   // Run-time errors go through the shading context to the renderer (the
   // sink of a server's parse is gone by the time it renders).
   return setup;
@@ -59,6 +62,57 @@ void RiContext::surface(RequestArgs& args) {
   if (!shader) args.fail(at, "unknown surface shader " + quote(name) + "; the current surface is kept");
   warnUnusedParams(params, args.name(), quote(name), sink_);
   editAttributes().surface = std::move(shader);
+}
+
+// Displacement "name" ...parameterlist...
+void RiContext::displacement(RequestArgs& args) {
+  const FileLoc at = args.nextLoc();
+  std::string name = args.string("a shader name");
+  ParamList params = args.params();
+  std::shared_ptr<const DisplacementShader> shader;
+  if (name != "null") {
+    auto program = findSlShader(name, "displacement", options_.shaderSearchPath, shaderFiles_, at, args);
+    if (!program) args.fail(at, "unknown displacement shader " + quote(name) + "; the current displacement is kept");
+    shader = sl::makeSlDisplacement(program, params, slSetup(), args.loc());
+  } else {
+    for (const Param& p : params.params()) p.used = true;
+  }
+  warnUnusedParams(params, args.name(), quote(name), sink_);
+  editAttributes().displacement = std::move(shader);
+}
+
+// Atmosphere "name" ...parameterlist...
+void RiContext::atmosphere(RequestArgs& args) {
+  const FileLoc at = args.nextLoc();
+  std::string name = args.string("a shader name");
+  ParamList params = args.params();
+  std::shared_ptr<const VolumeShader> shader;
+  if (name != "null") {
+    auto program = findSlShader(name, "volume", options_.shaderSearchPath, shaderFiles_, at, args);
+    if (!program) args.fail(at, "unknown volume shader " + quote(name) + "; the current atmosphere is kept");
+    shader = sl::makeSlVolume(program, params, slSetup(), args.loc());
+  } else {
+    for (const Param& p : params.params()) p.used = true;
+  }
+  warnUnusedParams(params, args.name(), quote(name), sink_);
+  editAttributes().atmosphere = std::move(shader);
+}
+
+// Imager "name" ...parameterlist...  (an option: before WorldBegin)
+void RiContext::imager(RequestArgs& args) {
+  const FileLoc at = args.nextLoc();
+  std::string name = args.string("a shader name");
+  ParamList params = args.params();
+  std::shared_ptr<const ImagerShader> shader;
+  if (name != "null") {
+    auto program = findSlShader(name, "imager", options_.shaderSearchPath, shaderFiles_, at, args);
+    if (!program) args.fail(at, "unknown imager shader " + quote(name) + "; the current imager is kept");
+    shader = sl::makeSlImager(program, params, slSetup(), args.loc());
+  } else {
+    for (const Param& p : params.params()) p.used = true;
+  }
+  warnUnusedParams(params, args.name(), quote(name), sink_);
+  options_.imager = std::move(shader);
 }
 
 // LightSource "name" handle ...parameterlist...

@@ -13,8 +13,9 @@ namespace reyes {
 namespace {
 
 bool isMissingShader(const Diagnostic& d) {
-  return d.message.find("unknown surface shader") != std::string::npos ||
-         d.message.find("unknown light shader") != std::string::npos;
+  for (const char* kind : {"surface", "light", "displacement", "volume", "imager"})
+    if (d.message.find(std::string("unknown ") + kind + " shader") != std::string::npos) return true;
+  return false;
 }
 
 TEST(SharedScenes, RunThroughTheInterface) {

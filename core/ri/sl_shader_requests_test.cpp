@@ -60,3 +60,41 @@ TEST(SlShaderRequests, TheStandardLibraryIsOnTheDefaultPath) {
 
 }  // namespace
 }  // namespace reyes
+
+namespace reyes {
+namespace {
+
+TEST(SlShaderRequests, DisplacementAtmosphereAndImagerBindTheirShaders) {
+  RiRun run("Imager \"background\" \"color background\" [0 0 1]\nWorldBegin\nDisplacement \"bumpy\" \"float Km\" 2\n"
+            "Atmosphere \"fog\" \"distance\" 3\n",
+            /*closeAtEnd=*/false);
+  EXPECT_TRUE(run.errors().empty()) << run.firstError();
+  EXPECT_TRUE(run.warnings().empty()) << run.firstWarning();
+  ASSERT_TRUE(run.ri().attributes().displacement);
+  EXPECT_EQ(run.ri().attributes().displacement->name(), "bumpy");
+  ASSERT_TRUE(run.ri().attributes().atmosphere);
+  EXPECT_EQ(run.ri().attributes().atmosphere->name(), "fog");
+  ASSERT_TRUE(run.ri().options().imager);
+  EXPECT_EQ(run.ri().options().imager->name(), "background");
+}
+
+TEST(SlShaderRequests, NullBindsNoShaderAndTheKindMustMatch) {
+  RiRun run("WorldBegin\nDisplacement \"bumpy\"\nAtmosphere \"fog\"\nDisplacement \"null\"\nAtmosphere \"null\"\n"
+            "Displacement \"fog\"\n",
+            /*closeAtEnd=*/false);
+  EXPECT_FALSE(run.ri().attributes().displacement);
+  EXPECT_FALSE(run.ri().attributes().atmosphere);
+  ASSERT_EQ(run.errors().size(), 1u);
+  EXPECT_NE(run.firstError().find("t.rib:6:14: error: Displacement: shader \"fog\""), std::string::npos)
+      << run.firstError();
+  EXPECT_NE(run.firstError().find("is a volume shader, not a displacement shader"), std::string::npos);
+}
+
+TEST(SlShaderRequests, ImagerIsAnOption) {
+  RiRun run("WorldBegin\nImager \"background\"\n", /*closeAtEnd=*/false);
+  EXPECT_NE(run.firstError().find("options cannot change inside WorldBegin/WorldEnd"), std::string::npos)
+      << run.firstError();
+}
+
+}  // namespace
+}  // namespace reyes

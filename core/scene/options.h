@@ -2,6 +2,7 @@
 // Frame options (RiFormat, RiProjection, RiPixelSamples, RiDisplay, ...).
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,8 @@
 #include "core/scene/sample_kind.h"
 
 namespace reyes {
+
+class ImagerShader;  // core/shading/shader.h
 
 struct DisplaySpec {
   std::string name;  // file name (frame number not yet expanded), leading '+' removed
@@ -58,6 +61,8 @@ struct Options {
   // Option "searchpath" "shader": where Surface and LightSource look for
   // compiled or source shaders (empty: the RIB's directory, then the standard library).
   std::string shaderSearchPath;
+  // Imager: run on every pixel of the filtered image, before exposure; null: none.
+  std::shared_ptr<const ImagerShader> imager;
 
   int bucketWidth = 16, bucketHeight = 16;  // Option "limits" "bucketsize"
   int gridSize = 256;                       // Option "limits" "gridsize": max micropolygons per grid

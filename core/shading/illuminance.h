@@ -32,10 +32,12 @@ inline glm::vec3 safeNormalize(const glm::vec3& v) {
   return v * (1.0f / std::sqrt(len2));
 }
 
-// The exponent of specularbrdf for a roughness: 1/roughness, +infinity for 0
-// (a mirror-sharp highlight that only H == N sees).
+// The exponent of specularbrdf for a roughness: 8/roughness, as in PRMan,
+// BMRT and Aqsis (whose source says it follows them), so that a highlight
+// has the size users know from those renderers; +infinity for 0 (a
+// mirror-sharp highlight that only H == N sees).
 inline float specularExponent(float roughness) {
-  return roughness > 0.0f ? 1.0f / roughness : INFINITY;
+  return roughness > 0.0f ? 8.0f / roughness : INFINITY;
 }
 
 // specularbrdf with unit Ln, N, V and exponent = specularExponent(roughness).

@@ -80,10 +80,32 @@ TEST(Illuminance, SpecularPeaksWhereHalfVectorIsNormal) {
     std::vector<glm::vec3> out(g.size());
     specular(ctx, std::vector<glm::vec3>{N}, std::vector<glm::vec3>{N}, roughness, out);
     // H = normalize(L + V) is at a/2 from N.
-    const double expected = std::pow(std::cos(a / 2), 1.0 / roughness);
+    const double expected = std::pow(std::cos(a / 2), 8.0 / roughness);
     EXPECT_NEAR(out[0].x, expected, 1e-5) << deg;
     if (deg == 0.0) {
       EXPECT_FLOAT_EQ(out[0].x, 1.0f);
+    }
+  }
+}
+
+// The highlight's size: specular() = (N.H)^(8/roughness), so with V along N
+// it falls to half where H is acos(2^(-roughness/8)) from N, that is where
+// L is twice that from V. Checked on both sides of that angle too.
+TEST(Illuminance, SpecularHighlightHalfWidthFollowsEightOverRoughness) {
+  ShadingGrid g = flatGrid(2, 2);
+  const glm::vec3 N(0, 0, -1);
+  for (float roughness : {0.05f, 0.1f, 0.25f, 0.5f}) {
+    const double half = 2.0 * std::acos(std::pow(2.0, -double(roughness) / 8.0));
+    for (double f : {0.9, 1.0, 1.1}) {
+      const double a = half * f;
+      const glm::vec3 L(float(std::sin(a)), 0.0f, -float(std::cos(a)));
+      LightList lights{std::make_shared<CountingLight>(L, glm::vec3(1.0f))};
+      ShadingContext ctx(g, lights);
+      std::vector<glm::vec3> out(g.size());
+      specular(ctx, std::vector<glm::vec3>{N}, std::vector<glm::vec3>{N}, roughness, out);
+      if (f == 1.0) EXPECT_NEAR(out[0].x, 0.5, 1e-4) << roughness;
+      if (f < 1.0) EXPECT_GT(out[0].x, 0.5) << roughness;
+      if (f > 1.0) EXPECT_LT(out[0].x, 0.5) << roughness;
     }
   }
 }

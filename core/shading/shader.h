@@ -95,6 +95,42 @@ class LightShader {
   virtual void takeErrors(ShadingContext& ctx) const {}
 };
 
+// A displacement shader: reads P, N, Ng, s, t, ... and moves P (and may set
+// N) for every vertex whose run flag is set. It runs first on every diced
+// grid, before the surface shader (Advanced RenderMan section 6.2).
+class DisplacementShader {
+ public:
+  virtual ~DisplacementShader() = default;
+  virtual const std::string& name() const = 0;
+  // Writes grid P always and grid N only when writesNormal().
+  virtual void displace(ShadingContext& ctx) const = 0;
+  // False when the shader never assigns N: the renderer then computes N from
+  // the displaced P (calculatenormal).
+  virtual bool writesNormal() const = 0;
+  // False when the shader never assigns P (a bump map that only sets N).
+  virtual bool writesPosition() const = 0;
+};
+
+// A volume shader (RiAtmosphere): runs on every shaded grid after the
+// surface shader, reading Ci, Oi, P and I and writing Ci and Oi.
+class VolumeShader {
+ public:
+  virtual ~VolumeShader() = default;
+  virtual const std::string& name() const = 0;
+  virtual void shade(ShadingContext& ctx) const = 0;
+};
+
+// An imager shader (RiImager): runs once per pixel of the filtered image,
+// before exposure and quantization. The grid is one row of pixels: P is the
+// pixel centre in raster space (x, y, 0), Ci the premultiplied colour, Oi and
+// the user variable "alpha" (1 float) the coverage; it writes Ci, Oi, alpha.
+class ImagerShader {
+ public:
+  virtual ~ImagerShader() = default;
+  virtual const std::string& name() const = 0;
+  virtual void image(ShadingContext& ctx) const = 0;
+};
+
 // The built-in standard shaders. Return nullptr for an unknown name; throw
 // RibError for a bad parameter. Unknown parameters are left unmarked.
 std::shared_ptr<const SurfaceShader> makeSurfaceShader(const std::string& name, const ParamList& params,

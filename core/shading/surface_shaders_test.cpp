@@ -97,7 +97,7 @@ Expected lightingAt(const ShadingGrid& g, size_t i, const dvec3& towardsLight, d
   if (cosNL > 0) {
     e.diffuse = dvec3(cosNL);
     const dvec3 H = glm::normalize(L + V);
-    e.specular = dvec3(std::pow(std::max(0.0, glm::dot(Nf, H)), 1.0 / roughness));
+    e.specular = dvec3(std::pow(std::max(0.0, glm::dot(Nf, H)), 8.0 / roughness));
   }
   return e;
 }
@@ -127,7 +127,8 @@ TEST(Plastic, MatchesFormulaAndPeaksWhereHalfVectorIsNormal) {
   for (size_t i = 0; i < g.size(); ++i)
     if (g.Ci.values[i].y > g.Ci.values[brightest].y) brightest = i;
   EXPECT_EQ(brightest, best);
-  EXPECT_GT(bestSpec, 0.9);
+  // The grid has a vertex near the peak (the exponent 8 / 0.05 = 160 makes it narrow).
+  EXPECT_GT(bestSpec, 0.8);
 }
 
 TEST(Plastic, HighlightAtTheSpherePoleFacingEyeAndLight) {

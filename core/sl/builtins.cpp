@@ -207,6 +207,16 @@ std::vector<glm::vec3> normalOf(Machine& M, int32_t reg, const Mask& m, bool sca
 void gCalculatenormal(Machine& M, const Instruction& in, const Mask& m) {
   store(M, in.dst, normalOf(M, in.args[0], m, false), m);
 }
+// depth(P): camera-space z from the near clipping plane (0) to the far one (1).
+void gDepth(Machine& M, const Instruction& in, const Mask& m) {
+  const size_t vs = M.vstep(in.args[0]);
+  const float* z = M.ptr(in.args[0], 0, 2);
+  const double near = M.env().nearClip, far = M.env().farClip;
+  const double span = far > near ? far - near : 1.0;
+  std::vector<float> out(M.size());
+  for (size_t i = 0; i < out.size(); ++i) out[i] = float((double(z[i * vs]) - near) / span);
+  store(M, in.dst, out, m);
+}
 void gArea(Machine& M, const Instruction& in, const Mask& m) {
   auto n = normalOf(M, in.args[0], m, true);
   std::vector<float> a(M.size());
@@ -650,6 +660,7 @@ std::vector<Builtin> makeTable() {
       {"Du", 'c', "c", nullptr, gDu, true},
       {"Dv", 'c', "c", nullptr, gDv, true},
       {"area", 'f', "p", nullptr, gArea, true},
+      {"depth", 'f', "p", nullptr, gDepth, true},
       {"calculatenormal", 'n', "p", nullptr, gCalculatenormal, true},
       {"transform", 'p', "sp", nullptr, gTransformTo<Kind::Point>},
       {"transform", 'p', "ssp", nullptr, gTransformFromTo<Kind::Point>},

@@ -60,7 +60,7 @@ const GlobalDef kGlobals[] = {
     {"v", Base::Float, true},       {"du", Base::Float, false},    {"dv", Base::Float, false},
     {"dPdu", Base::Vector, true},   {"dPdv", Base::Vector, true},  {"L", Base::Vector, true},
     {"Cl", Base::Color, true},      {"Ol", Base::Color, true},     {"Ps", Base::Point, true},
-    {"time", Base::Float, false},   {"ncomps", Base::Float, false}};
+    {"time", Base::Float, false},   {"ncomps", Base::Float, false}, {"alpha", Base::Float, true}};
 
 
 class Codegen {

@@ -29,6 +29,7 @@ struct Environment {
   const ShadingGrid* grid = nullptr;
   glm::dmat4 cameraFromShader{1.0};
   glm::dmat4 cameraFromWorld{1.0};
+  double nearClip = 1e-10, farClip = 1e30;  // Clipping, for depth()
   // camera-from-space for a named coordinate system; false if unknown.
   std::function<bool(const std::string&, glm::dmat4&)> namedSpace;
   // Runs for the first run-time error of this grid (the interpreter goes on).

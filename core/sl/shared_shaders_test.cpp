@@ -25,16 +25,12 @@ const std::map<std::string, std::string> kExpectedErrors = {
     {"shaders/openrender/raypoint.sl", "undefined function 'visibility'"},
     {"shaders/openrender/ambientindirect.sl", "undefined function 'indirectdiffuse'"},
     {"shaders/openrender/ambientocclusion.sl", "undefined function 'occlusion'"},
-    // Not yet: option(), depth(), imager globals (alpha).
+    // Not yet: option().
     {"shaders/aqsis/imager/iramp.sl", "undefined function 'option'"},
     {"shaders/aqsis/surface/expensive.sl", "undefined function 'option'"},
     {"shaders/aqsis/imager/fakesky.sl", "undefined function 'option'"},
     {"shaders/aqsis/imager/bluescreen.sl", "undefined function 'option'"},
     {"shaders/aqsis/imager/gradient.sl", "undefined function 'option'"},
-    {"shaders/aqsis/imager/filmgrain.sl", "undefined variable 'alpha'"},
-    {"shaders/aqsis/imager/background.sl", "undefined variable 'alpha'"},
-    {"scenes/aqsis/shaders/imager/background.sl", "undefined variable 'alpha'"},
-    {"shaders/aqsis/volume/depthcue.sl", "undefined function 'depth'"},
     // An include file: functions only.
     {"shaders/aqsis/include/patterns.sl", "no shader is defined"},
 };

@@ -1,6 +1,8 @@
 #include "core/sl/sl_shader.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <map>
 #include <mutex>
 
@@ -82,6 +84,8 @@ class Instance {
     env.grid = grid;
     env.cameraFromShader = setup_.cameraFromShader;
     env.cameraFromWorld = setup_.cameraFromWorld;
+    env.nearClip = setup_.nearClip;
+    env.farClip = setup_.farClip;
     const auto* spaces = &setup_.namedSpaces;
     env.namedSpace = [spaces](const std::string& name, glm::dmat4& m) {
       auto it = spaces->find(name);
@@ -186,6 +190,12 @@ void loadGlobals(Machine& m, const ShadingGrid& g) {
     else if (k == "dPdu") loadTriple(m, use.reg, g.dPdu, glm::vec3(0.0f));
     else if (k == "dPdv") loadTriple(m, use.reg, g.dPdv, glm::vec3(0.0f));
     else if (k == "ncomps") loadUniform(m, use.reg, {3.0f});
+    else if (k == "alpha") {
+      auto it = g.user.find("alpha");
+      GridVar<float> alpha;
+      if (it != g.user.end()) alpha.values = it->second.values;
+      loadFloat(m, use.reg, alpha, 1.0f);
+    }
   }
 }
 
@@ -199,6 +209,103 @@ int32_t globalReg(const Program& p, const char* name) {
     if (g.name == name) return g.reg;
   return -1;
 }
+
+// The register of a global the shader assigns, or -1.
+int32_t writtenReg(const Program& p, const char* name) {
+  for (auto& g : p.globals)
+    if (g.name == name && g.written) return g.reg;
+  return -1;
+}
+
+// Copies a written triple global back into the grid where the run flag is
+// set. A non-finite result keeps the value the grid had (a displaced point
+// stays where it was) and is counted for the renderer's NaN report.
+void storeTriple(Machine& m, const Mask& mask, int32_t reg, GridVar<glm::vec3>& out, ShadingContext& ctx) {
+  if (reg < 0) return;
+  if (out.values.size() != m.size()) {
+    const glm::vec3 v = out.present() ? out[0] : glm::vec3(0.0f);
+    out.setVarying(m.size(), v);
+  }
+  for (size_t i = 0; i < m.size(); ++i) {
+    if (!mask[i]) continue;
+    const glm::vec3 v = tripleAt(m, reg, i);
+    if (std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) &&
+        std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}) <= 1e30f)
+      out.values[i] = v;
+    else
+      ctx.noteNonFinite();
+  }
+}
+
+class SlDisplacementShader final : public DisplacementShader {
+ public:
+  explicit SlDisplacementShader(std::shared_ptr<Instance> inst) : inst_(std::move(inst)) {}
+  const std::string& name() const override { return inst_->program().name; }
+  bool writesNormal() const override { return writtenReg(inst_->program(), "N") >= 0; }
+  bool writesPosition() const override { return writtenReg(inst_->program(), "P") >= 0; }
+
+  void displace(ShadingContext& ctx) const override {
+    ShadingGrid& g = ctx.grid();
+    const Program& p = inst_->program();
+    Machine m(p, g.size(), inst_->environment(&ctx, &g));
+    loadGlobals(m, g);
+    const Mask mask = ctx.runFlags();
+    inst_->run(m, mask);
+    storeTriple(m, mask, writtenReg(p, "P"), g.P, ctx);
+    storeTriple(m, mask, writtenReg(p, "N"), g.N, ctx);
+  }
+
+ private:
+  std::shared_ptr<Instance> inst_;
+};
+
+class SlVolumeShader final : public VolumeShader {
+ public:
+  explicit SlVolumeShader(std::shared_ptr<Instance> inst) : inst_(std::move(inst)) {}
+  const std::string& name() const override { return inst_->program().name; }
+
+  void shade(ShadingContext& ctx) const override {
+    ShadingGrid& g = ctx.grid();
+    const Program& p = inst_->program();
+    Machine m(p, g.size(), inst_->environment(&ctx, &g));
+    loadGlobals(m, g);
+    const Mask mask = ctx.runFlags();
+    inst_->run(m, mask);
+    storeTriple(m, mask, writtenReg(p, "Ci"), g.Ci, ctx);
+    storeTriple(m, mask, writtenReg(p, "Oi"), g.Oi, ctx);
+  }
+
+ private:
+  std::shared_ptr<Instance> inst_;
+};
+
+class SlImagerShader final : public ImagerShader {
+ public:
+  explicit SlImagerShader(std::shared_ptr<Instance> inst) : inst_(std::move(inst)) {}
+  const std::string& name() const override { return inst_->program().name; }
+
+  void image(ShadingContext& ctx) const override {
+    ShadingGrid& g = ctx.grid();
+    const Program& p = inst_->program();
+    Machine m(p, g.size(), inst_->environment(&ctx, &g));
+    loadGlobals(m, g);
+    const Mask mask = ctx.runFlags();
+    inst_->run(m, mask);
+    storeTriple(m, mask, writtenReg(p, "Ci"), g.Ci, ctx);
+    storeTriple(m, mask, writtenReg(p, "Oi"), g.Oi, ctx);
+    if (const int32_t a = writtenReg(p, "alpha"); a >= 0) {
+      GridUserVar& alpha = g.user["alpha"];
+      alpha.components = 1;
+      alpha.values.resize(g.size(), 1.0f);
+      const size_t vs = m.vstep(a);
+      for (size_t i = 0; i < g.size(); ++i)
+        if (mask[i]) alpha.values[i] = m.ptr(a)[i * vs];
+    }
+  }
+
+ private:
+  std::shared_ptr<Instance> inst_;
+};
 
 class SlSurfaceShader final : public SurfaceShader {
  public:
@@ -287,6 +394,26 @@ std::shared_ptr<const SurfaceShader> makeSlSurface(std::shared_ptr<const Program
                                                    const ShaderSetup& setup, const FileLoc& loc) {
   auto bound = bindParams(*program, params, setup, "Surface", loc);
   return std::make_shared<SlSurfaceShader>(std::make_shared<Instance>(std::move(program), std::move(bound), setup));
+}
+
+std::shared_ptr<const DisplacementShader> makeSlDisplacement(std::shared_ptr<const Program> program,
+                                                             const ParamList& params, const ShaderSetup& setup,
+                                                             const FileLoc& loc) {
+  auto bound = bindParams(*program, params, setup, "Displacement", loc);
+  return std::make_shared<SlDisplacementShader>(
+      std::make_shared<Instance>(std::move(program), std::move(bound), setup));
+}
+
+std::shared_ptr<const VolumeShader> makeSlVolume(std::shared_ptr<const Program> program, const ParamList& params,
+                                                 const ShaderSetup& setup, const FileLoc& loc) {
+  auto bound = bindParams(*program, params, setup, "Atmosphere", loc);
+  return std::make_shared<SlVolumeShader>(std::make_shared<Instance>(std::move(program), std::move(bound), setup));
+}
+
+std::shared_ptr<const ImagerShader> makeSlImager(std::shared_ptr<const Program> program, const ParamList& params,
+                                                 const ShaderSetup& setup, const FileLoc& loc) {
+  auto bound = bindParams(*program, params, setup, "Imager", loc);
+  return std::make_shared<SlImagerShader>(std::make_shared<Instance>(std::move(program), std::move(bound), setup));
 }
 
 std::shared_ptr<const LightShader> makeSlLight(std::shared_ptr<const Program> program, const ParamList& params,

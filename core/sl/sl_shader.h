@@ -24,6 +24,7 @@ namespace reyes::sl {
 struct ShaderSetup {
   glm::dmat4 cameraFromShader{1.0};
   glm::dmat4 cameraFromWorld{1.0};
+  double nearClip = 1e-10, farClip = 1e30;  // Clipping
   std::map<std::string, glm::dmat4> namedSpaces;  // camera-from-space
   std::function<void(const FileLoc&, const std::string&)> report;
 };
@@ -32,6 +33,13 @@ struct ShaderSetup {
 // type or size. Parameters the shader does not have are left unmarked.
 std::shared_ptr<const SurfaceShader> makeSlSurface(std::shared_ptr<const Program> program, const ParamList& params,
                                                    const ShaderSetup& setup, const FileLoc& loc);
+std::shared_ptr<const DisplacementShader> makeSlDisplacement(std::shared_ptr<const Program> program,
+                                                             const ParamList& params, const ShaderSetup& setup,
+                                                             const FileLoc& loc);
+std::shared_ptr<const VolumeShader> makeSlVolume(std::shared_ptr<const Program> program, const ParamList& params,
+                                                 const ShaderSetup& setup, const FileLoc& loc);
+std::shared_ptr<const ImagerShader> makeSlImager(std::shared_ptr<const Program> program, const ParamList& params,
+                                                 const ShaderSetup& setup, const FileLoc& loc);
 std::shared_ptr<const LightShader> makeSlLight(std::shared_ptr<const Program> program, const ParamList& params,
                                                const ShaderSetup& setup, const FileLoc& loc);
 

@@ -156,6 +156,33 @@ Sphere 1.5 -1.5 1.5 360
 WorldEnd
 """
 
+# Displacement (with split seams: small grids), an atmosphere and an imager.
+DENTS_SL = """displacement dents(float amp = 0.1, freq = 5;) {
+  point Q = transform("shader", P);
+  float n = noise(Q * freq);
+  P += amp * (2 * n - 1) * normalize(N);
+  N = calculatenormal(P);
+}
+"""
+DISPLACED = """Format 64 48 1
+PixelSamples 2 2
+Option "limits" "bucketsize" [8 8]
+Option "limits" "gridsize" [32]
+Option "searchpath" "shader" ["myshaders:&"]
+Projection "perspective" "fov" [40]
+Imager "background" "background" [0.1 0.1 0.3]
+Display "displaced.exr" "openexr" "rgba"
+Translate 0 0 5
+WorldBegin
+LightSource "distantlight" 1 "from" [-1 1 -1] "to" [0 0 0]
+Atmosphere "fog" "distance" [8] "background" [0.4 0.4 0.5]
+Attribute "displacementbound" "sphere" [0.15]
+Displacement "dents" "float amp" [0.15]
+Surface "plastic"
+Sphere 1.5 -1.5 1.5 360
+WorldEnd
+"""
+
 
 def varint(n):
     out = bytearray()
@@ -555,6 +582,20 @@ class Images(FarmCase):
         # The stripes are there: the image is not one flat colour.
         stats = subprocess.run(["oiiotool", "--stats", out], capture_output=True, text=True).stdout
         self.assertNotIn("Constant: Yes", stats)
+
+    def test_displacement_atmosphere_and_imager_give_the_reyes_image(self):
+        self.write("scene/myshaders/dents.sl", DENTS_SL)
+        rib = self.write("scene/displaced.rib", DISPLACED)
+        ref = os.path.join(self.tmp, "ref.exr")
+        r = subprocess.run([tool("reyes"), rib, "-o", ref], capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("error", r.stderr)
+        self.assertNotIn("warning", r.stderr)
+        out = os.path.join(self.tmp, "farm.exr")
+        d, endpoint = self.dispatcher(rib, "-o", out, "--min-servers", "2")
+        servers = [self.start(tool("reyes-server"), "--connect", endpoint, "--threads", "1") for _ in range(2)]
+        self.assertEqual(d.wait(), 0, d.text())
+        same_pixels(self, ref, out)
 
     def test_only_a_jpeg_needs_openimageio(self):
         # Installed without OpenImageIO's module: EXR, TIFF and PNG are
