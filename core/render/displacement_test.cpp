@@ -95,6 +95,36 @@ TEST(Displacement, AnEdgeOnPlaneShowsTheShadersAmplitude) {
   EXPECT_LT(alphaAt(im, 15, 34 + 2), 0.01f);
 }
 
+// Extreme displacement: the edge-on plane is diced by its undisplaced size,
+// one micropolygon deep, each stretched over the ramp's height (up to 20
+// pixels); measured on the displaced surface its pieces are diced about a
+// pixel deep (binary dicing: 16 rows where the ramp is 20 pixels high, fewer
+// where it is lower), and the picture stays the same.
+TEST(Displacement, ExtremeDisplacementDicesWhatTheShaderStretches) {
+  auto scene = [](bool extreme) {
+    return std::string("Format 64 48 1\nPixelSamples 8 8\nPixelFilter \"box\" 1 1\n"
+                       "Projection \"orthographic\"\nScreenWindow -32 32 -24 24\n") +
+           searchPath() + "WorldBegin\nSurface \"constant\"\nAttribute \"displacementbound\" \"sphere\" [20]\n" +
+           (extreme ? "Attribute \"displacement\" \"extremedisplacement\" [1]\n" : "") +
+           "Displacement \"ramp\" \"float amp\" [20] \"float k\" [1]\nOrientation \"rh\"\n"
+           "Patch \"bilinear\" \"P\" [-32 -10 1  32 -10 1  -32 -10 11  32 -10 11]\nWorldEnd\n";
+  };
+  DiagnosticSink a, b;
+  RibRenderResult plain = renderRibText(scene(false), a), extreme = renderRibText(scene(true), b);
+  ASSERT_EQ(plain.frames.size(), 1u);
+  ASSERT_EQ(extreme.frames.size(), 1u);
+  const uint64_t rows = extreme.frames[0].stats.micropolygons / plain.frames[0].stats.micropolygons;
+  EXPECT_EQ(plain.frames[0].stats.micropolygons, 64u) << "64 across, one deep";
+  // The ramp averages 10 pixels high: 8 or 16 rows on most of it.
+  EXPECT_GE(rows, 6u);
+  EXPECT_LE(rows, 16u);
+  const FilmImage& p = plain.frames[0].image;
+  const FilmImage& e = extreme.frames[0].image;
+  double covered = 0, coveredExtreme = 0;
+  for (size_t k = 3; k < p.rgba.size(); k += 4) covered += p.rgba[k], coveredExtreme += e.rgba[k];
+  EXPECT_NEAR(coveredExtreme, covered, 1.0);
+}
+
 // Pixels whose centre is at least `margin` inside the circle of radius r
 // around (cx, cy) with alpha < 1: holes where the surface must cover.
 int pinholes(const FilmImage& im, double cx, double cy, double r) {
