@@ -14,9 +14,10 @@ function(reyes_layer name)
   list(FILTER sources EXCLUDE REGEX "_test\\.cpp$")
   # io/<name>_writer.cpp are the image file modules libreyes_<name>.so, below.
   list(FILTER sources EXCLUDE REGEX "/io/(exr|tiff|png|oiio)_writer\\.cpp$")
-  # ri/params.cpp belongs to reyes_base, not reyes_ri.
+  # The graphics state's plain values (scene/params.cpp, scene/basis.cpp)
+  # belong to reyes_base, below geometry and shading, not to reyes_render.
   if(NOT name STREQUAL "reyes_base")
-    list(FILTER sources EXCLUDE REGEX "/ri/params\\.cpp$")
+    list(FILTER sources EXCLUDE REGEX "/scene/(params|basis)\\.cpp$")
   endif()
   add_library(${name} STATIC ${sources})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
@@ -25,8 +26,8 @@ function(reyes_layer name)
   set_target_properties(${name} PROPERTIES LINKER_LANGUAGE CXX)
 endfunction()
 
-# Diagnostics, file locations, parameter lists.
-reyes_layer(reyes_base util ri/params.cpp)
+# Diagnostics, file locations, parameter lists, basis matrices.
+reyes_layer(reyes_base util scene/params.cpp scene/basis.cpp)
 # The RIB lexer and parser: tokens to requests, no graphics state.
 reyes_layer(reyes_rib rib)
 # zlib inflates gzip-compressed RIB.

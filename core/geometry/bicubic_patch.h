@@ -7,7 +7,7 @@
 // tangent rows included) and stays exact far from the origin.
 #include <array>
 
-#include "core/geometry/basis.h"
+#include "core/scene/basis.h"
 #include "core/geometry/camera_transform.h"
 #include "core/geometry/primitives.h"
 #include "core/geometry/surface.h"

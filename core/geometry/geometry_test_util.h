@@ -12,7 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/geometry/primitives.h"
-#include "core/ri/params.h"
+#include "core/scene/params.h"
 #include "core/util/diagnostics.h"
 
 namespace reyes::test {

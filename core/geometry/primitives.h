@@ -18,7 +18,7 @@
 #include <glm/glm.hpp>
 
 #include "core/geometry/surface.h"
-#include "core/ri/params.h"
+#include "core/scene/params.h"
 
 namespace reyes {
 

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "core/geometry/basis.h"
-#include "core/ri/params.h"
+#include "core/scene/basis.h"
+#include "core/scene/params.h"
 
 namespace reyes {
 

@@ -12,7 +12,7 @@
 #include "core/geometry/bound.h"
 #include "core/geometry/grid.h"
 #include "core/geometry/primvars.h"
-#include "core/ri/attributes.h"
+#include "core/scene/attributes.h"
 #include "core/util/fileloc.h"
 
 namespace reyes {

@@ -27,7 +27,7 @@
 
 #include "core/io/image_buffer.h"
 #include "core/io/image_format.h"
-#include "core/ri/params.h"
+#include "core/scene/params.h"
 #include "core/scene/options.h"
 
 namespace reyes {

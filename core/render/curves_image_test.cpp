@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "core/geometry/basis.h"
+#include "core/scene/basis.h"
 #include "core/render/render_rib.h"
 
 namespace reyes {

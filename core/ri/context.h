@@ -24,7 +24,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/ri/attributes.h"
+#include "core/scene/attributes.h"
 #include "core/ri/declarations.h"
 #include "core/ri/moving_transform.h"
 #include "core/rib/filesystem.h"

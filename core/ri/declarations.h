@@ -5,7 +5,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "core/ri/params.h"
+#include "core/scene/params.h"
 
 namespace reyes {
 

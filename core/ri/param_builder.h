@@ -4,7 +4,7 @@
 #include <cstddef>
 
 #include "core/ri/declarations.h"
-#include "core/ri/params.h"
+#include "core/scene/params.h"
 #include "core/rib/request.h"
 #include "core/util/diagnostics.h"
 

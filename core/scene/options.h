@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/ri/params.h"
+#include "core/scene/params.h"
 #include "core/scene/sample_kind.h"
 
 namespace reyes {

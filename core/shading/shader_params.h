@@ -7,7 +7,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/ri/params.h"
+#include "core/scene/params.h"
 #include "core/util/fileloc.h"
 
 namespace reyes {

@@ -10,7 +10,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/ri/params.h"
+#include "core/scene/params.h"
 #include "core/shading/shader.h"
 #include "core/sl/bytecode.h"
 

@@ -1,4 +1,4 @@
-#include "core/geometry/basis.h"
+#include "core/scene/basis.h"
 
 namespace reyes {
 

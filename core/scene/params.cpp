@@ -1,4 +1,4 @@
-#include "core/ri/params.h"
+#include "core/scene/params.h"
 
 #include <sstream>
 
