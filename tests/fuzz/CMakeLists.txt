@@ -30,13 +30,14 @@ function(layer_sources out)
   set(${out} ${sources} PARENT_SCOPE)
 endfunction()
 
-# The parser: util, rib and the parameter lists (ri/params.cpp).
+# The parser: util, rib and the graphics state's plain values (parameter
+# lists and basis matrices, core/scene, as reyes_base has them).
 layer_sources(parser_sources util rib)
-add_library(fuzz_parser STATIC ${parser_sources} ${NETREYES_ROOT}/core/ri/params.cpp)
+add_library(fuzz_parser STATIC ${parser_sources} ${NETREYES_ROOT}/core/scene/params.cpp
+                                ${NETREYES_ROOT}/core/scene/basis.cpp)
 # The RenderMan interface on top: ri, geometry, shading and the Shading
 # Language (the fuzzed entry of sl_fuzzer starts after its preprocessor, libmcpp).
 layer_sources(ri_sources ri geometry shading sl)
-list(FILTER ri_sources EXCLUDE REGEX "/ri/params\\.cpp$")
 add_library(fuzz_ri STATIC ${ri_sources})
 foreach(lib fuzz_parser fuzz_ri)
   target_include_directories(${lib} PUBLIC ${NETREYES_ROOT})
