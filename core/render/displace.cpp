@@ -84,7 +84,8 @@ void checkDisplacementBound(const Surface& surface, const std::vector<glm::vec3>
   std::snprintf(text, sizeof text, "%.6g, beyond its bound of %.6g", double(worst), double(pad));
   sink.warnOnce("displacement bound " + surface.loc().toString(), surface.loc(), surface.request(),
                 "displacement shader " + quote(surface.attributes().displacement->name()) + " moved a point by " +
-                    text + " (camera space; Attribute \"displacementbound\" \"sphere\"): parts of the primitive "
+                    text +
+                    " (camera space; Attribute \"displacementbound\" \"sphere\"): parts of the primitive "
                     "may be missing");
 }
 

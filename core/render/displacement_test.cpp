@@ -54,8 +54,9 @@ float alphaAt(const FilmImage& im, int x, int y) { return im.rgba[(size_t(y) * s
 TEST(Displacement, AnEdgeOnPlaneShowsTheShadersAmplitude) {
   const int w = 64, h = 48;
   const double amp = 20, k = 1;
-  const std::string camera = "Format 64 48 1\nPixelSamples 8 8\nPixelFilter \"box\" 1 1\n"
-                             "Projection \"orthographic\"\nScreenWindow -32 32 -24 24\n";
+  const std::string camera =
+      "Format 64 48 1\nPixelSamples 8 8\nPixelFilter \"box\" 1 1\n"
+      "Projection \"orthographic\"\nScreenWindow -32 32 -24 24\n";
   // The plane y = -10, x over the frame, z from 1 (t = 0) to 11 (t = 1); its
   // normal points up (+y), towards the top of the image.
   const std::string plane = "Patch \"bilinear\" \"P\" [-32 -10 1  32 -10 1  -32 -10 11  32 -10 11]\n";
@@ -102,8 +103,9 @@ TEST(Displacement, AnEdgeOnPlaneShowsTheShadersAmplitude) {
 // where it is lower), and the picture stays the same.
 TEST(Displacement, ExtremeDisplacementDicesWhatTheShaderStretches) {
   auto scene = [](bool extreme) {
-    return std::string("Format 64 48 1\nPixelSamples 8 8\nPixelFilter \"box\" 1 1\n"
-                       "Projection \"orthographic\"\nScreenWindow -32 32 -24 24\n") +
+    return std::string(
+               "Format 64 48 1\nPixelSamples 8 8\nPixelFilter \"box\" 1 1\n"
+               "Projection \"orthographic\"\nScreenWindow -32 32 -24 24\n") +
            searchPath() + "WorldBegin\nSurface \"constant\"\nAttribute \"displacementbound\" \"sphere\" [20]\n" +
            (extreme ? "Attribute \"displacement\" \"extremedisplacement\" [1]\n" : "") +
            "Displacement \"ramp\" \"float amp\" [20] \"float k\" [1]\nOrientation \"rh\"\n"
@@ -251,7 +253,8 @@ TEST(Displacement, AShaderThatSetsOnlyNShadesDifferentlyAndCoversTheSame) {
   auto scene = [&](const std::string& displacement) {
     return "Format 48 48 1\nPixelSamples 4 4\nPixelFilter \"box\" 1 1\n" + searchPath() +
            "Projection \"perspective\" \"fov\" [60]\nWorldBegin\nLightSource \"distantlight\" 1\n"
-           "Surface \"matte\"\n" + displacement + "Translate 0 0 2.5\nSphere 1 -1 1 360\nWorldEnd\n";
+           "Surface \"matte\"\n" +
+           displacement + "Translate 0 0 2.5\nSphere 1 -1 1 360\nWorldEnd\n";
   };
   DiagnosticSink a, b;
   const FilmImage plain = render(scene(""), a), bumped = render(scene("Displacement \"tilt\"\n"), b);

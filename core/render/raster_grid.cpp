@@ -275,8 +275,7 @@ size_t shadeSurface(const Surface& surface, ShadingGrid& grid, const FrameContex
 size_t shadeAtmosphere(const Surface& surface, ShadingGrid& grid, const FrameContext& frame) {
   const VolumeShader* atmosphere = surface.attributes().atmosphere.get();
   if (!atmosphere) return 0;
-  static const std::vector<std::shared_ptr<const LightShader>> noLights;
-  ShadingContext ctx(grid, surface.attributes().lights.empty() ? noLights : lightsReaching(surface.attributes().lights, grid));
+  ShadingContext ctx(grid, lightsReaching(surface.attributes().lights, grid));
   atmosphere->shade(ctx);
   for (const auto& e : ctx.errors()) frame.diagnostics.error(e.loc, "", e.message);
   return ctx.nonFiniteCount();

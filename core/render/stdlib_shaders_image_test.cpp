@@ -25,17 +25,19 @@ FilmImage render(const std::string& rib, DiagnosticSink& sink) {
   return r.frames.empty() ? FilmImage{} : r.frames[0].image;
 }
 
-const float* pixel(const FilmImage& im, int x, int y) { return &im.rgba[(size_t(y) * size_t(im.crop.width()) + x) * 4]; }
+const float* pixel(const FilmImage& im, int x, int y) {
+  return &im.rgba[(size_t(y) * size_t(im.crop.width()) + x) * 4];
+}
 
 // fog: a fraction exp(-length(I) / distance) of the surface's colour comes
 // through, the rest is the background; orthographic I is (0, 0, z).
 TEST(StandardShaders, FogBlendsExponentiallyWithDistance) {
   const double distance = 4;
   DiagnosticSink sink;
-  const FilmImage im = render(std::string(kCamera) +
-                                  "WorldBegin\nAtmosphere \"fog\" \"distance\" [4] \"background\" [0 0 1]\n" +
-                                  kSlantedPlane + "WorldEnd\n",
-                              sink);
+  const FilmImage im =
+      render(std::string(kCamera) + "WorldBegin\nAtmosphere \"fog\" \"distance\" [4] \"background\" [0 0 1]\n" +
+                 kSlantedPlane + "WorldEnd\n",
+             sink);
   ASSERT_EQ(sink.errorCount(), 0);
   for (int x = 0; x < 64; x += 7) {
     const double z = 6 + (x + 0.5 - 32) / 8;
@@ -54,12 +56,12 @@ TEST(StandardShaders, FogBlendsExponentiallyWithDistance) {
 // near clipping plane, 1 at the far one) from mindistance to maxdistance.
 TEST(StandardShaders, DepthcueBlendsLinearlyWithDepth) {
   DiagnosticSink sink;
-  const FilmImage im =
-      render(std::string(kCamera) + "Clipping 1 11\nWorldBegin\n"
-                                    "Atmosphere \"depthcue\" \"mindistance\" [0.2] \"maxdistance\" [0.6] "
-                                    "\"background\" [0 1 0]\n" +
-                 kSlantedPlane + "WorldEnd\n",
-             sink);
+  const FilmImage im = render(std::string(kCamera) +
+                                  "Clipping 1 11\nWorldBegin\n"
+                                  "Atmosphere \"depthcue\" \"mindistance\" [0.2] \"maxdistance\" [0.6] "
+                                  "\"background\" [0 1 0]\n" +
+                                  kSlantedPlane + "WorldEnd\n",
+                              sink);
   ASSERT_EQ(sink.errorCount(), 0);
   for (int x = 0; x < 64; x += 3) {
     const double z = 6 + (x + 0.5 - 32) / 8;
@@ -106,8 +108,9 @@ TEST(StandardShaders, BackgroundFillsWhatIsNotCoveredBeforeExposure) {
 // null: the surface sets nothing; it is opaque (Oi = Os) and black.
 TEST(StandardShaders, NullSurfaceIsBlackAndOpaque) {
   DiagnosticSink sink;
-  const FilmImage im = render(std::string(kCamera) + "WorldBegin\nSurface \"null\"\nColor [1 1 1]\n"
-                                                     "Polygon \"P\" [-40 -10 5  40 -10 5  40 10 5  -40 10 5]\nWorldEnd\n",
+  const FilmImage im = render(std::string(kCamera) +
+                                  "WorldBegin\nSurface \"null\"\nColor [1 1 1]\n"
+                                  "Polygon \"P\" [-40 -10 5  40 -10 5  40 10 5  -40 10 5]\nWorldEnd\n",
                               sink);
   ASSERT_EQ(sink.errorCount(), 0);
   for (size_t p = 0; p < im.rgba.size(); p += 4) {
