@@ -488,7 +488,7 @@ void Dispatcher::renderFrame(const FramePlan& plan) {
   });
   f.film = std::make_unique<Film>(camera.xResolution(), camera.yResolution(), f.context->layout, f.context->wantDepth,
                                   plan.options.exposureGain, plan.options.exposureGamma, *f.displays);
-  f.film->setImager(plan.options.imager);
+  f.film->setImager(plan.options.imager, &sink_);
   // Tiles journaled by a killed run of this dispatcher.
   std::vector<bool> done(size_t(buckets), false);
   int resumed = 0;

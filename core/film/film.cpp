@@ -109,7 +109,7 @@ void Film::resolveRow(const Row& r, int y, float gain, float gamma, float* rgba,
     const float inv = w != 0 ? 1.0f / w : 0.0f;
     for (int c = 0; c < 4; ++c) rgba[p * 4 + size_t(c)] = r.sum[p * 4 + size_t(c)] * inv;
   }
-  if (imager_) applyImager(*imager_, crop_.x0, y, int(r.weight.size()), rgba);
+  if (imager_) applyImager(*imager_, crop_.x0, y, int(r.weight.size()), rgba, imagerSink_);
   if (!identity)
     for (size_t p = 0; p < r.weight.size(); ++p)
       for (int c = 0; c < 3; ++c) {

@@ -17,6 +17,7 @@
 #include "core/render/bucket_layout.h"
 #include "core/render/tile.h"
 #include "core/scene/camera.h"
+#include "core/util/diagnostics.h"
 
 namespace reyes {
 
@@ -62,8 +63,12 @@ class Film {
   FilmImage resolve(float gain, float gamma) const;
 
   // RiImager: runs on every resolved pixel, one row at a time, after the
-  // filter and before the exposure (core/film/imager.h). Set before any tile.
-  void setImager(std::shared_ptr<const ImagerShader> imager) { imager_ = std::move(imager); }
+  // filter and before the exposure (core/film/imager.h); its run-time errors
+  // go to `sink`. Set before any tile.
+  void setImager(std::shared_ptr<const ImagerShader> imager, DiagnosticSink* sink) {
+    imager_ = std::move(imager);
+    imagerSink_ = sink;
+  }
 
  private:
   struct Row {
@@ -78,6 +83,7 @@ class Film {
 
   int xres_, yres_;
   std::shared_ptr<const ImagerShader> imager_;
+  DiagnosticSink* imagerSink_ = nullptr;
   PixelRect crop_;
   int bucketCount_;
   bool wantDepth_;

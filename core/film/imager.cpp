@@ -6,7 +6,7 @@
 
 namespace reyes {
 
-void applyImager(const ImagerShader& imager, int x0, int y, int width, float* rgba) {
+void applyImager(const ImagerShader& imager, int x0, int y, int width, float* rgba, DiagnosticSink* sink) {
   if (width <= 0) return;
   thread_local ShadingGrid grid;
   grid.resize(width, 1);
@@ -27,6 +27,8 @@ void applyImager(const ImagerShader& imager, int x0, int y, int width, float* rg
   static const std::vector<std::shared_ptr<const LightShader>> noLights;
   ShadingContext ctx(grid, noLights);
   imager.image(ctx);
+  if (sink)
+    for (const auto& e : ctx.errors()) sink->error(e.loc, "Imager", e.message);
   for (int i = 0; i < width; ++i) {
     float* p = rgba + size_t(i) * 4;
     const glm::vec3 c = grid.Ci.values[size_t(i)];

@@ -59,7 +59,7 @@ FilmImage renderFrame(const Scene& scene, const FrameContext& frame, const Rende
   renderBuckets(scene, frame, settings, stats, [&](int buckets) -> Film& {
     film = std::make_unique<Film>(frame.camera.xResolution(), frame.camera.yResolution(), frame.camera.cropRect(),
                                   buckets, frame.wantDepth);
-    film->setImager(frame.options.imager);
+    film->setImager(frame.options.imager, &frame.diagnostics);
     return *film;
   });
   return film->resolve(frame.options.exposureGain, frame.options.exposureGamma);
@@ -71,7 +71,7 @@ void renderFrame(const Scene& scene, const FrameContext& frame, const RenderSett
   renderBuckets(scene, frame, settings, stats, [&](int) -> Film& {
     film = std::make_unique<Film>(frame.camera.xResolution(), frame.camera.yResolution(), frame.layout,
                                   frame.wantDepth, frame.options.exposureGain, frame.options.exposureGamma, out);
-    film->setImager(frame.options.imager);
+    film->setImager(frame.options.imager, &frame.diagnostics);
     return *film;
   });
 }

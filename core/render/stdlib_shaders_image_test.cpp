@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "core/render/render_rib.h"
 
@@ -103,6 +105,26 @@ TEST(StandardShaders, BackgroundFillsWhatIsNotCoveredBeforeExposure) {
   EXPECT_GT(partial, 10) << "the disk's rim is partly covered";
   EXPECT_FLOAT_EQ(pixel(im, 0, 0)[2], 0.5f);
   EXPECT_FLOAT_EQ(pixel(im, 0, 0)[0], 0.0f);
+}
+
+// An imager's run-time error is reported (once, with its .sl file:line) and
+// the frame still renders.
+TEST(StandardShaders, AnImagersRunTimeErrorIsReported) {
+  const auto dir = std::filesystem::temp_directory_path() / ("reyes_imager_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "oops.sl") << "imager oops(float k = 3;) {\n  float a[2];\n  a[0] = 0;\n  a[1] = 1;\n"
+                                    "  Ci += a[k];\n}\n";
+  std::vector<std::string> errors;
+  DiagnosticSink sink([&](const Diagnostic& d) {
+    if (d.severity >= Severity::Error) errors.push_back(d.format());
+  });
+  const FilmImage im = render(std::string(kCamera) + "Option \"searchpath\" \"shader\" [\"" + dir.string() +
+                                  ":@\"]\nImager \"oops\"\nWorldBegin\n" + kSlantedPlane + "WorldEnd\n",
+                              sink);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("oops.sl:5:"), std::string::npos) << errors[0];
+  EXPECT_NE(errors[0].find("imager shader \"oops\""), std::string::npos) << errors[0];
+  EXPECT_FLOAT_EQ(pixel(im, 10, 8)[3], 1.0f);
 }
 
 // null: the surface sets nothing; it is opaque (Oi = Os) and black.
