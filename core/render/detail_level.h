@@ -9,7 +9,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/ri/attributes.h"
+#include "core/scene/attributes.h"
 #include "core/scene/camera.h"
 
 namespace reyes {

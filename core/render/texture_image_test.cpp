@@ -376,6 +376,12 @@ TEST(ShadowImage, TheVaseRendersItsShadowPassesThenItsBeautyFrame) {
   Scratch dir;
   std::filesystem::current_path(dir.str());  // its displays and maps are written here
   std::string rib = fileText(path);
+  // Read as text, not from its folder: its relative shader path ("dented"
+  // for the teapot) is made absolute.
+  const std::string shaderPath = "\"../../shaders:&\"";
+  ASSERT_NE(rib.find(shaderPath), std::string::npos);
+  rib.replace(rib.find(shaderPath), shaderPath.size(),
+              "\"" + (std::filesystem::path(path).parent_path() / "../../shaders").string() + ":&\"");
   std::vector<std::string> messages;
   auto images = render(rib, &messages);
   ASSERT_EQ(images.size(), 3u);

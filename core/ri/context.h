@@ -24,7 +24,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/ri/attributes.h"
+#include "core/scene/attributes.h"
 #include "core/ri/declarations.h"
 #include "core/ri/moving_transform.h"
 #include "core/rib/filesystem.h"
@@ -219,6 +219,9 @@ class RiContext : public RequestHandler {
   // shader_requests.cpp
   void surface(RequestArgs& args);
   void lightSource(RequestArgs& args);
+  void displacement(RequestArgs& args);
+  void atmosphere(RequestArgs& args);
+  void imager(RequestArgs& args);
   void illuminate(RequestArgs& args);
   // transform_requests.cpp
   void identity(RequestArgs& args);

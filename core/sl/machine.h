@@ -33,6 +33,7 @@ struct Environment {
   // texture(), environment(), shadow() and textureinfo() read through it;
   // null: every lookup is an error.
   TextureContext* textures = nullptr;
+  double nearClip = 1e-10, farClip = 1e30;  // Clipping, for depth()
   // camera-from-space for a named coordinate system; false if unknown.
   std::function<bool(const std::string&, glm::dmat4&)> namedSpace;
   // Runs for the first run-time error of this grid (the interpreter goes on).

@@ -10,7 +10,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/ri/params.h"
+#include "core/scene/params.h"
 #include "core/shading/shader.h"
 #include "core/sl/bytecode.h"
 #include "core/texture/texture_context.h"
@@ -25,6 +25,7 @@ namespace reyes::sl {
 struct ShaderSetup {
   glm::dmat4 cameraFromShader{1.0};
   glm::dmat4 cameraFromWorld{1.0};
+  double nearClip = 1e-10, farClip = 1e30;  // Clipping
   std::map<std::string, glm::dmat4> namedSpaces;  // camera-from-space
   std::shared_ptr<TextureContext> textures;        // of the world block
   std::function<void(const FileLoc&, const std::string&)> report;
@@ -34,6 +35,13 @@ struct ShaderSetup {
 // type or size. Parameters the shader does not have are left unmarked.
 std::shared_ptr<const SurfaceShader> makeSlSurface(std::shared_ptr<const Program> program, const ParamList& params,
                                                    const ShaderSetup& setup, const FileLoc& loc);
+std::shared_ptr<const DisplacementShader> makeSlDisplacement(std::shared_ptr<const Program> program,
+                                                             const ParamList& params, const ShaderSetup& setup,
+                                                             const FileLoc& loc);
+std::shared_ptr<const VolumeShader> makeSlVolume(std::shared_ptr<const Program> program, const ParamList& params,
+                                                 const ShaderSetup& setup, const FileLoc& loc);
+std::shared_ptr<const ImagerShader> makeSlImager(std::shared_ptr<const Program> program, const ParamList& params,
+                                                 const ShaderSetup& setup, const FileLoc& loc);
 std::shared_ptr<const LightShader> makeSlLight(std::shared_ptr<const Program> program, const ParamList& params,
                                                const ShaderSetup& setup, const FileLoc& loc);
 
