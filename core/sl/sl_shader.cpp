@@ -238,6 +238,17 @@ void storeTriple(Machine& m, const Mask& mask, int32_t reg, GridVar<glm::vec3>& 
   }
 }
 
+// Runs a shader over the grid's run vertices, its globals loaded, and writes
+// back the two triple globals it may set (P and N, or Ci and Oi).
+void runAndStore(const Instance& inst, ShadingContext& ctx, Machine& m, const char* first, GridVar<glm::vec3>& a,
+                 const char* second, GridVar<glm::vec3>& b) {
+  loadGlobals(m, ctx.grid());
+  const Mask mask = ctx.runFlags();
+  inst.run(m, mask);
+  storeTriple(m, mask, writtenReg(inst.program(), first), a, ctx);
+  storeTriple(m, mask, writtenReg(inst.program(), second), b, ctx);
+}
+
 class SlDisplacementShader final : public DisplacementShader {
  public:
   explicit SlDisplacementShader(std::shared_ptr<Instance> inst) : inst_(std::move(inst)) {}
@@ -247,13 +258,8 @@ class SlDisplacementShader final : public DisplacementShader {
 
   void displace(ShadingContext& ctx) const override {
     ShadingGrid& g = ctx.grid();
-    const Program& p = inst_->program();
-    Machine m(p, g.size(), inst_->environment(&ctx, &g));
-    loadGlobals(m, g);
-    const Mask mask = ctx.runFlags();
-    inst_->run(m, mask);
-    storeTriple(m, mask, writtenReg(p, "P"), g.P, ctx);
-    storeTriple(m, mask, writtenReg(p, "N"), g.N, ctx);
+    Machine m(inst_->program(), g.size(), inst_->environment(&ctx, &g));
+    runAndStore(*inst_, ctx, m, "P", g.P, "N", g.N);
   }
 
  private:
@@ -267,13 +273,8 @@ class SlVolumeShader final : public VolumeShader {
 
   void shade(ShadingContext& ctx) const override {
     ShadingGrid& g = ctx.grid();
-    const Program& p = inst_->program();
-    Machine m(p, g.size(), inst_->environment(&ctx, &g));
-    loadGlobals(m, g);
-    const Mask mask = ctx.runFlags();
-    inst_->run(m, mask);
-    storeTriple(m, mask, writtenReg(p, "Ci"), g.Ci, ctx);
-    storeTriple(m, mask, writtenReg(p, "Oi"), g.Oi, ctx);
+    Machine m(inst_->program(), g.size(), inst_->environment(&ctx, &g));
+    runAndStore(*inst_, ctx, m, "Ci", g.Ci, "Oi", g.Oi);
   }
 
  private:
@@ -287,14 +288,10 @@ class SlImagerShader final : public ImagerShader {
 
   void image(ShadingContext& ctx) const override {
     ShadingGrid& g = ctx.grid();
-    const Program& p = inst_->program();
-    Machine m(p, g.size(), inst_->environment(&ctx, &g));
-    loadGlobals(m, g);
+    Machine m(inst_->program(), g.size(), inst_->environment(&ctx, &g));
+    runAndStore(*inst_, ctx, m, "Ci", g.Ci, "Oi", g.Oi);
     const Mask mask = ctx.runFlags();
-    inst_->run(m, mask);
-    storeTriple(m, mask, writtenReg(p, "Ci"), g.Ci, ctx);
-    storeTriple(m, mask, writtenReg(p, "Oi"), g.Oi, ctx);
-    if (const int32_t a = writtenReg(p, "alpha"); a >= 0) {
+    if (const int32_t a = writtenReg(inst_->program(), "alpha"); a >= 0) {
       GridUserVar& alpha = g.user["alpha"];
       alpha.components = 1;
       alpha.values.resize(g.size(), 1.0f);
