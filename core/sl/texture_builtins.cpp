@@ -225,6 +225,26 @@ void tripleDifferences(Machine& M, int32_t r, std::vector<float>& du, std::vecto
   }
 }
 
+// The lookup's point or direction per vertex and its change along u and v:
+// from the grid's differences for one argument, or for four (the corners of
+// the region) their mean and the sides of their quadrilateral.
+void tripleAndSides(Machine& M, const Call& call, size_t n, std::vector<float>& v, std::vector<float>& du,
+                    std::vector<float>& dv) {
+  if (call.positional.size() != 4) {
+    v = tripleValues(M, call.positional[0]);
+    tripleDifferences(M, call.positional[0], du, dv);
+    return;
+  }
+  std::vector<float> c[4];
+  for (int k = 0; k < 4; ++k) c[k] = tripleValues(M, call.positional[size_t(k)]);
+  v.resize(n * 3), du.resize(n * 3), dv.resize(n * 3);
+  for (size_t j = 0; j < n * 3; ++j) {
+    v[j] = 0.25f * (c[0][j] + c[1][j] + c[2][j] + c[3][j]);
+    du[j] = 0.5f * ((c[1][j] - c[0][j]) + (c[3][j] - c[2][j]));
+    dv[j] = 0.5f * ((c[2][j] - c[0][j]) + (c[3][j] - c[1][j]));
+  }
+}
+
 void gEnvironment(Machine& M, const Instruction& in, const Mask& m) {
   if (in.dst < 0) return;  // the result is not used
   Call call;
@@ -234,20 +254,7 @@ void gEnvironment(Machine& M, const Instruction& in, const Mask& m) {
   if (!lookups) return zero(M, in, m);
   const size_t n = M.size();
   std::vector<float> R, dRdu, dRdv;
-  if (call.positional.size() == 4) {
-    // Four directions: their mean and the sides of their quadrilateral.
-    std::vector<float> c[4];
-    for (int k = 0; k < 4; ++k) c[k] = tripleValues(M, call.positional[size_t(k)]);
-    R.resize(n * 3), dRdu.resize(n * 3), dRdv.resize(n * 3);
-    for (size_t j = 0; j < n * 3; ++j) {
-      R[j] = 0.25f * (c[0][j] + c[1][j] + c[2][j] + c[3][j]);
-      dRdu[j] = 0.5f * ((c[1][j] - c[0][j]) + (c[3][j] - c[2][j]));
-      dRdv[j] = 0.5f * ((c[2][j] - c[0][j]) + (c[3][j] - c[1][j]));
-    }
-  } else {
-    R = tripleValues(M, call.positional[0]);
-    tripleDifferences(M, call.positional[0], dRdu, dRdv);
-  }
+  tripleAndSides(M, call, n, R, dRdu, dRdv);
   const Register& D = M.program().regs[size_t(in.dst)];
   const size_t count = D.varying ? n : 1;
   std::vector<float> out(n * size_t(call.components), 0.0f);
@@ -288,19 +295,7 @@ void gShadow(Machine& M, const Instruction& in, const Mask& m) {
   // Current (camera) space to world.
   const glm::dmat4 worldFromCamera = glm::inverse(M.env().cameraFromWorld);
   std::vector<float> P, dPu, dPv;
-  if (call.positional.size() == 4) {
-    std::vector<float> c[4];
-    for (int k = 0; k < 4; ++k) c[k] = tripleValues(M, call.positional[size_t(k)]);
-    P.resize(n * 3), dPu.resize(n * 3), dPv.resize(n * 3);
-    for (size_t j = 0; j < n * 3; ++j) {
-      P[j] = 0.25f * (c[0][j] + c[1][j] + c[2][j] + c[3][j]);
-      dPu[j] = 0.5f * ((c[1][j] - c[0][j]) + (c[3][j] - c[2][j]));
-      dPv[j] = 0.5f * ((c[2][j] - c[0][j]) + (c[3][j] - c[1][j]));
-    }
-  } else {
-    P = tripleValues(M, call.positional[0]);
-    tripleDifferences(M, call.positional[0], dPu, dPv);
-  }
+  tripleAndSides(M, call, n, P, dPu, dPv);
   const Register& D = M.program().regs[size_t(in.dst)];
   const size_t count = D.varying ? n : 1;
   std::vector<float> out(n, 0.0f);
