@@ -121,6 +121,7 @@ void RiContext::worldBegin(RequestArgs& args) {
   // The world's textures: a new cache, so a map made since the last frame is read anew.
   textures_ = makeTextureContext(args.loc());
   repellerGrounds_.clear();
+  shadersFound_.clear();  // a shader compiled since the last frame is read anew
   inWorld_ = true;
   surfaces_.clear();
   instancedRequests_ = 0;
@@ -168,6 +169,7 @@ void RiContext::endBlock(RequestArgs& args, BlockKind kind) {
 }
 
 void RiContext::finishWorld(const FileLoc& loc) {
+  shadersFound_.clear();  // those of the world, not of the next frame's options
   Scene scene;
   scene.options = options_;
   scene.frameNumber = frameNumber_;

@@ -106,7 +106,7 @@ class RiContext : public RequestHandler {
   size_t openBlockCount() const;
   // Where Surface and LightSource read Shading Language shaders (not owned;
   // null: the local disk).
-  void setShaderFiles(sl::ShaderFiles* files) { shaderFiles_ = files; }
+  void setShaderFiles(sl::ShaderFiles* files) { shaderFiles_ = files, shadersFound_.clear(); }
   // Where shaders read texture files (null: the local disk).
   void setTextureFiles(std::shared_ptr<TextureFiles> files) { textureFiles_ = std::move(files); }
   // Where the Make* requests read and write (null: the local disk, made at
@@ -332,6 +332,9 @@ class RiContext : public RequestHandler {
   TextureNameObserver textureNames_;
   mutable std::shared_ptr<TextureContext> textures_;  // of the current world
   std::map<std::string, std::shared_ptr<const RepellerGround>> repellerGrounds_;  // of the current world
+  // Of the current world: each shader name is looked for on the search path
+  // once, not at each of the thousands of requests that name it.
+  std::map<std::string, std::optional<sl::FoundShader>> shadersFound_;
   FrameHandler onWorldEnd_;
   RiLimits limits_;
   DeclarationTable declarations_;

@@ -20,13 +20,12 @@ namespace reyes {
 
 namespace {
 
-// The compiled shader `name` of `kind` ("surface", "light"), or nullopt when
-// none is on the search path. The standard library comes last even when the
-// search path leaves "@" out, so that its shaders are always there. A shader
-// that does not compile, or is of another kind, fails the request with the
-// compiler's message.
-std::optional<sl::FoundShader> findSlShader(const std::string& name, const std::string& kind,
-                                            const std::string& searchPath, sl::ShaderFiles* files,
+// The compiled shader `name`, or nullopt when none is on the search path.
+// The standard library comes last even when the search path leaves "@" out,
+// so that its shaders are always there. A shader that does not compile fails
+// the request with the compiler's message.
+std::optional<sl::FoundShader> findSlShader(const std::string& name, const std::string& searchPath,
+                                            sl::ShaderFiles* files,
                                             const FileLoc& at, RequestArgs& args) {
   stdlib::StandardShaderFiles withStandard(files);
   std::optional<sl::FoundShader> found;
@@ -37,9 +36,6 @@ std::optional<sl::FoundShader> findSlShader(const std::string& name, const std::
   }
   if (!found)
     if (auto program = stdlib::standardShader(name)) found = sl::FoundShader{program, stdlib::standardShaderPath(name)};
-  if (found && found->program->kind != kind)
-    args.fail(at, "shader " + quote(name) + " (" + found->path + ") is a " + found->program->kind + " shader, not a " +
-                      kind + " shader");
   return found;
 }
 
@@ -73,7 +69,17 @@ DeclarationTable declarationsOf(const sl::Program& program) {
 
 ParamList RiContext::shaderParams(RequestArgs& args, const std::string& name, const std::string& kind,
                                   const FileLoc& at, std::optional<sl::FoundShader>& found) {
-  found = findSlShader(name, kind, options_.shaderSearchPath, shaderFiles_, at, args);
+  // The same name, search path and RIB file find the same shader.
+  std::string key = name + '\0' + options_.shaderSearchPath + '\0' + (at.file ? *at.file : std::string());
+  auto known = shadersFound_.find(key);
+  if (known == shadersFound_.end()) {
+    std::optional<sl::FoundShader> lookedUp = findSlShader(name, options_.shaderSearchPath, shaderFiles_, at, args);
+    known = shadersFound_.emplace(std::move(key), std::move(lookedUp)).first;
+  }
+  found = known->second;
+  if (found && found->program->kind != kind)
+    args.fail(at, "shader " + quote(name) + " (" + found->path + ") is a " + found->program->kind + " shader, not a " +
+                      kind + " shader");
   if (!found || !args.hasUndeclaredParams()) return args.params();
   const DeclarationTable declared = declarationsOf(*found->program);
   return args.params(UndeclaredParams::WarnAndSkip, &declared);

@@ -87,5 +87,57 @@ TEST(StandardShaderRequests, ParameterErrorsNameTheFileLineAndColumn) {
   }
 }
 
+// Thousands of Surface requests naming one shader look for it once per world:
+// each lookup tries the directories of the search path and parses the file.
+TEST(StandardShaderRequests, AWorldLooksForEachShaderNameOnce) {
+  struct CountingShaderFiles : NoShaderFiles {
+    int reads = 0;
+    std::optional<std::string> readCompiled(const std::string&) override {
+      ++reads;
+      return std::nullopt;
+    }
+  };
+  DiagnosticSink sink;
+  CountingShaderFiles counting;
+  std::vector<Scene> scenes;
+  RiContext ri(sink, [&](Scene& s) { scenes.push_back(std::move(s)); });
+  ri.setShaderFiles(&counting);
+  std::string world = "WorldBegin\n";
+  for (int i = 0; i < 50; ++i) world += "AttributeBegin\nSurface \"plastic\" \"Kd\" 0.5\nSphere 1 -1 1 360\nAttributeEnd\n";
+  world += "WorldEnd\n";
+  MemoryFileSystem files;
+  parseRibString("FrameBegin 1\n" + world + "FrameEnd\nFrameBegin 2\n" + world + "FrameEnd\n", "t.rib", ri, sink, files);
+  EXPECT_TRUE(sink.all().empty()) << sink.all().front().format();
+  ASSERT_EQ(scenes.size(), 2u);
+  EXPECT_EQ(scenes[1].surfaces.size(), 50u);
+  for (const Scene& scene : scenes)
+    for (const auto& surface : scene.surfaces) EXPECT_EQ(surface->attributes().surface->name(), "plastic");
+  // One read of the RIB directory's plastic.slb per world (the standard
+  // library's comes from the program itself).
+  EXPECT_EQ(counting.reads, 2);
+}
+
+// A shader rewritten between two frames is read anew by the second.
+TEST(StandardShaderRequests, AShaderChangedBetweenFramesIsReadAgain) {
+  const auto dir = std::filesystem::temp_directory_path() / ("reyes_ri_reread_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  auto writeShader = [&](const std::string& param) {
+    std::ofstream(dir / "mine.sl") << "surface mine(float " << param << " = 1;) {\n  Oi = Os;\n  Ci = Cs;\n}\n";
+  };
+  const std::string rib = (dir / "scene.rib").string();
+  DiagnosticSink sink;
+  RiContext ri(sink, [](Scene&) {});
+  LocalFileSystem disk;
+  for (const std::string param : {"first", "second"}) {
+    writeShader(param);
+    std::filesystem::remove(dir / "mine.slb");
+    std::ofstream(rib) << "WorldBegin\nSurface \"mine\" \"" << param << "\" [2]\nSphere 1 -1 1 360\nWorldEnd\n";
+    parseRibFile(rib, ri, sink, disk);
+    // A parameter of the shader as it was then: no "undeclared" warning.
+    EXPECT_TRUE(sink.all().empty()) << param << ": " << sink.all().front().format();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace reyes
