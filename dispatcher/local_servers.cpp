@@ -12,6 +12,8 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "core/stdlib/standard_library.h"
+
 namespace reyes::farm {
 
 namespace {
@@ -46,6 +48,9 @@ namespace {
 
 LocalServers::LocalServers(int count, const ServerOptions& options) {
   const pid_t parent = getpid();
+  // Made once, here, the shader every graphics state starts with is
+  // inherited by every server instead of being made again by each.
+  stdlib::defaultSurface();
   std::cout << std::flush;
   std::cerr << std::flush;
   for (int i = 0; i < count; ++i) {

@@ -1,6 +1,6 @@
 #pragma once
 // --local N: render servers on this machine. Each is a fork of the
-// dispatcher, made before it has any thread or ZeroMQ context, that runs the
+// dispatcher, made before it has any thread or ZeroMQ socket, that runs the
 // reyes-server code (server/render_server.h): no second program to load and
 // link, so a short frame pays for one process start-up, not two. They die
 // with the dispatcher, even when it is killed (PR_SET_PDEATHSIG), and are
@@ -11,6 +11,8 @@
 #include <cstddef>
 #include <string>
 #include <vector>
+
+#include <zmq.hpp>
 
 #include "server/render_server.h"
 
@@ -30,6 +32,12 @@ class LocalServers {
   void connect(const std::string& endpoint);
 
  private:
+  // Made before the forks and never used: ZeroMQ's first context in a
+  // process initialises its transports (OpenPGM looks its protocol up
+  // through NSS, trying libraries that are not there); a server inherits
+  // that, so its own context starts at once. It has no thread or socket
+  // until one is made, so forking with it is safe.
+  zmq::context_t initialised_;
   std::vector<pid_t> pids_;
   std::vector<int> endpointPipes_;  // the write end of each server's pipe, until connect()
 };

@@ -9,6 +9,9 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <mutex>
+#include <string_view>
+#include <unordered_map>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -873,14 +876,28 @@ const std::vector<Builtin>& builtins() {
   return table;
 }
 
+// Each signature is found in the table once, on its first lookup: indexing
+// all of the table's thousands of signatures (printf's and format's argument
+// lists are most of them) cost every process a millisecond at start-up,
+// for the handful a frame's shaders call.
 const Builtin* findBuiltin(const std::string& signature) {
-  static const std::map<std::string, const Builtin*> index = [] {
-    std::map<std::string, const Builtin*> m;
-    for (const Builtin& b : builtins()) m.emplace(b.signature(), &b);
-    return m;
-  }();
-  auto it = index.find(signature);
-  return it == index.end() ? nullptr : it->second;
+  static std::mutex mutex;
+  static std::unordered_map<std::string, const Builtin*> found;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (auto it = found.find(signature); it != found.end()) return it->second;
+  const size_t open = signature.find('(');
+  const Builtin* match = nullptr;
+  if (open != std::string::npos && signature.back() == ')') {
+    const std::string_view name(signature.data(), open);
+    const std::string_view args(signature.data() + open + 1, signature.size() - open - 2);
+    for (const Builtin& b : builtins())
+      if (b.name == name && b.args == args) {
+        match = &b;  // the first of the same signature, as the compiler picks
+        break;
+      }
+  }
+  found.emplace(signature, match);
+  return match;
 }
 
 bool writesWholeResult(const Builtin& b) {
