@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/io/coalesced_file.h"
 #include "core/io/image_file_module.h"
 
 namespace reyes {
@@ -82,9 +83,22 @@ void compressZip(libdeflate_compressor* compressor, const std::vector<uint8_t>& 
 
 class Writer final : public ImageFileWriter {
  public:
-  Writer(const std::string& path, const ImageFileSpec& s, int threads) : spec_(s), threads_(std::max(1, threads)) {
+  Writer(const std::string& path, const ImageFileSpec& s, int threads)
+      : spec_(s), threads_(std::max(1, threads)), file_(path) {
+    if (!file_.error().empty()) {
+      fail(file_.error());
+      return;
+    }
     exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
     init.user_data = this;
+    // The file is ours: its writes are gathered (core/io/coalesced_file.h).
+    init.write_fn = [](exr_const_context_t ctxt, void* self, const void* buffer, uint64_t size, uint64_t offset,
+                       exr_stream_error_func_ptr_t error) -> int64_t {
+      CoalescedFile& file = static_cast<Writer*>(self)->file_;
+      if (file.write(buffer, size, offset)) return int64_t(size);
+      error(ctxt, EXR_ERR_WRITE_IO, "%s", file.error().c_str());
+      return -1;
+    };
     init.error_handler_fn = [](exr_const_context_t ctxt, exr_result_t code, const char* message) {
       void* self = nullptr;
       exr_get_user_data(ctxt, &self);
@@ -123,6 +137,7 @@ class Writer final : public ImageFileWriter {
 
   ~Writer() override {
     if (ctxt_) exr_finish(&ctxt_);
+    file_.close();
   }
 
   bool writeScanlines(int y0, int y1, PixelStorage type, const void* data) override {
@@ -155,6 +170,7 @@ class Writer final : public ImageFileWriter {
     writeChunks(true);
     const exr_result_t result = exr_finish(&ctxt_);
     ctxt_ = nullptr;
+    if (!file_.close()) fail(file_.error());
     return check(result) && error_.empty();
   }
 
@@ -259,6 +275,7 @@ class Writer final : public ImageFileWriter {
   };
   ImageFileSpec spec_;
   int threads_;
+  CoalescedFile file_;
   std::vector<std::unique_ptr<libdeflate_compressor, FreeCompressor>> compressors_;
   struct Scratch {
     std::vector<uint8_t> split, delta, out;
