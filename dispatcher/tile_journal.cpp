@@ -16,14 +16,16 @@ namespace {
 constexpr char kMagic[4] = {'R', 'T', 'J', '1'};
 constexpr uint32_t kMaxRecordBytes = uint32_t(kMaxDispatcherMessageBytes);
 
-void putU32(std::string& out, uint32_t v) {
-  for (int i = 0; i < 4; ++i) out += char((v >> (8 * i)) & 0xFF);
+template <typename Bytes>
+void putU32(Bytes& out, uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(char((v >> (8 * i)) & 0xFF));
 }
 uint32_t crc32Of(const char* data, size_t size) {
   // The CRC-32 of zlib and gzip; libdeflate's runs several times faster.
   return libdeflate_crc32(0, data, size);
 }
-void writeAll(int fd, const std::string& bytes, const std::string& path) {
+template <typename Bytes>
+void writeAll(int fd, const Bytes& bytes, const std::string& path) {
   size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
@@ -58,7 +60,7 @@ void TileJournal::add(const wire::JournalRecord& record) {
   // Serialized in place, after its magic and length: a tile's bytes are
   // copied once, into the journal's buffer.
   const size_t size = record.ByteSizeLong();
-  pending_.append(kMagic, 4);
+  pending_.insert(pending_.end(), kMagic, kMagic + 4);
   putU32(pending_, uint32_t(size));
   const size_t at = pending_.size();
   pending_.resize(at + size);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "farm/protocol.h"
+#include "core/util/default_init_allocator.h"
 
 namespace reyes::farm {
 
@@ -45,7 +46,7 @@ class TileJournal {
   std::string path_;
   bool sync_;
   int fd_ = -1;
-  std::string pending_;                       // records appended since the last flush
+  UninitializedVector<char> pending_;         // records appended since the last flush
   std::vector<wire::JournalRecord> written_;  // frames written, kept across frameWritten()
   void add(const wire::JournalRecord& record);
 };

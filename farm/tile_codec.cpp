@@ -18,11 +18,11 @@ void rectToWire(const PixelRect& r, wire::Rect* out) {
 
 PixelRect rectFromWire(const wire::Rect& r) { return {r.x0(), r.y0(), r.x1(), r.y1()}; }
 
-std::string floatBytes(const std::vector<float>& v) {
+std::string floatBytes(const UninitializedVector<float>& v) {
   return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(float));
 }
 
-bool floatsFromBytes(const std::string& bytes, size_t count, std::vector<float>* out) {
+bool floatsFromBytes(const std::string& bytes, size_t count, UninitializedVector<float>* out) {
   if (bytes.size() != count * sizeof(float)) return false;
   out->resize(count);
   if (count) std::memcpy(out->data(), bytes.data(), bytes.size());

@@ -25,12 +25,19 @@ constexpr size_t kMaxQueuedChunks = 8;
 // The display's channels over rows [y0, y1) of the crop.
 ImageBuffer channelsFor(const std::vector<std::string>& channels, const PixelRect& crop, int xres, int yres, int y0,
                         int y1, const float* rgba, const float* depth) {
-  ImageBuffer out(crop.width(), y1 - y0, channels);
+  ImageBuffer out;
+  out.width = crop.width(), out.height = y1 - y0;
+  out.channels = channels;
   out.x = crop.x0;
   out.y = y0;
   out.fullWidth = xres;
   out.fullHeight = yres;
   const size_t pixels = size_t(out.width) * size_t(out.height);
+  if (channels == std::vector<std::string>{"R", "G", "B", "A"}) {  // the usual: a copy
+    out.pixels.assign(rgba, rgba + pixels * 4);
+    return out;
+  }
+  out.pixels.resize(pixels * channels.size());
   for (size_t c = 0; c < channels.size(); ++c) {
     const std::string& name = channels[c];
     const int k = name == "R" ? 0 : name == "G" ? 1 : name == "B" ? 2 : name == "A" ? 3 : -1;

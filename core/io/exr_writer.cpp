@@ -23,6 +23,7 @@
 
 #include "core/io/coalesced_file.h"
 #include "core/io/image_file_module.h"
+#include "core/util/default_init_allocator.h"
 
 namespace reyes {
 namespace {
@@ -288,7 +289,7 @@ class Writer final : public ImageFileWriter {
   int32_t linesPerChunk_ = 1;
   std::vector<size_t> order_;    // the caller's channel index of each file channel
   size_t lineBytes_ = 0;         // one packed line, every channel
-  std::vector<uint8_t> pending_;  // packed lines not yet written
+  UninitializedVector<uint8_t> pending_;  // packed lines not yet written (grown without zeroing)
   int pendingLines_ = 0;
   int nextChunk_ = 0;  // first line of the next chunk to write
   std::string error_;

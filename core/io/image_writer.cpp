@@ -9,6 +9,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/image_file_module.h"
 #include "core/io/quantize.h"
+#include "core/util/default_init_allocator.h"
 #include "core/util/diagnostics.h"
 #include "core/util/quote.h"
 
@@ -60,7 +61,8 @@ void storeAs(SampleType t, unsigned char* dst, double v) {
 // The pixels to hand to the file's writer: interleaved file channels, all of `type`.
 struct Encoded {
   SampleType type = SampleType::Float;
-  std::vector<unsigned char> data;
+  UninitializedVector<unsigned char> data;  // the converted samples, when they had to be converted
+  const void* samples = nullptr;            // what to write: data's bytes, or the image's own floats
 };
 
 // How each channel is stored in this format, and the buffer's single type.
@@ -124,12 +126,20 @@ Encoded encode(ImageFormat format, const ImageBuffer& image, const std::vector<Q
   const size_t bytes = bytesOf(L.bufferType);
   Encoded e;
   e.type = L.bufferType;
-  e.data.resize(size_t(image.width) * size_t(image.height) * n * bytes);
   const int alpha = image.channelIndex("A");
   const bool unpremultiply = format == ImageFormat::PNG && alpha >= 0;
   const bool floats = L.bufferType == SampleType::Float &&
                       std::all_of(L.channelType.begin(), L.channelType.end(),
                                   [](SampleType t) { return t == SampleType::Float; });
+  bool inOrder = n == nch;
+  for (size_t k = 0; k < n && inOrder; ++k) inOrder = L.source[k] == int(k);
+  if (floats && !unpremultiply && inOrder) {
+    // The image's floats are already what the file holds, in its order.
+    e.samples = image.pixels.data();
+    return e;
+  }
+  e.data.resize(size_t(image.width) * size_t(image.height) * n * bytes);
+  e.samples = e.data.data();
   if (floats && !unpremultiply) {
     // Float files (OpenEXR's, float TIFF): the values as they are, in the file's channel order.
     float* out = reinterpret_cast<float*>(e.data.data());
@@ -315,7 +325,7 @@ void ImageStream::write(const ImageBuffer& rows) {
     st.fail("rows " + std::to_string(rows.y) + " to " + std::to_string(rows.y + rows.height) +
             " do not continue the image (next row " + std::to_string(st.nextRow) + ")");
   const Encoded encoded = encode(st.format, rows, st.quantize, st.layout);
-  if (!st.writer().writeScanlines(rows.y, rows.y + rows.height, storageOf(encoded.type), encoded.data.data())) {
+  if (!st.writer().writeScanlines(rows.y, rows.y + rows.height, storageOf(encoded.type), encoded.samples)) {
     const std::string why = st.out->error();
     st.out->close();
     st.open = false;

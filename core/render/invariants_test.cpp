@@ -125,8 +125,8 @@ TEST(Invariants, ABucketAskedForAgainGivesTheSameTileFromASceneThatKeepsItsPiece
 }
 
 template <class T>
-bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+bool sameBits(const T& a, const T& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(typename T::value_type)) == 0;
 }
 
 TEST(Invariants, AnEmptyBucketsTileIsBitForBitTheTileOfAHiderThatSawNothing) {
