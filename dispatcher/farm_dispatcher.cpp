@@ -354,7 +354,11 @@ void Dispatcher::handleHello(const std::string& identity, const wire::Hello& hel
   }
   tally.record.threads = int(hello.threads());
   tally.last = hello.counters();
-  link.requestsReceived = hello.credit().requests_received();
+  // What the server has received on this connection counts as sent: the
+  // credit it reports from now on is measured from there (a second hello
+  // on the connection would otherwise claim more than was ever sent, and
+  // takeCounters() would never take its credit again).
+  link.requestsSent = link.requestsReceived = hello.credit().requests_received();
   link.setFreeSlots(hello.credit().free_slots());
   links_.emplace(identity, link);
   tally.record.bytesReceived += hello.ByteSizeLong();

@@ -344,11 +344,22 @@ def fields(data):
             raise ValueError(f"wire type {kind}")
 
 
-def hello_claiming(name, threads, free_slots, version=2):
+def credit_message(free_slots, requests_received=0):
+    """A Credit: what a server has received on its connection and can take more."""
+    received = varint(1 << 3) + varint(requests_received) if requests_received else b""
+    return received + varint(2 << 3) + varint(free_slots)
+
+
+def hello_claiming(name, threads, free_slots, version=2, requests_received=0):
     """An Envelope with a Hello (protocol version 2's field numbers) claiming `free_slots`."""
-    credit = varint(2 << 3) + varint(free_slots)
-    hello = field(1, name.encode()) + varint(2 << 3) + varint(threads) + field(3, credit)
+    hello = field(1, name.encode()) + varint(2 << 3) + varint(threads) + field(
+        3, credit_message(free_slots, requests_received))
     return varint(1 << 3) + varint(version) + field(2, hello)
+
+
+def heartbeat_claiming(free_slots, requests_received, version=2):
+    """An Envelope with a Heartbeat whose Credit reports `requests_received`."""
+    return varint(1 << 3) + varint(version) + field(9, field(1, credit_message(free_slots, requests_received)))
 
 
 def varints(data):
@@ -1546,6 +1557,43 @@ class BadInput(FarmCase):
         self.assertGreater(len(asked), 0, d.text())
         self.assertLessEqual(len(asked), 16, "16 bucket slots per thread, whatever the server claims")
         self.server(endpoint)  # takes over when the greedy one misses its heartbeats
+        self.assertEqual(d.wait(), 0, d.text())
+        same_pixels(self, ref, out)
+
+    def test_a_second_hello_on_a_connection_restarts_its_credit_from_what_it_received(self):
+        # A server that says hello again on the same connection (it lost
+        # what it held) reports the requests it has received there; the
+        # dispatcher grants its free slots from that count, and takes the
+        # credit its heartbeats report afterwards.
+        rib = self.write("wide.rib", WIDE)
+        ref = os.path.join(self.tmp, "ref.exr")
+        self.reyes(rib, ref)
+        out = os.path.join(self.tmp, "o.exr")
+        d, endpoint = self.dispatcher(rib, "-o", out, "--heartbeat-timeout", "2")
+        ctx = zmq.Context()
+        peer = ctx.socket(zmq.DEALER)
+        peer.setsockopt(zmq.LINGER, 0)
+        peer.connect(endpoint)
+
+        def buckets_within(seconds):
+            got = []
+            deadline = time.time() + seconds
+            while time.time() < deadline:
+                if peer.poll(50):
+                    got += requested_buckets(peer.recv())
+            return got
+
+        peer.send(hello_claiming("again:1", threads=1, free_slots=2))
+        first = buckets_within(0.6)
+        self.assertEqual(len(first), 2, d.text())
+        peer.send(hello_claiming("again:1", threads=1, free_slots=2, requests_received=2))
+        second = buckets_within(0.6)
+        self.assertEqual(len(second), 2, "two free slots after the second hello, not more: " + d.text())
+        peer.send(heartbeat_claiming(free_slots=2, requests_received=4))
+        third = buckets_within(0.6)
+        self.assertEqual(len(third), 2, "the heartbeat's credit is taken: " + d.text())
+        ctx.destroy(linger=0)
+        self.server(endpoint)  # takes over when the fake one misses its heartbeats
         self.assertEqual(d.wait(), 0, d.text())
         same_pixels(self, ref, out)
 
