@@ -8,6 +8,7 @@ target_link_libraries(reyes_dispatch_lib PUBLIC reyes_farm reyes_output reyes_pr
 
 add_executable(reyes-dispatch main.cpp)
 target_link_libraries(reyes-dispatch PRIVATE reyes_dispatch_lib CLI11::CLI11)
+reyes_program(reyes-dispatch)
 
 add_executable(reyes-keygen keygen_main.cpp)
 target_link_libraries(reyes-keygen PRIVATE reyes_farm)

@@ -3,4 +3,5 @@ add_library(reyes_server_lib STATIC file_fetcher.cpp frame_feed.cpp render_serve
 target_link_libraries(reyes_server_lib PUBLIC reyes_farm PRIVATE TBB::tbb Threads::Threads)
 
 add_executable(reyes-server main.cpp)
+reyes_program(reyes-server)
 target_link_libraries(reyes-server PRIVATE reyes_server_lib CLI11::CLI11)

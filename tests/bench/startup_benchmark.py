@@ -10,8 +10,11 @@ start-up is most of the time. This times the whole command on one core
 - `reyes --help`, the floor of any run, and /bin/true, the floor of any
   process on this machine;
 
-for `reyes --threads 1` and `reyes-dispatch --local 1` (whose local server
-is a second process). The goal: an empty 64x64 frame in at most 0.015 s
+for `reyes --threads 1`, `reyes-dispatch --local 1` (whose local server is
+a second process) and `reyes-dispatch --listen` served by a persistent
+`reyes-server` started once, pinned to the same core (a farm of short
+frames, one dispatcher per frame, run back to back: the wall time includes
+the server's work on the core, the CPU time is the dispatcher's alone). The goal: an empty 64x64 frame in at most 0.015 s
 (openRender's time; Aqsis takes 0.025 s). It also counts the shared
 libraries each run loads (LD_DEBUG=files, one extra run).
 
@@ -27,6 +30,7 @@ import json
 import os
 import re
 import shutil
+import socket
 import statistics
 import subprocess
 import sys
@@ -69,14 +73,38 @@ WorldEnd
 # (name, scene, output extension or None for --help)
 CASES = [("help", None, None), ("empty 64x64 .exr", EMPTY, "exr"), ("empty 64x64 .tif", EMPTY, "tif"),
          ("empty 64x64 .png", EMPTY, "png"), ("small 256x256 .exr", SMALL, "exr")]
+PERSISTENT = "reyes-dispatch, persistent server"
 PROGRAMS = [("reyes --threads 1", "reyes", ["--threads", "1"]),
-            ("reyes-dispatch --local 1", "reyes-dispatch", ["--local", "1"])]
+            ("reyes-dispatch --local 1", "reyes-dispatch", ["--local", "1"]),
+            (PERSISTENT, "reyes-dispatch", ["--listen"])]  # + the server's endpoint
 
 
-def command(bin_dir, program, flags, rib, out):
+def command(bin_dir, program, flags, rib, out, endpoint=None):
     if rib is None:
         return [os.path.join(bin_dir, program), "--help"]
+    if flags == ["--listen"]:
+        flags = ["--listen", endpoint]
     return [os.path.join(bin_dir, program), rib, "-o", out, *flags, "-q"]
+
+
+def cases_of(prog_label):
+    """A persistent server's dispatcher is the --local one's for --help."""
+    return [c for c in CASES if not (prog_label == PERSISTENT and c[1] is None)]
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def start_persistent_server(bin_dir):
+    """A reyes-server on this benchmark's core that serves each dispatcher in turn."""
+    endpoint = f"tcp://127.0.0.1:{free_port()}"
+    server = subprocess.Popen(process_timing.one_core() + [os.path.join(bin_dir, "reyes-server"), "--connect", endpoint,
+                                                           "--threads", "1", "--quiet"],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return server, endpoint
 
 
 def libraries_loaded(cmd):
@@ -97,36 +125,52 @@ def measure(builds, runs, work):
                 f.write(scene)
     samples = {}
     floor = []
-    for _ in range(runs):
-        t = process_timing.run([shutil.which("true")])
-        floor.append((t.wall, t.cpu))
+    servers = {label: start_persistent_server(bin_dir) for label, bin_dir in builds}
+    try:
+        for _ in range(runs):
+            t = process_timing.run([shutil.which("true")])
+            floor.append((t.wall, t.cpu))
+            for label, bin_dir in builds:
+                for prog_label, program, flags in PROGRAMS:
+                    if prog_label == PERSISTENT:
+                        # One dispatcher after another, as a farm of short frames
+                        # runs them: a first, unrecorded frame starts the sequence
+                        # (the server has been backing off its reconnects since the
+                        # last one, a round ago).
+                        process_timing.run(command(bin_dir, program, flags, ribs[CASES[1][0]],
+                                                   os.path.join(work, "out.exr"), servers[label][1]),
+                                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                    for name, scene, ext in cases_of(prog_label):
+                        out = os.path.join(work, f"out.{ext}")
+                        cmd = command(bin_dir, program, flags, ribs.get(name), out, servers[label][1])
+                        t = process_timing.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                        samples.setdefault((label, prog_label, name), []).append((t.wall, t.cpu))
+        rows = [{"build": "", "program": "/bin/true", "case": "the floor of any process", "libraries": 1,
+                 "wall_seconds": statistics.median(w for w, _ in floor), "cpu_seconds": statistics.median(c for _, c in floor),
+                 "runs_wall_seconds": [w for w, _ in floor]}]
         for label, bin_dir in builds:
             for prog_label, program, flags in PROGRAMS:
-                for name, scene, ext in CASES:
-                    out = os.path.join(work, f"out.{ext}")
-                    cmd = command(bin_dir, program, flags, ribs.get(name), out)
-                    t = process_timing.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-                    samples.setdefault((label, prog_label, name), []).append((t.wall, t.cpu))
-    rows = [{"build": "", "program": "/bin/true", "case": "the floor of any process", "libraries": 1,
-             "wall_seconds": statistics.median(w for w, _ in floor), "cpu_seconds": statistics.median(c for _, c in floor),
-             "runs_wall_seconds": [w for w, _ in floor]}]
-    for label, bin_dir in builds:
-        for prog_label, program, flags in PROGRAMS:
-            for name, scene, ext in CASES:
-                s = samples[(label, prog_label, name)]
-                cmd = command(bin_dir, program, flags, ribs.get(name), os.path.join(work, f"out.{ext}"))
-                rows.append({"build": label, "program": prog_label, "case": name,
-                             "wall_seconds": statistics.median(w for w, _ in s),
-                             "cpu_seconds": statistics.median(c for _, c in s),
-                             "runs_wall_seconds": [w for w, _ in s], "libraries": libraries_loaded(cmd)})
-    return rows
+                for name, scene, ext in cases_of(prog_label):
+                    s = samples[(label, prog_label, name)]
+                    cmd = command(bin_dir, program, flags, ribs.get(name), os.path.join(work, f"out.{ext}"),
+                                  servers[label][1])
+                    rows.append({"build": label, "program": prog_label, "case": name,
+                                 "wall_seconds": statistics.median(w for w, _ in s),
+                                 "cpu_seconds": statistics.median(c for _, c in s),
+                                 "runs_wall_seconds": [w for w, _ in s], "libraries": libraries_loaded(cmd)})
+        return rows
+    finally:
+        for server, _ in servers.values():
+            server.kill()
+            server.wait()
 
 
 def markdown(report):
     lines = ["# Start-up: small frames, whole process on one core", "",
              f"`python3 tests/bench/startup_benchmark.py --runs {report['runs']}`: each command confined to one "
              f"core (`taskset -c N`), median of {report['runs']} runs taken in rounds; wall and CPU seconds "
-             "(user + system, the local server included) of the whole process; libraries: shared objects loaded "
+             "(user + system, the local server included; a persistent server's is not) of the whole process; "
+             "libraries: shared objects the program loaded "
              f"(LD_DEBUG=files). 1-minute load average at the start: {report['load_average_before']:.2f}.", ""]
     floor = report["rows"][0]
     lines += [f"The floor of any process here, `taskset -c N /bin/true`: {floor['wall_seconds']:.4f} s wall, "
@@ -165,7 +209,7 @@ def main():
     if args.compare:
         builds.append((args.compare, os.path.join(args.compare, "bin")))
     for _, bin_dir in builds:
-        for _, program, _ in PROGRAMS:
+        for program in [p for _, p, _ in PROGRAMS] + ["reyes-server"]:
             if not os.access(os.path.join(bin_dir, program), os.X_OK):
                 sys.exit(f"startup_benchmark: no {os.path.join(bin_dir, program)}; build first")
     os.makedirs(args.out, exist_ok=True)
