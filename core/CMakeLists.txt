@@ -118,7 +118,7 @@ endfunction()
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(TIFF REQUIRED)
 find_package(PNG REQUIRED)
-reyes_image_file_module(exr io/coalesced_file.cpp)
+reyes_image_file_module(exr io/coalesced_file.cpp util/usable_cores.cpp)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 # Only OpenEXR's C library (and Imath's header-only float-to-half).
 target_link_libraries(reyes_exr PRIVATE OpenEXR::OpenEXRCore PkgConfig::DEFLATE)

@@ -29,6 +29,7 @@
 #include "farm/tile_codec.h"
 #include "farm/zap_authenticator.h"
 #include "reyes/progress_bar.h"
+#include "core/util/usable_cores.h"
 
 namespace reyes::farm {
 
@@ -638,7 +639,7 @@ int Dispatcher::run() {
     // power cut left short.
     setImageSync(options_.syncImages);
     // The image is encoded on the cores local servers leave free.
-    const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+    const int cores = usableCores();
     setImageEncodeThreads(cores - options_.localServers * std::max(1, options_.serverThreads));
     if (localServers_) localServers_->connect(localEndpoint_);
     {

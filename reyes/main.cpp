@@ -20,6 +20,7 @@
 #include "core/rib/filesystem.h"
 #include "core/rib/parser.h"
 #include "reyes/progress_bar.h"
+#include "core/util/usable_cores.h"
 
 namespace {
 
@@ -81,8 +82,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   const auto wallStart = Clock::now();
-  if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
-  reyes::setImageEncodeThreads(int(std::thread::hardware_concurrency()) - threads);
+  const int cores = reyes::usableCores();
+  if (threads <= 0) threads = cores;
+  reyes::setImageEncodeThreads(cores - threads);
   reyes::setImageSync(syncImages);
 
   reyes::DiagnosticSink sink([quiet](const reyes::Diagnostic& d) {

@@ -24,6 +24,7 @@
 #include "farm/tile_codec.h"
 #include "server/file_fetcher.h"
 #include "server/scene_store.h"
+#include "core/util/usable_cores.h"
 
 namespace reyes::farm {
 
@@ -64,7 +65,7 @@ class RenderServer {
   explicit RenderServer(const ServerOptions& options)
       : options_(options),
         threads_(int(std::min(kMaxServerThreads, options.threads > 0 ? uint32_t(options.threads)
-                                                                      : std::max(1u, std::thread::hardware_concurrency())))),
+                                                                      : uint32_t(usableCores())))),
         slots_(int(kBucketSlotsPerThread) * threads_),
         name_(hostAndPid()),
         // Render threads wake the main thread to send their questions. An

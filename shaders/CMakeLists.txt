@@ -31,3 +31,7 @@ list(FILTER stdlib_code EXCLUDE REGEX "_test\\.cpp$")
 add_library(reyes_stdlib STATIC ${stdlib_code} ${embedded})
 target_include_directories(reyes_stdlib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reyes_stdlib PUBLIC reyes_sl)
+# The .slb files are made by reyes_stdlib_shaders alone, before this target:
+# two targets sharing their rules would run reyes-slc for one file twice at
+# once in a parallel build, and one of the two writes fails.
+add_dependencies(reyes_stdlib reyes_stdlib_shaders)

@@ -24,6 +24,7 @@
 #include "core/io/coalesced_file.h"
 #include "core/io/image_file_module.h"
 #include "core/util/default_init_allocator.h"
+#include "core/util/usable_cores.h"
 
 namespace reyes {
 namespace {
@@ -302,7 +303,7 @@ class Module final : public ImageFileModule {
   std::unique_ptr<ImageFileWriter> open(ImageFormat, const std::string& path, const ImageFileSpec& spec,
                                         std::string* error) override {
     // OpenImageIO's default too: one thread per core.
-    const int threads = threads_ > 0 ? threads_ : int(std::thread::hardware_concurrency());
+    const int threads = threads_ > 0 ? threads_ : usableCores();
     auto writer = std::make_unique<Writer>(path, spec, threads);
     if (!writer->error().empty()) {
       *error = path + ": " + writer->error();

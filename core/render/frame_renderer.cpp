@@ -1,6 +1,7 @@
 #include "core/render/frame_renderer.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
 #include <atomic>
@@ -11,6 +12,7 @@
 
 #include "core/render/prepared_scene.h"
 #include "core/texture/texture_context.h"
+#include "core/util/usable_cores.h"
 
 namespace reyes {
 
@@ -23,7 +25,7 @@ void renderBuckets(const Scene& scene, const FrameContext& frame, const RenderSe
   const int buckets = frame.layout.count();
   Film& film = makeFilm(buckets);
 
-  int threads = settings.threads > 0 ? settings.threads : int(std::thread::hardware_concurrency());
+  int threads = settings.threads > 0 ? settings.threads : usableCores();
   threads = std::max(1, std::min(threads, std::max(1, buckets)));
 
   // Workers take buckets in index order, so the Film's waiting tiles and the
@@ -47,6 +49,9 @@ void renderBuckets(const Scene& scene, const FrameContext& frame, const RenderSe
   if (threads == 1) {
     work(0);
   } else {
+    // As many as asked for, even beyond the cores this process may use
+    // (oneTBB's own limit): the user chose to oversubscribe.
+    tbb::global_control allowed(tbb::global_control::max_allowed_parallelism, size_t(threads));
     tbb::task_arena arena(threads);
     arena.execute([&] { tbb::parallel_for(0, threads, work, tbb::simple_partitioner()); });
   }

@@ -83,6 +83,24 @@ class Cli(unittest.TestCase):
             d = subprocess.run(["idiff", "-fail", "0", "-warn", "0", outputs[0], other], capture_output=True, text=True)
             self.assertEqual(d.returncode, 0, d.stdout)
 
+    def test_confined_to_one_core_it_says_nothing_and_renders_the_same(self):
+        # taskset (or a batch scheduler) leaves the process one core: by
+        # default it renders with one thread, and asked for three it still
+        # starts them, with no word from oneTBB about workers it refuses.
+        if shutil.which("taskset") is None:
+            self.skipTest("no taskset (util-linux)")
+        rib = self.write("s.rib", SMALL.format(name="x.exr", mode="rgba"))
+        outputs = []
+        for threads in ([], ["--threads", "3"]):
+            out = os.path.join(self.tmp, f"one{len(threads)}.exr")
+            r = subprocess.run(["taskset", "-c", str(min(os.sched_getaffinity(0))), os.path.join(BIN, "reyes"), rib,
+                                "-o", out, "-q", *threads], capture_output=True, text=True, timeout=300)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(r.stderr, "", "nothing on stderr with -q")
+            outputs.append(out)
+        d = subprocess.run(["idiff", "-fail", "0", "-warn", "0", *outputs], capture_output=True, text=True)
+        self.assertEqual(d.returncode, 0, d.stdout)
+
     def test_dynamic_load_plugin_renders_like_the_same_rib(self):
         # tests/plugins/spheres_plugin.c, loaded by reyes itself (which exports
         # the Ri calls), expanded on 3 render threads; the same spheres in RIB.
