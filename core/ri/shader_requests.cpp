@@ -69,14 +69,21 @@ DeclarationTable declarationsOf(const sl::Program& program) {
 
 ParamList RiContext::shaderParams(RequestArgs& args, const std::string& name, const std::string& kind,
                                   const FileLoc& at, std::optional<sl::FoundShader>& found) {
-  // The same name, search path and RIB file find the same shader.
-  std::string key = name + '\0' + options_.shaderSearchPath + '\0' + (at.file ? *at.file : std::string());
-  auto known = shadersFound_.find(key);
-  if (known == shadersFound_.end()) {
-    std::optional<sl::FoundShader> lookedUp = findSlShader(name, options_.shaderSearchPath, shaderFiles_, at, args);
-    known = shadersFound_.emplace(std::move(key), std::move(lookedUp)).first;
+  // The same name, search path and RIB file find the same shader. (A name
+  // longer than any path is not kept: no file has it, so it is looked for
+  // at no cost, and a hostile 50 MB name must not be copied once more.)
+  constexpr size_t kLongestKept = 4096;
+  if (name.size() > kLongestKept) {
+    found = findSlShader(name, options_.shaderSearchPath, shaderFiles_, at, args);
+  } else {
+    std::string key = name + '\0' + options_.shaderSearchPath + '\0' + (at.file ? *at.file : std::string());
+    auto known = shadersFound_.find(key);
+    if (known == shadersFound_.end()) {
+      std::optional<sl::FoundShader> lookedUp = findSlShader(name, options_.shaderSearchPath, shaderFiles_, at, args);
+      known = shadersFound_.emplace(std::move(key), std::move(lookedUp)).first;
+    }
+    found = known->second;
   }
-  found = known->second;
   if (found && found->program->kind != kind)
     args.fail(at, "shader " + quote(name) + " (" + found->path + ") is a " + found->program->kind + " shader, not a " +
                       kind + " shader");
