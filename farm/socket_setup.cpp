@@ -7,9 +7,11 @@ namespace reyes::farm {
 void setCommonOptions(zmq::socket_t& socket, int64_t maxMessageBytes) {
   socket.set(zmq::sockopt::linger, 0);
   socket.set(zmq::sockopt::maxmsgsize, maxMessageBytes);
-  // A server retries soon after losing its dispatcher (the next frame's
-  // dispatcher binds within milliseconds), then backs off to once a second.
-  socket.set(zmq::sockopt::reconnect_ivl, 10);
+  // A server retries at once after losing its dispatcher (the next frame's
+  // dispatcher binds within a few milliseconds), then backs off, doubling
+  // the wait to once a second. ZeroMQ adds up to one interval at random to
+  // each wait: at 10 ms a farm of short frames waited 10-20 ms a frame.
+  socket.set(zmq::sockopt::reconnect_ivl, 1);
   socket.set(zmq::sockopt::reconnect_ivl_max, 1000);
   socket.set(zmq::sockopt::sndhwm, 10000);
   socket.set(zmq::sockopt::rcvhwm, 10000);
