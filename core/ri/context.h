@@ -106,7 +106,10 @@ class RiContext : public RequestHandler {
   size_t openBlockCount() const;
   // Where Surface and LightSource read Shading Language shaders (not owned;
   // null: the local disk).
-  void setShaderFiles(sl::ShaderFiles* files) { shaderFiles_ = files, shadersFound_.clear(); }
+  void setShaderFiles(sl::ShaderFiles* files) {
+    shaderFiles_ = files;
+    shadersFound_.clear();
+  }
   // Where shaders read texture files (null: the local disk).
   void setTextureFiles(std::shared_ptr<TextureFiles> files) { textureFiles_ = std::move(files); }
   // Where the Make* requests read and write (null: the local disk, made at

@@ -896,7 +896,7 @@ const Builtin* findBuiltin(const std::string& signature) {
         break;
       }
   }
-  found.emplace(signature, match);
+  if (match) found.emplace(signature, match);  // (a program naming no builtin fails to load)
   return match;
 }
 
