@@ -720,7 +720,7 @@ int Dispatcher::run() {
 }  // namespace
 
 int runDispatch(const DispatchOptions& options) {
-  // Forked first, while this process has one thread and no ZeroMQ context;
+  // Forked first, while this process has one thread and no ZeroMQ socket;
   // stopped after the dispatcher has closed its sockets.
   std::unique_ptr<LocalServers> localServers;
   if (options.localServers > 0) {
