@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/render/micropolygon.h"
+#include "core/render/moving_quad.h"
 
 namespace reyes {
 
@@ -209,6 +210,16 @@ void BucketHider::orderByTime(size_t pixels) {
   timeOrder_.resize(samples_);
   std::vector<uint32_t> next(timeStart_.begin(), timeStart_.end() - 1);
   for (size_t s = 0; s < samples_; ++s) timeOrder_[next[slotOf(s)]++] = uint32_t(s);
+  if (!frame_.motionBlur) return;
+  slotX_.assign(samples_ + 3, 0.0f);
+  slotY_.assign(samples_ + 3, 0.0f);
+  slotTime_.assign(samples_ + 3, 0.0f);
+  for (size_t slot = 0; slot < samples_; ++slot) {
+    const uint32_t s = timeOrder_[slot];
+    slotX_[slot] = position_[s].x;
+    slotY_[slot] = position_[s].y;
+    slotTime_[slot] = table[cellSample_[s]].time;
+  }
 }
 
 float BucketHider::dissolveNumber(size_t s) const {
@@ -821,19 +832,38 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
   const bool linearSweep = moves && !lens.active && grid.keyRaster.size() == 2 && grid.keyTimes.front() == 0 &&
                            grid.keyTimes.back() == 1;
   // The times t in [0, 1] where lo + t * dlo <= hi1 and hi + t * dhi >= lo1
-  // (a sweep's extent along one axis overlapping [lo1, hi1]), widened by `pad`.
-  auto overlapTimes = [](float lo, float dlo, float hi, float dhi, float lo1, float hi1, float pad, float& t0,
-                         float& t1) {
+  // (a sweep's extent along one axis overlapping [lo1, hi1]), widened by
+  // `pad`. `invDlo`, `invDhi`: 1 / dlo and 1 / dhi, so that a row of pixels
+  // needs no division; the product differs from the quotient by an ulp, far
+  // inside the kTimePad the times are widened by, so the pixels' candidates
+  // are still every sample the bound at its time would pass.
+  auto overlapTimes = [](float lo, float dlo, float invDlo, float hi, float dhi, float invDhi, float lo1, float hi1,
+                         float pad, float& t0, float& t1) {
     t0 = 0, t1 = 1;
     const float a = hi1 + pad - lo, b = lo1 - pad - hi;  // need t * dlo <= a and t * dhi >= b
-    if (dlo > 0) t1 = std::min(t1, a / dlo);
-    else if (dlo < 0) t0 = std::max(t0, a / dlo);
+    if (dlo > 0) t1 = std::min(t1, a * invDlo);
+    else if (dlo < 0) t0 = std::max(t0, a * invDlo);
     else if (a < 0) t1 = -1;
-    if (dhi > 0) t0 = std::max(t0, b / dhi);
-    else if (dhi < 0) t1 = std::min(t1, b / dhi);
+    if (dhi > 0) t0 = std::max(t0, b * invDhi);
+    else if (dhi < 0) t1 = std::min(t1, b * invDhi);
     else if (b > 0) t1 = -1;
   };
-  auto sweepPixels = [&](const MicropolygonSweep& sw, float minZ, auto& test) {
+  using Lanes = EdgeQuad::Lanes;
+  using Mask = EdgeQuad::Mask;
+  const float* const slotX = slotX_.data();
+  const float* const slotY = slotY_.data();
+  const float* const slotTime = slotTime_.data();
+  // A linear sweep's samples in two passes, four at a time, so that the
+  // poorly predicted branch of each test becomes one per four samples: the
+  // slots of each pixel's shutter intervals against the sweep's bound at
+  // their samples' times (contiguous slots: one load each of x, y and time),
+  // into a buffer; then the buffered ones against their depth and the
+  // micropolygon at their times (MovingQuadLanes). In slot order: the same
+  // samples in the same order as one at a time, so the same image.
+  // `inside(s, p, f, positive)`: sample s inside the convex micropolygon at
+  // fraction f; `test`: the one-sample test, for a micropolygon not convex there.
+  auto sweepPixels = [&](const MicropolygonSweep& sw, float minZ, const MovingQuadLanes& quad, auto& inside,
+                         auto& test) {
     const glm::vec3 &lo = sw.lo[0], &hi = sw.hi[0], &dlo = sw.dlo[0], &dhi = sw.dhi[0];
     const float minX = lo.x + std::min(0.0f, dlo.x) - kPad, maxX = hi.x + std::max(0.0f, dhi.x) + kPad;
     const float minY = lo.y + std::min(0.0f, dlo.y) - kPad, maxY = hi.y + std::max(0.0f, dhi.y) + kPad;
@@ -842,31 +872,67 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
     const int py0 = int(std::max(minY, by0)), py1 = std::min(rect_.y1 - 1, int(maxY));
     const float n = float(intervals);
     constexpr float kTimePad = 1e-4f;  // rounding of the solved times
+    const float invDloX = 1.0f / dlo.x, invDhiX = 1.0f / dhi.x, invDloY = 1.0f / dlo.y, invDhiY = 1.0f / dhi.y;
+    constexpr int kBuffer = 64;
+    uint32_t buffer[kBuffer + 4];  // slots; four more: the last group's unused lanes
+    int count = 0;
+    auto flush = [&]() {
+      for (int k = 0; k < 4; ++k) buffer[count + k] = buffer[0];
+      for (int q = 0; q < count; q += 4) {
+        int lanes = count - q >= 4 ? 15 : (1 << (count - q)) - 1;
+        Lanes x, y, f, z;
+        uint32_t s[4];
+        for (int k = 0; k < 4; ++k) {
+          const uint32_t slot = buffer[q + k];
+          s[k] = timeOrder[slot];
+          x[k] = slotX[slot], y[k] = slotY[slot], f[k] = std::clamp(slotTime[slot], 0.0f, 1.0f);
+          z[k] = nearestZ[s[k]];
+        }
+        if (opaque) lanes &= ~laneBits(minZ >= z);
+        const MovingQuadLanes::Result r = quad.test(x, y, f, lanes);
+        for (int todo = r.inside | r.concave; todo; todo &= todo - 1) {
+          const int k = __builtin_ctz(unsigned(todo));
+          const glm::vec2 p(x[k], y[k]);
+          if ((r.concave >> k) & 1)
+            test(s[k], p, KeySpan{0, f[k]});
+          else
+            inside(s[k], p, f[k], (r.positive >> k) & 1);
+        }
+      }
+      count = 0;
+    };
     for (int py = py0; py <= py1; ++py) {
       float ty0, ty1;
-      overlapTimes(lo.y, dlo.y, hi.y, dhi.y, float(py), float(py + 1), kPad, ty0, ty1);
+      overlapTimes(lo.y, dlo.y, invDloY, hi.y, dhi.y, invDhiY, float(py), float(py + 1), kPad, ty0, ty1);
       if (ty0 > ty1) continue;
       const size_t row = size_t(py - rect_.y0) * size_t(width);
       for (int px = px0; px <= px1; ++px) {
         float tx0, tx1;
-        overlapTimes(lo.x, dlo.x, hi.x, dhi.x, float(px), float(px + 1), kPad, tx0, tx1);
+        overlapTimes(lo.x, dlo.x, invDloX, hi.x, dhi.x, invDhiX, float(px), float(px + 1), kPad, tx0, tx1);
         const float t0 = std::max(tx0, ty0) - kTimePad, t1 = std::min(tx1, ty1) + kTimePad;
         if (t0 > t1) continue;
         const int i0 = std::max(0, int(t0 * n)), i1 = std::min(intervals - 1, int(t1 * n));
-        const uint32_t* order = timeOrder + (row + size_t(px - rect_.x0)) * slots;
-        for (int interval = i0; interval <= i1; ++interval) {
-          const size_t s = order[interval];
-          if (opaque && minZ >= nearestZ[s]) continue;
-          // The sweep's bound at the sample's time (spanAt() and mayHold(), written out for one span).
-          const float t = table[cellSample[s]].time;
-          const glm::vec2 p = position[s];
-          if (p.x < lo.x + t * dlo.x - kPad || p.x > hi.x + t * dhi.x + kPad || p.y < lo.y + t * dlo.y - kPad ||
-              p.y > hi.y + t * dhi.y + kPad)
-            continue;
-          test(s, p, KeySpan{0, std::clamp(t, 0.0f, 1.0f)});
+        const size_t first = (row + size_t(px - rect_.x0)) * slots;
+        for (int g = i0; g <= i1; g += 4) {
+          // The sweep's bound at each slot's sample's time (spanAt() and
+          // mayHold(), written out for one span).
+          const size_t base = first + size_t(g);
+          Lanes x, y, t;
+          std::memcpy(&x, slotX + base, sizeof x);
+          std::memcpy(&y, slotY + base, sizeof y);
+          std::memcpy(&t, slotTime + base, sizeof t);
+          const Mask outside = (x < lo.x + t * dlo.x - kPad) | (x > hi.x + t * dhi.x + kPad) |
+                               (y < lo.y + t * dlo.y - kPad) | (y > hi.y + t * dhi.y + kPad);
+          const int bits = laneBits(((Mask{0, 1, 2, 3} + g) <= i1) & ~outside);
+          for (int k = 0; k < 4; ++k) {  // appended without a branch
+            buffer[count] = uint32_t(base) + uint32_t(k);
+            count += (bits >> k) & 1;
+          }
+          if (count > kBuffer - 4) flush();
         }
       }
     }
+    flush();
   };
 
   // A linear sweep's occlusion in time (occludedThroughShutter()) for the
@@ -962,7 +1028,27 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             sample(s, mp, part, grid);
           };
           if (linearSweep) {
-            sweepPixels(sweep, whole.minZ, test);
+            // Sample s inside the convex micropolygon at fraction f: what
+            // test() does then, without its tests.
+            auto inside = [&](size_t s, const glm::vec2 p, float f, bool positive) {
+              for (int c = 0; c < 4; ++c) mp.r[c] = opened[c] + f * travel[c];
+              mp.sign = positive ? 1.0f : -1.0f;
+              mp.convex = true;
+              mp.partCount = 1;
+              mp.setTrianglesFor(p);
+              sample(s, mp, 0, grid);
+            };
+            MovingQuadLanes quad;
+            for (int c = 0; c < 4; ++c) {
+              quad.openX[c] = opened[c].x, quad.openY[c] = opened[c].y;
+              quad.travelX[c] = travel[c].x, quad.travelY[c] = travel[c].y;
+            }
+            // Edges on the grid's boundary lie on seams shared with other grids (as setUpForPoint()).
+            const bool seam[4] = {j == 0, i + 2 == nu, j + 2 == nv, i == 0};
+            for (int e = 0; e < 4; ++e) quad.widen[e] = seam[e] ? kSeamSlack : 0.0f;
+            quad.cullFront = grid.cullBackFaces ? grid.frontSign : 0.0f;
+            quad.cullOutside = grid.opaque && grid.cullHiddenBackFaces ? grid.outsideSign : 0.0f;
+            sweepPixels(sweep, whole.minZ, quad, inside, test);
             continue;
           }
           // Still but defocused: at lens position l each corner c moves by

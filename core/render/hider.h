@@ -108,6 +108,11 @@ class BucketHider {
   // timeIntervals_ + i] ...] up to the next slot's start.
   int timeIntervals_ = 1;
   std::vector<uint32_t> timeStart_, timeOrder_;
+  // Motion blur only: the sample of each (pixel, interval) slot, in
+  // timeOrder_'s order, as the moving micropolygons' sweep reads it: its
+  // raster position and time, one array each, so four consecutive slots load
+  // at once (three slots of padding at the end).
+  std::vector<float> slotX_, slotY_, slotTime_;
   std::vector<float> nearestZ_;       // nearest opaque point (infinity: none)
   std::vector<glm::vec4> nearest_;    // its colour and alpha (0 for matte)
   std::vector<int> firstFragment_;    // -1: none
