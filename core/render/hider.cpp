@@ -96,6 +96,17 @@ int laneBits(EdgeQuad::Mask m) {
 #endif
 }
 
+// Lanes of four floats: std::min and std::max lane by lane.
+EdgeQuad::Lanes laneMin(EdgeQuad::Lanes a, EdgeQuad::Lanes b) { return b < a ? b : a; }
+EdgeQuad::Lanes laneMax(EdgeQuad::Lanes a, EdgeQuad::Lanes b) { return a < b ? b : a; }
+
+// For the four lanes' bits (bit k: lane k passed): the passing lanes'
+// indices in order, and how many.
+constexpr int kPassedLanes[16][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
+                                     {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
+                                     {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+constexpr int kPassedCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+
 }  // namespace
 
 BucketHider::BucketHider(const FrameContext& frame, int bucket) : BucketHider(frame, bucket, /*placeSamples=*/true) {}
@@ -906,29 +917,44 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
       overlapTimes(lo.y, dlo.y, invDloY, hi.y, dhi.y, invDhiY, float(py), float(py + 1), kPad, ty0, ty1);
       if (ty0 > ty1) continue;
       const size_t row = size_t(py - rect_.y0) * size_t(width);
-      for (int px = px0; px <= px1; ++px) {
-        float tx0, tx1;
-        overlapTimes(lo.x, dlo.x, invDloX, hi.x, dhi.x, invDhiX, float(px), float(px + 1), kPad, tx0, tx1);
-        const float t0 = std::max(tx0, ty0) - kTimePad, t1 = std::min(tx1, ty1) + kTimePad;
-        if (t0 > t1) continue;
-        const int i0 = std::max(0, int(t0 * n)), i1 = std::min(intervals - 1, int(t1 * n));
-        const size_t first = (row + size_t(px - rect_.x0)) * slots;
-        for (int g = i0; g <= i1; g += 4) {
-          // The sweep's bound at each slot's sample's time (spanAt() and
-          // mayHold(), written out for one span).
-          const size_t base = first + size_t(g);
-          Lanes x, y, t;
-          std::memcpy(&x, slotX + base, sizeof x);
-          std::memcpy(&y, slotY + base, sizeof y);
-          std::memcpy(&t, slotTime + base, sizeof t);
-          const Mask outside = (x < lo.x + t * dlo.x - kPad) | (x > hi.x + t * dhi.x + kPad) |
-                               (y < lo.y + t * dlo.y - kPad) | (y > hi.y + t * dhi.y + kPad);
-          const int bits = laneBits(((Mask{0, 1, 2, 3} + g) <= i1) & ~outside);
-          for (int k = 0; k < 4; ++k) {  // appended without a branch
-            buffer[count] = uint32_t(base) + uint32_t(k);
-            count += (bits >> k) & 1;
+      // Four pixels of the row at a time: overlapTimes() along x, lane by lane.
+      for (int px4 = px0; px4 <= px1; px4 += 4) {
+        const Lanes left = Lanes{0, 1, 2, 3} + float(px4);  // float(px) for each lane's pixel px
+        const Lanes a = (left + 1.0f + kPad) - lo.x, b = (left - kPad) - hi.x;
+        Lanes tx0 = Lanes{} + 0.0f, tx1 = Lanes{} + 1.0f;
+        if (dlo.x > 0) tx1 = laneMin(tx1, a * invDloX);
+        else if (dlo.x < 0) tx0 = laneMax(tx0, a * invDloX);
+        else tx1 = a < 0 ? Lanes{} - 1.0f : tx1;
+        if (dhi.x > 0) tx0 = laneMax(tx0, b * invDhiX);
+        else if (dhi.x < 0) tx1 = laneMin(tx1, b * invDhiX);
+        else tx1 = b > 0 ? Lanes{} - 1.0f : tx1;
+        const Lanes t0 = laneMax(tx0, Lanes{} + ty0) - kTimePad, t1 = laneMin(tx1, Lanes{} + ty1) + kTimePad;
+        int pixels = laneBits(~(t0 > t1) & ((Mask{0, 1, 2, 3} + px4) <= px1));
+        // int(t * n), truncated toward zero, lane by lane.
+        const Mask first0 = __builtin_convertvector(t0 * n, Mask), last0 = __builtin_convertvector(t1 * n, Mask);
+        for (; pixels; pixels &= pixels - 1) {
+          const int k = __builtin_ctz(unsigned(pixels));
+          const int i0 = std::max(0, first0[k]), i1 = std::min(intervals - 1, last0[k]);
+          const size_t first = (row + size_t(px4 + k - rect_.x0)) * slots;
+          for (int g = i0; g <= i1; g += 4) {
+            // The sweep's bound at each slot's sample's time (spanAt() and
+            // mayHold(), written out for one span).
+            const size_t base = first + size_t(g);
+            Lanes x, y, t;
+            std::memcpy(&x, slotX + base, sizeof x);
+            std::memcpy(&y, slotY + base, sizeof y);
+            std::memcpy(&t, slotTime + base, sizeof t);
+            const Mask outside = (x < lo.x + t * dlo.x - kPad) | (x > hi.x + t * dhi.x + kPad) |
+                                 (y < lo.y + t * dlo.y - kPad) | (y > hi.y + t * dhi.y + kPad);
+            const int bits = laneBits(((Mask{0, 1, 2, 3} + g) <= i1) & ~outside);
+            // Appended without a branch: the lanes that passed, in order.
+            Mask slotsPassed;
+            std::memcpy(&slotsPassed, kPassedLanes[bits], sizeof slotsPassed);
+            slotsPassed += int(base);
+            std::memcpy(buffer + count, &slotsPassed, sizeof slotsPassed);
+            count += kPassedCount[bits];
+            if (count > kBuffer - 4) flush();
           }
-          if (count > kBuffer - 4) flush();
         }
       }
     }
