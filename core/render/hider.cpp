@@ -886,8 +886,9 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
     const float invDloX = 1.0f / dlo.x, invDhiX = 1.0f / dhi.x, invDloY = 1.0f / dlo.y, invDhiY = 1.0f / dhi.y;
     constexpr int kBuffer = 64;
     uint32_t buffer[kBuffer + 4];  // slots; four more: the last group's unused lanes
-    int count = 0;
-    auto flush = [&]() {
+    // Out of line: it runs once per micropolygon or so, and inlined it
+    // would make the slot loop keep its values in memory.
+    auto flush = [&](int count) __attribute__((noinline)) {
       for (int k = 0; k < 4; ++k) buffer[count + k] = buffer[0];
       for (int q = 0; q < count; q += 4) {
         int lanes = count - q >= 4 ? 15 : (1 << (count - q)) - 1;
@@ -910,23 +911,30 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             inside(s[k], p, f[k], (r.positive >> k) & 1);
         }
       }
-      count = 0;
     };
+    // Locals for the slot loop (the stores to the buffer would otherwise
+    // make the compiler reload them from the sweep and the closure).
+    const float* const xs = slotX;
+    const float* const ys = slotY;
+    const float* const ts = slotTime;
+    const float loX = lo.x, loY = lo.y, hiX = hi.x, hiY = hi.y, dloX = dlo.x, dloY = dlo.y, dhiX = dhi.x, dhiY = dhi.y;
+    const int lastInterval = intervals - 1, bucketX0 = rect_.x0;
+    int count = 0;
     for (int py = py0; py <= py1; ++py) {
       float ty0, ty1;
-      overlapTimes(lo.y, dlo.y, invDloY, hi.y, dhi.y, invDhiY, float(py), float(py + 1), kPad, ty0, ty1);
+      overlapTimes(loY, dloY, invDloY, hiY, dhiY, invDhiY, float(py), float(py + 1), kPad, ty0, ty1);
       if (ty0 > ty1) continue;
       const size_t row = size_t(py - rect_.y0) * size_t(width);
       // Four pixels of the row at a time: overlapTimes() along x, lane by lane.
       for (int px4 = px0; px4 <= px1; px4 += 4) {
         const Lanes left = Lanes{0, 1, 2, 3} + float(px4);  // float(px) for each lane's pixel px
-        const Lanes a = (left + 1.0f + kPad) - lo.x, b = (left - kPad) - hi.x;
+        const Lanes a = (left + 1.0f + kPad) - loX, b = (left - kPad) - hiX;
         Lanes tx0 = Lanes{} + 0.0f, tx1 = Lanes{} + 1.0f;
-        if (dlo.x > 0) tx1 = laneMin(tx1, a * invDloX);
-        else if (dlo.x < 0) tx0 = laneMax(tx0, a * invDloX);
+        if (dloX > 0) tx1 = laneMin(tx1, a * invDloX);
+        else if (dloX < 0) tx0 = laneMax(tx0, a * invDloX);
         else tx1 = a < 0 ? Lanes{} - 1.0f : tx1;
-        if (dhi.x > 0) tx0 = laneMax(tx0, b * invDhiX);
-        else if (dhi.x < 0) tx1 = laneMin(tx1, b * invDhiX);
+        if (dhiX > 0) tx0 = laneMax(tx0, b * invDhiX);
+        else if (dhiX < 0) tx1 = laneMin(tx1, b * invDhiX);
         else tx1 = b > 0 ? Lanes{} - 1.0f : tx1;
         const Lanes t0 = laneMax(tx0, Lanes{} + ty0) - kTimePad, t1 = laneMin(tx1, Lanes{} + ty1) + kTimePad;
         int pixels = laneBits(~(t0 > t1) & ((Mask{0, 1, 2, 3} + px4) <= px1));
@@ -934,18 +942,18 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
         const Mask first0 = __builtin_convertvector(t0 * n, Mask), last0 = __builtin_convertvector(t1 * n, Mask);
         for (; pixels; pixels &= pixels - 1) {
           const int k = __builtin_ctz(unsigned(pixels));
-          const int i0 = std::max(0, first0[k]), i1 = std::min(intervals - 1, last0[k]);
-          const size_t first = (row + size_t(px4 + k - rect_.x0)) * slots;
+          const int i0 = std::max(0, first0[k]), i1 = std::min(lastInterval, last0[k]);
+          const size_t first = (row + size_t(px4 + k - bucketX0)) * slots;
           for (int g = i0; g <= i1; g += 4) {
             // The sweep's bound at each slot's sample's time (spanAt() and
             // mayHold(), written out for one span).
             const size_t base = first + size_t(g);
             Lanes x, y, t;
-            std::memcpy(&x, slotX + base, sizeof x);
-            std::memcpy(&y, slotY + base, sizeof y);
-            std::memcpy(&t, slotTime + base, sizeof t);
-            const Mask outside = (x < lo.x + t * dlo.x - kPad) | (x > hi.x + t * dhi.x + kPad) |
-                                 (y < lo.y + t * dlo.y - kPad) | (y > hi.y + t * dhi.y + kPad);
+            std::memcpy(&x, xs + base, sizeof x);
+            std::memcpy(&y, ys + base, sizeof y);
+            std::memcpy(&t, ts + base, sizeof t);
+            const Mask outside = (x < loX + t * dloX - kPad) | (x > hiX + t * dhiX + kPad) |
+                                 (y < loY + t * dloY - kPad) | (y > hiY + t * dhiY + kPad);
             const int bits = laneBits(((Mask{0, 1, 2, 3} + g) <= i1) & ~outside);
             // Appended without a branch: the lanes that passed, in order.
             Mask slotsPassed;
@@ -953,12 +961,12 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             slotsPassed += int(base);
             std::memcpy(buffer + count, &slotsPassed, sizeof slotsPassed);
             count += kPassedCount[bits];
-            if (count > kBuffer - 4) flush();
+            if (count > kBuffer - 4) flush(count), count = 0;
           }
         }
       }
     }
-    flush();
+    flush(count);
   };
 
   // A linear sweep's occlusion in time (occludedThroughShutter()) for the
