@@ -864,67 +864,143 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
   const float* const slotX = slotX_.data();
   const float* const slotY = slotY_.data();
   const float* const slotTime = slotTime_.data();
-  // A linear sweep's samples in two passes, four at a time, so that the
-  // poorly predicted branch of each test becomes one per four samples: the
-  // slots of each pixel's shutter intervals against the sweep's bound at
-  // their samples' times (contiguous slots: one load each of x, y and time),
-  // into a buffer; then the buffered ones against their depth and the
-  // micropolygon at their times (MovingQuadLanes). In slot order: the same
-  // samples in the same order as one at a time, so the same image.
-  // `inside(s, p, f, positive)`: sample s inside the convex micropolygon at
-  // fraction f; `test`: the one-sample test, for a micropolygon not convex there.
-  auto sweepPixels = [&](const MicropolygonSweep& sw, float minZ, const MovingQuadLanes& quad, auto& inside,
-                         auto& test) {
-    const glm::vec3 &lo = sw.lo[0], &hi = sw.hi[0], &dlo = sw.dlo[0], &dhi = sw.dhi[0];
-    const float minX = lo.x + std::min(0.0f, dlo.x) - kPad, maxX = hi.x + std::max(0.0f, dhi.x) + kPad;
-    const float minY = lo.y + std::min(0.0f, dlo.y) - kPad, maxY = hi.y + std::max(0.0f, dhi.y) + kPad;
+  // A micropolygon of a linear sweep, waiting to be swept with the others
+  // of its row of a block (sweepRow()).
+  struct Moving {
+    Micropolygon mp;
+    glm::vec3 opened[4], travel[4];  // its corners at shutter open, and how far they move
+    float loX, loY, hiX, hiY, dloX, dloY, dhiX, dhiY;  // its MicropolygonSweep (one span)
+    float minZ;                                        // its nearest depth over the shutter
+    MovingQuadLanes quad;
+  };
+  // Sample s at shutter fraction f, for micropolygon m: where f puts it,
+  // its bound there, its edges, its triangles (test() below, for a linear
+  // sweep). Out of line: only samples where m is not convex come here.
+  auto testOne = [&](Moving& m, size_t s, const glm::vec2 p, float f) __attribute__((noinline)) {
+    Micropolygon& mp = m.mp;
+    for (int c = 0; c < 4; ++c) mp.r[c] = m.opened[c] + f * m.travel[c];
+    if (p.x < std::min(std::min(mp.r[0].x, mp.r[1].x), std::min(mp.r[2].x, mp.r[3].x)) ||
+        p.x > std::max(std::max(mp.r[0].x, mp.r[1].x), std::max(mp.r[2].x, mp.r[3].x)) ||
+        p.y < std::min(std::min(mp.r[0].y, mp.r[1].y), std::min(mp.r[2].y, mp.r[3].y)) ||
+        p.y > std::max(std::max(mp.r[0].y, mp.r[1].y), std::max(mp.r[2].y, mp.r[3].y)))
+      return;
+    const int part = mp.setUpForPoint(grid, p);
+    if (part < 0) return;
+    if (mp.convex) mp.setTrianglesFor(p);
+    sample(s, mp, part, grid);
+  };
+  // Sample s inside convex micropolygon m at fraction f (MovingQuadLanes
+  // said so): what testOne() does then, without its tests.
+  auto insideOne = [&](Moving& m, size_t s, const glm::vec2 p, float f, bool positive) {
+    Micropolygon& mp = m.mp;
+    for (int c = 0; c < 4; ++c) mp.r[c] = m.opened[c] + f * m.travel[c];
+    mp.sign = positive ? 1.0f : -1.0f;
+    mp.convex = true;
+    mp.partCount = 1;
+    mp.setTrianglesFor(p);
+    sample(s, mp, 0, grid);
+  };
+  // The micropolygons of a linear sweep's row of a block (neighbours, which
+  // sweep over nearly the same pixels) swept together, four samples at a
+  // time, so that the poorly predicted branch of each test becomes one per
+  // four samples. First the slots of each pixel's shutter intervals against
+  // the bound of the row's sweeps at their samples' times (contiguous slots:
+  // one load each of x, y and time), into a buffer; then, for each buffered
+  // sample and each micropolygon in turn, its own sweep's bound at the
+  // sample's time (the same test as one at a time), its depth and the
+  // micropolygon at the sample's time (MovingQuadLanes). A sample sees the
+  // micropolygons in their order, as one at a time (what the samples see
+  // does not depend on the order in which the samples are visited), so the
+  // image is the same.
+  auto sweepRow = [&](Moving* row, int members) {
+    float loX = row[0].loX, loY = row[0].loY, hiX = row[0].hiX, hiY = row[0].hiY;
+    float dloX = row[0].dloX, dloY = row[0].dloY, dhiX = row[0].dhiX, dhiY = row[0].dhiY;
+    for (int m = 1; m < members; ++m) {  // the box holding each sweep at every time
+      loX = std::min(loX, row[m].loX), loY = std::min(loY, row[m].loY);
+      hiX = std::max(hiX, row[m].hiX), hiY = std::max(hiY, row[m].hiY);
+      dloX = std::min(dloX, row[m].dloX), dloY = std::min(dloY, row[m].dloY);
+      dhiX = std::max(dhiX, row[m].dhiX), dhiY = std::max(dhiY, row[m].dhiY);
+    }
+    const float minX = loX + std::min(0.0f, dloX) - kPad, maxX = hiX + std::max(0.0f, dhiX) + kPad;
+    const float minY = loY + std::min(0.0f, dloY) - kPad, maxY = hiY + std::max(0.0f, dhiY) + kPad;
     if (maxX < bx0 || minX >= bx1 || maxY < by0 || minY >= by1) return;
     const int px0 = int(std::max(minX, bx0)), px1 = std::min(rect_.x1 - 1, int(maxX));
     const int py0 = int(std::max(minY, by0)), py1 = std::min(rect_.y1 - 1, int(maxY));
     const float n = float(intervals);
     constexpr float kTimePad = 1e-4f;  // rounding of the solved times
-    const float invDloX = 1.0f / dlo.x, invDhiX = 1.0f / dhi.x, invDloY = 1.0f / dlo.y, invDhiY = 1.0f / dhi.y;
+    const float invDloX = 1.0f / dloX, invDhiX = 1.0f / dhiX, invDloY = 1.0f / dloY, invDhiY = 1.0f / dhiY;
     constexpr int kBuffer = 64;
     uint32_t buffer[kBuffer + 4];  // slots; four more: the last group's unused lanes
-    // Out of line: it runs once per micropolygon or so, and inlined it
-    // would make the slot loop keep its values in memory.
+    // Out of line: it runs once per row or so, and inlined it would make
+    // the slot loop keep its values in memory.
     auto flush = [&](int count) __attribute__((noinline)) {
-      for (int k = 0; k < 4; ++k) buffer[count + k] = buffer[0];
-      for (int q = 0; q < count; q += 4) {
-        int lanes = count - q >= 4 ? 15 : (1 << (count - q)) - 1;
-        Lanes x, y, f, z;
-        uint32_t s[4];
-        for (int k = 0; k < 4; ++k) {
-          const uint32_t slot = buffer[q + k];
-          s[k] = timeOrder[slot];
-          x[k] = slotX[slot], y[k] = slotY[slot], f[k] = std::clamp(slotTime[slot], 0.0f, 1.0f);
-          z[k] = nearestZ[s[k]];
+      if (count == 0) return;
+      // The buffered samples' positions, times and indices, in lanes' order;
+      // four more: the last group's unused lanes.
+      alignas(16) float bx[kBuffer + 4], by[kBuffer + 4], bt[kBuffer + 4];
+      uint32_t bs[kBuffer + 4];
+      for (int k = 0; k < count + 4; ++k) {
+        const uint32_t slot = buffer[k < count ? k : 0];
+        bx[k] = slotX[slot], by[k] = slotY[slot], bt[k] = slotTime[slot], bs[k] = timeOrder[slot];
+      }
+      for (int member = 0; member < members; ++member) {
+        Moving& m = row[member];
+        // Its sweep's bound at each sample's time (spanAt() and mayHold(),
+        // written out for one span): the samples that pass, in order.
+        int passed[kBuffer + 4];
+        int passing = 0;
+        for (int q = 0; q < count; q += 4) {
+          Lanes x, y, t;
+          std::memcpy(&x, bx + q, sizeof x);
+          std::memcpy(&y, by + q, sizeof y);
+          std::memcpy(&t, bt + q, sizeof t);
+          const Mask outside = (x < m.loX + t * m.dloX - kPad) | (x > m.hiX + t * m.dhiX + kPad) |
+                               (y < m.loY + t * m.dloY - kPad) | (y > m.hiY + t * m.dhiY + kPad);
+          const int bits = laneBits(((Mask{0, 1, 2, 3} + q) < count) & ~outside);
+          Mask lanes;
+          std::memcpy(&lanes, kPassedLanes[bits], sizeof lanes);
+          lanes += q;
+          std::memcpy(passed + passing, &lanes, sizeof lanes);
+          passing += kPassedCount[bits];
         }
-        if (opaque) lanes &= ~laneBits(minZ >= z);
-        const MovingQuadLanes::Result r = quad.test(x, y, f, lanes);
-        for (int todo = r.inside | r.concave; todo; todo &= todo - 1) {
-          const int k = __builtin_ctz(unsigned(todo));
-          const glm::vec2 p(x[k], y[k]);
-          if ((r.concave >> k) & 1)
-            test(s[k], p, KeySpan{0, f[k]});
-          else
-            inside(s[k], p, f[k], (r.positive >> k) & 1);
+        for (int k = 0; k < 4; ++k) passed[passing + k] = passed[0];
+        // Then their depth and the micropolygon at their times, four at a time.
+        for (int q = 0; q < passing; q += 4) {
+          int lanes = passing - q >= 4 ? 15 : (1 << (passing - q)) - 1;
+          Lanes x, y, f, z;
+          uint32_t s[4];
+          for (int k = 0; k < 4; ++k) {
+            const int b = passed[q + k];
+            s[k] = bs[b];
+            x[k] = bx[b], y[k] = by[b], f[k] = std::clamp(bt[b], 0.0f, 1.0f);
+            z[k] = nearestZ[s[k]];
+          }
+          if (opaque) lanes &= ~laneBits(m.minZ >= z);
+          if (!lanes) continue;
+          const MovingQuadLanes::Result r = m.quad.test(x, y, f, lanes);
+          for (int todo = r.inside | r.concave; todo; todo &= todo - 1) {
+            const int k = __builtin_ctz(unsigned(todo));
+            const glm::vec2 p(x[k], y[k]);
+            if ((r.concave >> k) & 1)
+              testOne(m, s[k], p, f[k]);
+            else
+              insideOne(m, s[k], p, f[k], (r.positive >> k) & 1);
+          }
         }
       }
     };
     // Locals for the slot loop (the stores to the buffer would otherwise
-    // make the compiler reload them from the sweep and the closure).
+    // make the compiler reload them from the closure).
     const float* const xs = slotX;
     const float* const ys = slotY;
     const float* const ts = slotTime;
-    const float loX = lo.x, loY = lo.y, hiX = hi.x, hiY = hi.y, dloX = dlo.x, dloY = dlo.y, dhiX = dhi.x, dhiY = dhi.y;
     const int lastInterval = intervals - 1, bucketX0 = rect_.x0;
     int count = 0;
     for (int py = py0; py <= py1; ++py) {
       float ty0, ty1;
       overlapTimes(loY, dloY, invDloY, hiY, dhiY, invDhiY, float(py), float(py + 1), kPad, ty0, ty1);
       if (ty0 > ty1) continue;
-      const size_t row = size_t(py - rect_.y0) * size_t(width);
+      const size_t rowSlots = size_t(py - rect_.y0) * size_t(width);
       // Four pixels of the row at a time: overlapTimes() along x, lane by lane.
       for (int px4 = px0; px4 <= px1; px4 += 4) {
         const Lanes left = Lanes{0, 1, 2, 3} + float(px4);  // float(px) for each lane's pixel px
@@ -943,10 +1019,9 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
         for (; pixels; pixels &= pixels - 1) {
           const int k = __builtin_ctz(unsigned(pixels));
           const int i0 = std::max(0, first0[k]), i1 = std::min(lastInterval, last0[k]);
-          const size_t first = (row + size_t(px4 + k - bucketX0)) * slots;
+          const size_t first = (rowSlots + size_t(px4 + k - bucketX0)) * slots;
           for (int g = i0; g <= i1; g += 4) {
-            // The sweep's bound at each slot's sample's time (spanAt() and
-            // mayHold(), written out for one span).
+            // The sweeps' bound at each slot's sample's time.
             const size_t base = first + size_t(g);
             Lanes x, y, t;
             std::memcpy(&x, xs + base, sizeof x);
@@ -1006,9 +1081,14 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
         continue;
       }
       stats.testedBlocks++;
-      for (int j = bj; j < jEnd; ++j)
+      for (int j = bj; j < jEnd; ++j) {
+        Moving row[kBlock];  // a linear sweep's micropolygons of this row of the block
+        int members = 0;
         for (int i = bi; i < iEnd; ++i) {
-          Micropolygon mp;
+          // A linear sweep's micropolygon is made in its place in the row
+          // (every field it reads is set for it before it is read).
+          Micropolygon still;
+          Micropolygon& mp = linearSweep ? row[members].mp : still;
           mp.i = i, mp.j = j;
           mp.k[0] = j * nu + i, mp.k[1] = mp.k[0] + 1, mp.k[3] = mp.k[0] + nu, mp.k[2] = mp.k[3] + 1;
           if (grid.clipped) {
@@ -1062,17 +1142,12 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             sample(s, mp, part, grid);
           };
           if (linearSweep) {
-            // Sample s inside the convex micropolygon at fraction f: what
-            // test() does then, without its tests.
-            auto inside = [&](size_t s, const glm::vec2 p, float f, bool positive) {
-              for (int c = 0; c < 4; ++c) mp.r[c] = opened[c] + f * travel[c];
-              mp.sign = positive ? 1.0f : -1.0f;
-              mp.convex = true;
-              mp.partCount = 1;
-              mp.setTrianglesFor(p);
-              sample(s, mp, 0, grid);
-            };
-            MovingQuadLanes quad;
+            Moving& m = row[members++];
+            for (int c = 0; c < 4; ++c) m.opened[c] = opened[c], m.travel[c] = travel[c];
+            m.loX = sweep.lo[0].x, m.loY = sweep.lo[0].y, m.hiX = sweep.hi[0].x, m.hiY = sweep.hi[0].y;
+            m.dloX = sweep.dlo[0].x, m.dloY = sweep.dlo[0].y, m.dhiX = sweep.dhi[0].x, m.dhiY = sweep.dhi[0].y;
+            m.minZ = whole.minZ;
+            MovingQuadLanes& quad = m.quad;
             for (int c = 0; c < 4; ++c) {
               quad.openX[c] = opened[c].x, quad.openY[c] = opened[c].y;
               quad.travelX[c] = travel[c].x, quad.travelY[c] = travel[c].y;
@@ -1082,8 +1157,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             for (int e = 0; e < 4; ++e) quad.widen[e] = seam[e] ? kSeamSlack : 0.0f;
             quad.cullFront = grid.cullBackFaces ? grid.frontSign : 0.0f;
             quad.cullOutside = grid.opaque && grid.cullHiddenBackFaces ? grid.outsideSign : 0.0f;
-            sweepPixels(sweep, whole.minZ, quad, inside, test);
-            continue;
+            continue;  // swept with its row
           }
           // Still but defocused: at lens position l each corner c moves by
           // l * shift(z_c), so the micropolygon lies within its corners' box
@@ -1140,6 +1214,8 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             }
           }
         }
+        if (members > 0) sweepRow(row, members);
+      }
     }
 }
 
