@@ -874,8 +874,8 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
     MovingQuadLanes quad;
   };
   // Sample s at shutter fraction f, for micropolygon m: where f puts it,
-  // its bound there, its edges, its triangles (test() below, for a linear
-  // sweep). Out of line: only samples where m is not convex come here.
+  // its bound there, its edges, its triangles (what test() below does for
+  // other motion). Out of line: only samples where m is not convex come here.
   auto testOne = [&](Moving& m, size_t s, const glm::vec2 p, float f) __attribute__((noinline)) {
     Micropolygon& mp = m.mp;
     for (int c = 0; c < 4; ++c) mp.r[c] = m.opened[c] + f * m.travel[c];
@@ -1105,13 +1105,30 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
           if (whole.maxX < bx0 || whole.minX >= bx1 || whole.maxY < by0 || whole.minY >= by1) continue;
           if (linearSweep && facesAwayThroughout(grid, mp.k)) continue;
           if (!grid.smooth) mp.setFlatColor(grid);
-          if (moves) sweep.set(grid, mp.k);
-          glm::vec3 opened[4], travel[4];  // a linear sweep's corners at shutter open, and how far they move
-          if (linearSweep)
+          if (linearSweep) {  // swept with its row of the block (sweepRow())
+            Moving& m = row[members++];
+            MovingQuadLanes& quad = m.quad;
+            // MicropolygonSweep::set() for one span, written out.
+            glm::vec3 lo = grid.keyRaster[0][size_t(mp.k[0])], hi = lo, dlo(INFINITY), dhi(-INFINITY);
             for (int c = 0; c < 4; ++c) {
-              opened[c] = grid.keyRaster[0][size_t(mp.k[c])];
-              travel[c] = grid.keyRaster[1][size_t(mp.k[c])] - opened[c];
+              m.opened[c] = grid.keyRaster[0][size_t(mp.k[c])];
+              m.travel[c] = grid.keyRaster[1][size_t(mp.k[c])] - m.opened[c];
+              lo = glm::min(lo, m.opened[c]), hi = glm::max(hi, m.opened[c]);
+              dlo = glm::min(dlo, m.travel[c]), dhi = glm::max(dhi, m.travel[c]);
+              quad.openX[c] = m.opened[c].x, quad.openY[c] = m.opened[c].y;
+              quad.travelX[c] = m.travel[c].x, quad.travelY[c] = m.travel[c].y;
             }
+            m.loX = lo.x, m.loY = lo.y, m.hiX = hi.x, m.hiY = hi.y;
+            m.dloX = dlo.x, m.dloY = dlo.y, m.dhiX = dhi.x, m.dhiY = dhi.y;
+            m.minZ = whole.minZ;
+            // Edges on the grid's boundary lie on seams shared with other grids (as setUpForPoint()).
+            const bool seam[4] = {j == 0, i + 2 == nu, j + 2 == nv, i == 0};
+            for (int e = 0; e < 4; ++e) quad.widen[e] = seam[e] ? kSeamSlack : 0.0f;
+            quad.cullFront = grid.cullBackFaces ? grid.frontSign : 0.0f;
+            quad.cullOutside = grid.opaque && grid.cullHiddenBackFaces ? grid.outsideSign : 0.0f;
+            continue;
+          }
+          if (moves) sweep.set(grid, mp.k);
           // Sample s, inside a bound of the micropolygon and not hidden:
           // where its own time and lens put the micropolygon. Out of line
           // (few candidates get this far), so the loops keep their registers.
@@ -1120,10 +1137,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             // The corners at this sample's time and lens position.
             const PixelSample& ps = table[cellSample[s]];
             for (int c = 0; c < 4; ++c) {
-              // (vertexAt() with the key's corners looked up once per micropolygon.)
-              glm::vec3 r = linearSweep ? opened[c] + span.f * travel[c]
-                            : moves     ? vertexAt(grid, mp.k[c], span)
-                                        : grid.raster[size_t(mp.k[c])];
+              glm::vec3 r = moves ? vertexAt(grid, mp.k[c], span) : grid.raster[size_t(mp.k[c])];
               if (lens.active) {
                 const glm::vec2 shift = ps.lens * lens.shift(r.z);
                 r.x += shift.x, r.y += shift.y;
@@ -1141,24 +1155,6 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             if (mp.convex) mp.setTrianglesFor(p);
             sample(s, mp, part, grid);
           };
-          if (linearSweep) {
-            Moving& m = row[members++];
-            for (int c = 0; c < 4; ++c) m.opened[c] = opened[c], m.travel[c] = travel[c];
-            m.loX = sweep.lo[0].x, m.loY = sweep.lo[0].y, m.hiX = sweep.hi[0].x, m.hiY = sweep.hi[0].y;
-            m.dloX = sweep.dlo[0].x, m.dloY = sweep.dlo[0].y, m.dhiX = sweep.dhi[0].x, m.dhiY = sweep.dhi[0].y;
-            m.minZ = whole.minZ;
-            MovingQuadLanes& quad = m.quad;
-            for (int c = 0; c < 4; ++c) {
-              quad.openX[c] = opened[c].x, quad.openY[c] = opened[c].y;
-              quad.travelX[c] = travel[c].x, quad.travelY[c] = travel[c].y;
-            }
-            // Edges on the grid's boundary lie on seams shared with other grids (as setUpForPoint()).
-            const bool seam[4] = {j == 0, i + 2 == nu, j + 2 == nv, i == 0};
-            for (int e = 0; e < 4; ++e) quad.widen[e] = seam[e] ? kSeamSlack : 0.0f;
-            quad.cullFront = grid.cullBackFaces ? grid.frontSign : 0.0f;
-            quad.cullOutside = grid.opaque && grid.cullHiddenBackFaces ? grid.outsideSign : 0.0f;
-            continue;  // swept with its row
-          }
           // Still but defocused: at lens position l each corner c moves by
           // l * shift(z_c), so the micropolygon lies within its corners' box
           // moved by l times the least and most shift, per axis.
