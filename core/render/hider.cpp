@@ -912,7 +912,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
   // micropolygons in their order, as one at a time (what the samples see
   // does not depend on the order in which the samples are visited), so the
   // image is the same.
-  auto sweepRow = [&](Moving* row, int members) {
+  auto sweepRow = [&](Moving* row, int members) __attribute__((noinline)) {
     float loX = row[0].loX, loY = row[0].loY, hiX = row[0].hiX, hiY = row[0].hiY;
     float dloX = row[0].dloX, dloY = row[0].dloY, dhiX = row[0].dhiX, dhiY = row[0].dhiY;
     for (int m = 1; m < members; ++m) {  // the box holding each sweep at every time
@@ -1062,7 +1062,28 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
     return occludedThroughShutter(glm::vec4(lo, hi), glm::vec4(lo1, hi1), minZ);
   };
 
+  // Micropolygon (i, j) and its bound over the whole shutter and lens;
+  // false when it misses the bucket or is culled throughout.
+  auto begin = [&](Micropolygon& mp, int i, int j, Box& whole) {
+    mp.i = i, mp.j = j;
+    mp.k[0] = j * nu + i, mp.k[1] = mp.k[0] + 1, mp.k[3] = mp.k[0] + nu, mp.k[2] = mp.k[3] + 1;
+    if (grid.clipped) {
+      bool clipped = false;
+      for (int c = 0; c < 4; ++c) clipped = clipped || std::isnan(grid.raster[size_t(mp.k[c])].x);
+      if (clipped) return false;
+    }
+    // Most of a block's micropolygons miss a bucket the block touches.
+    for (int c = 0; c < 4; ++c)
+      for (size_t key = 0; key < keys; ++key) whole.add(keyVertex(key, mp.k[c]));
+    whole.defocus(lens, kPad);
+    if (whole.maxX < bx0 || whole.minX >= bx1 || whole.maxY < by0 || whole.minY >= by1) return false;
+    if (linearSweep && facesAwayThroughout(grid, mp.k)) return false;
+    if (!grid.smooth) mp.setFlatColor(grid);
+    return true;
+  };
+
   constexpr int kBlock = 4;
+  Moving row[kBlock];  // a linear sweep's micropolygons of one row of a block (made once: they are large)
   for (int bj = 0; bj + 1 < nv; bj += kBlock)
     for (int bi = 0; bi + 1 < nu; bi += kBlock) {
       const int iEnd = std::min(bi + kBlock, nu - 1), jEnd = std::min(bj + kBlock, nv - 1);
@@ -1082,31 +1103,16 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
       }
       stats.testedBlocks++;
       for (int j = bj; j < jEnd; ++j) {
-        Moving row[kBlock];  // a linear sweep's micropolygons of this row of the block
-        int members = 0;
+        int members = 0;  // of `row`
         for (int i = bi; i < iEnd; ++i) {
-          // A linear sweep's micropolygon is made in its place in the row
-          // (every field it reads is set for it before it is read).
-          Micropolygon still;
-          Micropolygon& mp = linearSweep ? row[members].mp : still;
-          mp.i = i, mp.j = j;
-          mp.k[0] = j * nu + i, mp.k[1] = mp.k[0] + 1, mp.k[3] = mp.k[0] + nu, mp.k[2] = mp.k[3] + 1;
-          if (grid.clipped) {
-            bool clipped = false;
-            for (int c = 0; c < 4; ++c) clipped = clipped || std::isnan(grid.raster[size_t(mp.k[c])].x);
-            if (clipped) continue;
-          }
-          // The micropolygon over the whole shutter and lens: most of a
-          // block's micropolygons miss a bucket the block touches.
           Box whole;
-          for (int c = 0; c < 4; ++c)
-            for (size_t key = 0; key < keys; ++key) whole.add(keyVertex(key, mp.k[c]));
-          whole.defocus(lens, kPad);
-          if (whole.maxX < bx0 || whole.minX >= bx1 || whole.maxY < by0 || whole.minY >= by1) continue;
-          if (linearSweep && facesAwayThroughout(grid, mp.k)) continue;
-          if (!grid.smooth) mp.setFlatColor(grid);
           if (linearSweep) {  // swept with its row of the block (sweepRow())
-            Moving& m = row[members++];
+            // Made in its place in the row (every field it reads is set for
+            // it before it is read).
+            Moving& m = row[members];
+            if (!begin(m.mp, i, j, whole)) continue;
+            ++members;
+            const Micropolygon& mp = m.mp;
             MovingQuadLanes& quad = m.quad;
             // MicropolygonSweep::set() for one span, written out.
             glm::vec3 lo = grid.keyRaster[0][size_t(mp.k[0])], hi = lo, dlo(INFINITY), dhi(-INFINITY);
@@ -1128,6 +1134,8 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             quad.cullOutside = grid.opaque && grid.cullHiddenBackFaces ? grid.outsideSign : 0.0f;
             continue;
           }
+          Micropolygon mp;
+          if (!begin(mp, i, j, whole)) continue;
           if (moves) sweep.set(grid, mp.k);
           // Sample s, inside a bound of the micropolygon and not hidden:
           // where its own time and lens put the micropolygon. Out of line
