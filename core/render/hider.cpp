@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numeric>
 
 #include "core/render/micropolygon.h"
 #include "core/render/moving_quad.h"
@@ -205,32 +206,37 @@ Tile BucketHider::emptyTile(const FrameContext& frame, int bucket, RenderStats& 
 }
 
 void BucketHider::orderByTime(size_t pixels) {
-  // Each pixel's samples by the shutter interval their time lies in (a
-  // counting sort, in cell order within an interval): with motion blur a
-  // pixel has exactly one sample per interval, without it one interval.
-  const int intervals = frame_.motionBlur ? nx_ * ny_ : 1;
-  timeIntervals_ = intervals;
-  const PixelSample* table = frame_.pattern.all().data();
-  auto slotOf = [&](size_t s) {
-    const int interval = frame_.motionBlur ? SamplePattern::timeStratum(table[cellSample_[s]].time, intervals) : 0;
-    return size_t(cellPixel_[s]) * size_t(intervals) + size_t(interval);
-  };
-  timeStart_.assign(pixels * size_t(intervals) + 1, 0);
-  for (size_t s = 0; s < samples_; ++s) ++timeStart_[slotOf(s) + 1];
+  if (frame_.motionBlur) {
+    const PixelSample* table = frame_.pattern.all().data();
+    // The pattern puts each pixel's samples one in each of its shutter
+    // intervals (SamplePattern::timeStratum()), so each (pixel, interval)
+    // slot holds exactly one: the order is a placement, and slot k starts at k.
+    const int intervals = nx_ * ny_;
+    timeIntervals_ = intervals;
+    timeStart_.resize(samples_ + 1);
+    std::iota(timeStart_.begin(), timeStart_.end(), 0u);
+    timeOrder_.resize(samples_);
+    slotX_.assign(samples_ + 3, 0.0f);
+    slotY_.assign(samples_ + 3, 0.0f);
+    slotTime_.assign(samples_ + 3, 0.0f);
+    for (size_t s = 0; s < samples_; ++s) {
+      const float time = table[cellSample_[s]].time;
+      const size_t slot =
+          size_t(cellPixel_[s]) * size_t(intervals) + size_t(SamplePattern::timeStratum(time, intervals));
+      timeOrder_[slot] = uint32_t(s);
+      slotX_[slot] = position_[s].x, slotY_[slot] = position_[s].y, slotTime_[slot] = time;
+    }
+    return;
+  }
+  // Depth of field alone: one interval, each pixel's samples in cell order
+  // (a counting sort).
+  timeIntervals_ = 1;
+  timeStart_.assign(pixels + 1, 0);
+  for (size_t s = 0; s < samples_; ++s) ++timeStart_[cellPixel_[s] + 1];
   for (size_t k = 1; k < timeStart_.size(); ++k) timeStart_[k] += timeStart_[k - 1];
   timeOrder_.resize(samples_);
   std::vector<uint32_t> next(timeStart_.begin(), timeStart_.end() - 1);
-  for (size_t s = 0; s < samples_; ++s) timeOrder_[next[slotOf(s)]++] = uint32_t(s);
-  if (!frame_.motionBlur) return;
-  slotX_.assign(samples_ + 3, 0.0f);
-  slotY_.assign(samples_ + 3, 0.0f);
-  slotTime_.assign(samples_ + 3, 0.0f);
-  for (size_t slot = 0; slot < samples_; ++slot) {
-    const uint32_t s = timeOrder_[slot];
-    slotX_[slot] = position_[s].x;
-    slotY_[slot] = position_[s].y;
-    slotTime_[slot] = table[cellSample_[s]].time;
-  }
+  for (size_t s = 0; s < samples_; ++s) timeOrder_[next[cellPixel_[s]]++] = uint32_t(s);
 }
 
 float BucketHider::dissolveNumber(size_t s) const {
