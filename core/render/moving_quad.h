@@ -60,17 +60,28 @@ struct MovingQuadLanes {
       const Lanes ix = cx[c] - cx[in], iy = cy[c] - cy[in], ox = cx[out] - cx[c], oy = cy[out] - cy[c];
       convex &= (ix * oy - iy * ox) * sign >= 0;
     }
-    // The edges, from corner e to corner e + 1, in EdgeFunction's canonical order.
+    // The edges, from corner e to corner e + 1, as EdgeFunction evaluates
+    // them: from its canonical first endpoint s along d. With d = q - p from
+    // p, the other order's value is exactly the negation of the one from q
+    // (IEEE rounding is symmetric; only the sign of a zero can differ, which
+    // no comparison below sees), so one product serves both orders.
     Mask in = Mask{} - 1;
+    const Mask signBit = Mask{} + int(0x80000000u);
     for (int e = 0; e < 4; ++e) {
       const int n = (e + 1) % 4;
       const Lanes px = cx[e], py = cy[e], qx = cx[n], qy = cy[n];
-      const Mask collapsed = (px == qx) & (py == qy);
-      const Mask forward = (px < qx) | ((px == qx) & (py < qy));
+      const Mask sameX = px == qx;
+      const Mask collapsed = sameX & (py == qy);
+      const Mask forward = (px < qx) | (sameX & (py < qy));
+      const Lanes dx = qx - px, dy = qy - py;
       const Lanes sx = forward ? px : qx, sy = forward ? py : qy;
-      const Lanes dx = (forward ? qx : px) - sx, dy = (forward ? qy : py) - sy;
+      const Lanes w = dx * (y - sy) - dy * (x - sx);
+      Lanes v;  // the canonical value: w from p, -w from q
+      Mask bits;
+      __builtin_memcpy(&bits, &w, sizeof bits);
+      bits ^= ~forward & signBit;
+      __builtin_memcpy(&v, &bits, sizeof v);
       const Lanes slack = widen[e] != 0 ? widen[e] * (abs(dx) + abs(dy)) : Lanes{};
-      const Lanes v = dx * (y - sy) - dy * (x - sx);
       // The interior is on the positive side when the winding and the canonical direction agree.
       const Mask interiorPositive = ~(forward ^ positive);
       in &= collapsed | (interiorPositive ? (v >= -slack) : (v < slack));
