@@ -1001,6 +1001,9 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
     const float* const ys = slotY;
     const float* const ts = slotTime;
     const int lastInterval = intervals - 1, bucketX0 = rect_.x0;
+    // The bounds in every lane, made once (the same values, so the same sums).
+    const Lanes loX4 = Lanes{} + loX, loY4 = Lanes{} + loY, hiX4 = Lanes{} + hiX, hiY4 = Lanes{} + hiY;
+    const Lanes dloX4 = Lanes{} + dloX, dloY4 = Lanes{} + dloY, dhiX4 = Lanes{} + dhiX, dhiY4 = Lanes{} + dhiY;
     int count = 0;
     for (int py = py0; py <= py1; ++py) {
       float ty0, ty1;
@@ -1033,8 +1036,8 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             std::memcpy(&x, xs + base, sizeof x);
             std::memcpy(&y, ys + base, sizeof y);
             std::memcpy(&t, ts + base, sizeof t);
-            const Mask outside = (x < loX + t * dloX - kPad) | (x > hiX + t * dhiX + kPad) |
-                                 (y < loY + t * dloY - kPad) | (y > hiY + t * dhiY + kPad);
+            const Mask outside = (x < loX4 + t * dloX4 - kPad) | (x > hiX4 + t * dhiX4 + kPad) |
+                                 (y < loY4 + t * dloY4 - kPad) | (y > hiY4 + t * dhiY4 + kPad);
             const int bits = laneBits(((Mask{0, 1, 2, 3} + g) <= i1) & ~outside);
             // Appended without a branch: the lanes that passed, in order.
             Mask slotsPassed;
