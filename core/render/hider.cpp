@@ -945,9 +945,13 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
       // four more: the last group's unused lanes.
       alignas(16) float bx[kBuffer + 4], by[kBuffer + 4], bt[kBuffer + 4];
       uint32_t bs[kBuffer + 4];
+      const float *const xs = slotX, *const ys = slotY, *const ts = slotTime;
+      const uint32_t* const order = timeOrder;
+      const float* const depths = nearestZ;  // (read again after each hit: the hits write it)
+      const bool hidesBehind = opaque;
       for (int k = 0; k < count + 4; ++k) {
         const uint32_t slot = buffer[k < count ? k : 0];
-        bx[k] = slotX[slot], by[k] = slotY[slot], bt[k] = slotTime[slot], bs[k] = timeOrder[slot];
+        bx[k] = xs[slot], by[k] = ys[slot], bt[k] = ts[slot], bs[k] = order[slot];
       }
       for (int member = 0; member < members; ++member) {
         Moving& m = row[member];
@@ -979,9 +983,9 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             const int b = passed[q + k];
             s[k] = bs[b];
             x[k] = bx[b], y[k] = by[b], f[k] = std::clamp(bt[b], 0.0f, 1.0f);
-            z[k] = nearestZ[s[k]];
+            z[k] = depths[s[k]];
           }
-          if (opaque) lanes &= ~laneBits(m.minZ >= z);
+          if (hidesBehind) lanes &= ~laneBits(m.minZ >= z);
           if (!lanes) continue;
           const MovingQuadLanes::Result r = m.quad.test(x, y, f, lanes);
           for (int todo = r.inside | r.concave; todo; todo &= todo - 1) {
@@ -1000,7 +1004,8 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
     const float* const xs = slotX;
     const float* const ys = slotY;
     const float* const ts = slotTime;
-    const int lastInterval = intervals - 1, bucketX0 = rect_.x0;
+    const int lastInterval = intervals - 1, bucketX0 = rect_.x0, bucketY0 = rect_.y0;
+    const size_t slotsPerPixel = slots, bucketWidth = size_t(width);
     // The bounds in every lane, made once (the same values, so the same sums).
     const Lanes loX4 = Lanes{} + loX, loY4 = Lanes{} + loY, hiX4 = Lanes{} + hiX, hiY4 = Lanes{} + hiY;
     const Lanes dloX4 = Lanes{} + dloX, dloY4 = Lanes{} + dloY, dhiX4 = Lanes{} + dhiX, dhiY4 = Lanes{} + dhiY;
@@ -1009,7 +1014,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
       float ty0, ty1;
       overlapTimes(loY, dloY, invDloY, hiY, dhiY, invDhiY, float(py), float(py + 1), kPad, ty0, ty1);
       if (ty0 > ty1) continue;
-      const size_t rowSlots = size_t(py - rect_.y0) * size_t(width);
+      const size_t rowSlots = size_t(py - bucketY0) * bucketWidth;
       // Four pixels of the row at a time: overlapTimes() along x, lane by lane.
       for (int px4 = px0; px4 <= px1; px4 += 4) {
         const Lanes left = Lanes{0, 1, 2, 3} + float(px4);  // float(px) for each lane's pixel px
@@ -1028,7 +1033,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
         for (; pixels; pixels &= pixels - 1) {
           const int k = __builtin_ctz(unsigned(pixels));
           const int i0 = std::max(0, first0[k]), i1 = std::min(lastInterval, last0[k]);
-          const size_t first = (rowSlots + size_t(px4 + k - bucketX0)) * slots;
+          const size_t first = (rowSlots + size_t(px4 + k - bucketX0)) * slotsPerPixel;
           for (int g = i0; g <= i1; g += 4) {
             // The sweeps' bound at each slot's sample's time.
             const size_t base = first + size_t(g);
