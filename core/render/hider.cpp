@@ -1028,8 +1028,11 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
         else tx1 = b > 0 ? Lanes{} - 1.0f : tx1;
         const Lanes t0 = laneMax(tx0, Lanes{} + ty0) - kTimePad, t1 = laneMin(tx1, Lanes{} + ty1) + kTimePad;
         int pixels = laneBits(~(t0 > t1) & ((Mask{0, 1, 2, 3} + px4) <= px1));
-        // int(t * n), truncated toward zero, lane by lane.
-        const Mask first0 = __builtin_convertvector(t0 * n, Mask), last0 = __builtin_convertvector(t1 * n, Mask);
+        // int(t * n), truncated toward zero, lane by lane; clamped first so
+        // that the lanes skipped (whose times may be far outside the
+        // shutter) convert too. The lanes kept have -kTimePad <= t0 <= t1 <= 1 + kTimePad.
+        const Mask first0 = __builtin_convertvector(laneMin(t0, Lanes{} + 2.0f) * n, Mask);
+        const Mask last0 = __builtin_convertvector(laneMax(t1, Lanes{} - 2.0f) * n, Mask);
         for (; pixels; pixels &= pixels - 1) {
           const int k = __builtin_ctz(unsigned(pixels));
           const int i0 = std::max(0, first0[k]), i1 = std::min(lastInterval, last0[k]);
