@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numeric>
 
 #include "core/render/micropolygon.h"
+#include "core/render/moving_quad.h"
 
 namespace reyes {
 
@@ -94,6 +96,17 @@ int laneBits(EdgeQuad::Mask m) {
   return bits[0] | bits[1] | bits[2] | bits[3];
 #endif
 }
+
+// Lanes of four floats: std::min and std::max lane by lane.
+EdgeQuad::Lanes laneMin(EdgeQuad::Lanes a, EdgeQuad::Lanes b) { return b < a ? b : a; }
+EdgeQuad::Lanes laneMax(EdgeQuad::Lanes a, EdgeQuad::Lanes b) { return a < b ? b : a; }
+
+// For the four lanes' bits (bit k: lane k passed): the passing lanes'
+// indices in order, and how many.
+constexpr int kPassedLanes[16][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
+                                     {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
+                                     {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+constexpr int kPassedCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
 
 }  // namespace
 
@@ -193,22 +206,37 @@ Tile BucketHider::emptyTile(const FrameContext& frame, int bucket, RenderStats& 
 }
 
 void BucketHider::orderByTime(size_t pixels) {
-  // Each pixel's samples by the shutter interval their time lies in (a
-  // counting sort, in cell order within an interval): with motion blur a
-  // pixel has exactly one sample per interval, without it one interval.
-  const int intervals = frame_.motionBlur ? nx_ * ny_ : 1;
-  timeIntervals_ = intervals;
-  const PixelSample* table = frame_.pattern.all().data();
-  auto slotOf = [&](size_t s) {
-    const int interval = frame_.motionBlur ? SamplePattern::timeStratum(table[cellSample_[s]].time, intervals) : 0;
-    return size_t(cellPixel_[s]) * size_t(intervals) + size_t(interval);
-  };
-  timeStart_.assign(pixels * size_t(intervals) + 1, 0);
-  for (size_t s = 0; s < samples_; ++s) ++timeStart_[slotOf(s) + 1];
+  if (frame_.motionBlur) {
+    const PixelSample* table = frame_.pattern.all().data();
+    // The pattern puts each pixel's samples one in each of its shutter
+    // intervals (SamplePattern::timeStratum()), so each (pixel, interval)
+    // slot holds exactly one: the order is a placement, and slot k starts at k.
+    const int intervals = nx_ * ny_;
+    timeIntervals_ = intervals;
+    timeStart_.resize(samples_ + 1);
+    std::iota(timeStart_.begin(), timeStart_.end(), 0u);
+    timeOrder_.resize(samples_);
+    slotX_.assign(samples_ + 3, 0.0f);
+    slotY_.assign(samples_ + 3, 0.0f);
+    slotTime_.assign(samples_ + 3, 0.0f);
+    for (size_t s = 0; s < samples_; ++s) {
+      const float time = table[cellSample_[s]].time;
+      const size_t slot =
+          size_t(cellPixel_[s]) * size_t(intervals) + size_t(SamplePattern::timeStratum(time, intervals));
+      timeOrder_[slot] = uint32_t(s);
+      slotX_[slot] = position_[s].x, slotY_[slot] = position_[s].y, slotTime_[slot] = time;
+    }
+    return;
+  }
+  // Depth of field alone: one interval, each pixel's samples in cell order
+  // (a counting sort).
+  timeIntervals_ = 1;
+  timeStart_.assign(pixels + 1, 0);
+  for (size_t s = 0; s < samples_; ++s) ++timeStart_[cellPixel_[s] + 1];
   for (size_t k = 1; k < timeStart_.size(); ++k) timeStart_[k] += timeStart_[k - 1];
   timeOrder_.resize(samples_);
   std::vector<uint32_t> next(timeStart_.begin(), timeStart_.end() - 1);
-  for (size_t s = 0; s < samples_; ++s) timeOrder_[next[slotOf(s)]++] = uint32_t(s);
+  for (size_t s = 0; s < samples_; ++s) timeOrder_[next[cellPixel_[s]]++] = uint32_t(s);
 }
 
 float BucketHider::dissolveNumber(size_t s) const {
@@ -821,52 +849,216 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
   const bool linearSweep = moves && !lens.active && grid.keyRaster.size() == 2 && grid.keyTimes.front() == 0 &&
                            grid.keyTimes.back() == 1;
   // The times t in [0, 1] where lo + t * dlo <= hi1 and hi + t * dhi >= lo1
-  // (a sweep's extent along one axis overlapping [lo1, hi1]), widened by `pad`.
-  auto overlapTimes = [](float lo, float dlo, float hi, float dhi, float lo1, float hi1, float pad, float& t0,
-                         float& t1) {
+  // (a sweep's extent along one axis overlapping [lo1, hi1]), widened by
+  // `pad`. `invDlo`, `invDhi`: 1 / dlo and 1 / dhi, so that a row of pixels
+  // needs no division; the product differs from the quotient by an ulp, far
+  // inside the kTimePad the times are widened by, so the pixels' candidates
+  // are still every sample the bound at its time would pass.
+  auto overlapTimes = [](float lo, float dlo, float invDlo, float hi, float dhi, float invDhi, float lo1, float hi1,
+                         float pad, float& t0, float& t1) {
     t0 = 0, t1 = 1;
     const float a = hi1 + pad - lo, b = lo1 - pad - hi;  // need t * dlo <= a and t * dhi >= b
-    if (dlo > 0) t1 = std::min(t1, a / dlo);
-    else if (dlo < 0) t0 = std::max(t0, a / dlo);
+    if (dlo > 0) t1 = std::min(t1, a * invDlo);
+    else if (dlo < 0) t0 = std::max(t0, a * invDlo);
     else if (a < 0) t1 = -1;
-    if (dhi > 0) t0 = std::max(t0, b / dhi);
-    else if (dhi < 0) t1 = std::min(t1, b / dhi);
+    if (dhi > 0) t0 = std::max(t0, b * invDhi);
+    else if (dhi < 0) t1 = std::min(t1, b * invDhi);
     else if (b > 0) t1 = -1;
   };
-  auto sweepPixels = [&](const MicropolygonSweep& sw, float minZ, auto& test) {
-    const glm::vec3 &lo = sw.lo[0], &hi = sw.hi[0], &dlo = sw.dlo[0], &dhi = sw.dhi[0];
-    const float minX = lo.x + std::min(0.0f, dlo.x) - kPad, maxX = hi.x + std::max(0.0f, dhi.x) + kPad;
-    const float minY = lo.y + std::min(0.0f, dlo.y) - kPad, maxY = hi.y + std::max(0.0f, dhi.y) + kPad;
+  using Lanes = EdgeQuad::Lanes;
+  using Mask = EdgeQuad::Mask;
+  const float* const slotX = slotX_.data();
+  const float* const slotY = slotY_.data();
+  const float* const slotTime = slotTime_.data();
+  // A micropolygon of a linear sweep, waiting to be swept with the others
+  // of its row of a block (sweepRow()).
+  struct Moving {
+    Micropolygon mp;
+    glm::vec3 opened[4], travel[4];  // its corners at shutter open, and how far they move
+    float loX, loY, hiX, hiY, dloX, dloY, dhiX, dhiY;  // its MicropolygonSweep (one span)
+    float minZ;                                        // its nearest depth over the shutter
+    MovingQuadLanes quad;
+  };
+  // Sample s at shutter fraction f, for micropolygon m: where f puts it,
+  // its bound there, its edges, its triangles (what test() below does for
+  // other motion). Out of line: only samples where m is not convex come here.
+  auto testOne = [&](Moving& m, size_t s, const glm::vec2 p, float f) __attribute__((noinline)) {
+    Micropolygon& mp = m.mp;
+    for (int c = 0; c < 4; ++c) mp.r[c] = m.opened[c] + f * m.travel[c];
+    if (p.x < std::min(std::min(mp.r[0].x, mp.r[1].x), std::min(mp.r[2].x, mp.r[3].x)) ||
+        p.x > std::max(std::max(mp.r[0].x, mp.r[1].x), std::max(mp.r[2].x, mp.r[3].x)) ||
+        p.y < std::min(std::min(mp.r[0].y, mp.r[1].y), std::min(mp.r[2].y, mp.r[3].y)) ||
+        p.y > std::max(std::max(mp.r[0].y, mp.r[1].y), std::max(mp.r[2].y, mp.r[3].y)))
+      return;
+    const int part = mp.setUpForPoint(grid, p);
+    if (part < 0) return;
+    if (mp.convex) mp.setTrianglesFor(p);
+    sample(s, mp, part, grid);
+  };
+  // Sample s inside convex micropolygon m at fraction f (MovingQuadLanes
+  // said so): what testOne() does then, without its tests.
+  auto insideOne = [&](Moving& m, size_t s, const glm::vec2 p, float f, bool positive) {
+    Micropolygon& mp = m.mp;
+    for (int c = 0; c < 4; ++c) mp.r[c] = m.opened[c] + f * m.travel[c];
+    mp.sign = positive ? 1.0f : -1.0f;
+    mp.convex = true;
+    mp.partCount = 1;
+    mp.setTrianglesFor(p);
+    sample(s, mp, 0, grid);
+  };
+  // The micropolygons of a linear sweep's row of a block (neighbours, which
+  // sweep over nearly the same pixels) swept together, four samples at a
+  // time, so that the poorly predicted branch of each test becomes one per
+  // four samples. First the slots of each pixel's shutter intervals against
+  // the bound of the row's sweeps at their samples' times (contiguous slots:
+  // one load each of x, y and time), into a buffer; then, for each buffered
+  // sample and each micropolygon in turn, its own sweep's bound at the
+  // sample's time (the same test as one at a time), its depth and the
+  // micropolygon at the sample's time (MovingQuadLanes). A sample sees the
+  // micropolygons in their order, as one at a time (what the samples see
+  // does not depend on the order in which the samples are visited), so the
+  // image is the same.
+  auto sweepRow = [&](Moving* row, int members) __attribute__((noinline)) {
+    float loX = row[0].loX, loY = row[0].loY, hiX = row[0].hiX, hiY = row[0].hiY;
+    float dloX = row[0].dloX, dloY = row[0].dloY, dhiX = row[0].dhiX, dhiY = row[0].dhiY;
+    for (int m = 1; m < members; ++m) {  // the box holding each sweep at every time
+      loX = std::min(loX, row[m].loX), loY = std::min(loY, row[m].loY);
+      hiX = std::max(hiX, row[m].hiX), hiY = std::max(hiY, row[m].hiY);
+      dloX = std::min(dloX, row[m].dloX), dloY = std::min(dloY, row[m].dloY);
+      dhiX = std::max(dhiX, row[m].dhiX), dhiY = std::max(dhiY, row[m].dhiY);
+    }
+    const float minX = loX + std::min(0.0f, dloX) - kPad, maxX = hiX + std::max(0.0f, dhiX) + kPad;
+    const float minY = loY + std::min(0.0f, dloY) - kPad, maxY = hiY + std::max(0.0f, dhiY) + kPad;
     if (maxX < bx0 || minX >= bx1 || maxY < by0 || minY >= by1) return;
     const int px0 = int(std::max(minX, bx0)), px1 = std::min(rect_.x1 - 1, int(maxX));
     const int py0 = int(std::max(minY, by0)), py1 = std::min(rect_.y1 - 1, int(maxY));
     const float n = float(intervals);
     constexpr float kTimePad = 1e-4f;  // rounding of the solved times
+    const float invDloX = 1.0f / dloX, invDhiX = 1.0f / dhiX, invDloY = 1.0f / dloY, invDhiY = 1.0f / dhiY;
+    constexpr int kBuffer = 64;
+    uint32_t buffer[kBuffer + 4];  // slots; four more: the last group's unused lanes
+    // Out of line: it runs once per row or so, and inlined it would make
+    // the slot loop keep its values in memory.
+    auto flush = [&](int count) __attribute__((noinline)) {
+      if (count == 0) return;
+      // The buffered samples' positions, times and indices, in lanes' order;
+      // four more: the last group's unused lanes.
+      alignas(16) float bx[kBuffer + 4], by[kBuffer + 4], bt[kBuffer + 4];
+      uint32_t bs[kBuffer + 4];
+      const float *const xs = slotX, *const ys = slotY, *const ts = slotTime;
+      const uint32_t* const order = timeOrder;
+      const float* const depths = nearestZ;  // (read again after each hit: the hits write it)
+      const bool hidesBehind = opaque;
+      for (int k = 0; k < count + 4; ++k) {
+        const uint32_t slot = buffer[k < count ? k : 0];
+        bx[k] = xs[slot], by[k] = ys[slot], bt[k] = ts[slot], bs[k] = order[slot];
+      }
+      for (int member = 0; member < members; ++member) {
+        Moving& m = row[member];
+        // Its sweep's bound at each sample's time (spanAt() and mayHold(),
+        // written out for one span): the samples that pass, in order.
+        int passed[kBuffer + 4];
+        int passing = 0;
+        for (int q = 0; q < count; q += 4) {
+          Lanes x, y, t;
+          std::memcpy(&x, bx + q, sizeof x);
+          std::memcpy(&y, by + q, sizeof y);
+          std::memcpy(&t, bt + q, sizeof t);
+          const Mask outside = (x < m.loX + t * m.dloX - kPad) | (x > m.hiX + t * m.dhiX + kPad) |
+                               (y < m.loY + t * m.dloY - kPad) | (y > m.hiY + t * m.dhiY + kPad);
+          const int bits = laneBits(((Mask{0, 1, 2, 3} + q) < count) & ~outside);
+          Mask lanes;
+          std::memcpy(&lanes, kPassedLanes[bits], sizeof lanes);
+          lanes += q;
+          std::memcpy(passed + passing, &lanes, sizeof lanes);
+          passing += kPassedCount[bits];
+        }
+        for (int k = 0; k < 4; ++k) passed[passing + k] = passed[0];
+        // Then their depth and the micropolygon at their times, four at a time.
+        for (int q = 0; q < passing; q += 4) {
+          int lanes = passing - q >= 4 ? 15 : (1 << (passing - q)) - 1;
+          Lanes x, y, f, z;
+          uint32_t s[4];
+          for (int k = 0; k < 4; ++k) {
+            const int b = passed[q + k];
+            s[k] = bs[b];
+            x[k] = bx[b], y[k] = by[b], f[k] = std::clamp(bt[b], 0.0f, 1.0f);
+            z[k] = depths[s[k]];
+          }
+          if (hidesBehind) lanes &= ~laneBits(m.minZ >= z);
+          if (!lanes) continue;
+          const MovingQuadLanes::Result r = m.quad.test(x, y, f, lanes);
+          for (int todo = r.inside | r.concave; todo; todo &= todo - 1) {
+            const int k = __builtin_ctz(unsigned(todo));
+            const glm::vec2 p(x[k], y[k]);
+            if ((r.concave >> k) & 1)
+              testOne(m, s[k], p, f[k]);
+            else
+              insideOne(m, s[k], p, f[k], (r.positive >> k) & 1);
+          }
+        }
+      }
+    };
+    // Locals for the slot loop (the stores to the buffer would otherwise
+    // make the compiler reload them from the closure).
+    const float* const xs = slotX;
+    const float* const ys = slotY;
+    const float* const ts = slotTime;
+    const int lastInterval = intervals - 1, bucketX0 = rect_.x0, bucketY0 = rect_.y0;
+    const size_t slotsPerPixel = slots, bucketWidth = size_t(width);
+    // The bounds in every lane, made once (the same values, so the same sums).
+    const Lanes loX4 = Lanes{} + loX, loY4 = Lanes{} + loY, hiX4 = Lanes{} + hiX, hiY4 = Lanes{} + hiY;
+    const Lanes dloX4 = Lanes{} + dloX, dloY4 = Lanes{} + dloY, dhiX4 = Lanes{} + dhiX, dhiY4 = Lanes{} + dhiY;
+    int count = 0;
     for (int py = py0; py <= py1; ++py) {
       float ty0, ty1;
-      overlapTimes(lo.y, dlo.y, hi.y, dhi.y, float(py), float(py + 1), kPad, ty0, ty1);
+      overlapTimes(loY, dloY, invDloY, hiY, dhiY, invDhiY, float(py), float(py + 1), kPad, ty0, ty1);
       if (ty0 > ty1) continue;
-      const size_t row = size_t(py - rect_.y0) * size_t(width);
-      for (int px = px0; px <= px1; ++px) {
-        float tx0, tx1;
-        overlapTimes(lo.x, dlo.x, hi.x, dhi.x, float(px), float(px + 1), kPad, tx0, tx1);
-        const float t0 = std::max(tx0, ty0) - kTimePad, t1 = std::min(tx1, ty1) + kTimePad;
-        if (t0 > t1) continue;
-        const int i0 = std::max(0, int(t0 * n)), i1 = std::min(intervals - 1, int(t1 * n));
-        const uint32_t* order = timeOrder + (row + size_t(px - rect_.x0)) * slots;
-        for (int interval = i0; interval <= i1; ++interval) {
-          const size_t s = order[interval];
-          if (opaque && minZ >= nearestZ[s]) continue;
-          // The sweep's bound at the sample's time (spanAt() and mayHold(), written out for one span).
-          const float t = table[cellSample[s]].time;
-          const glm::vec2 p = position[s];
-          if (p.x < lo.x + t * dlo.x - kPad || p.x > hi.x + t * dhi.x + kPad || p.y < lo.y + t * dlo.y - kPad ||
-              p.y > hi.y + t * dhi.y + kPad)
-            continue;
-          test(s, p, KeySpan{0, std::clamp(t, 0.0f, 1.0f)});
+      const size_t rowSlots = size_t(py - bucketY0) * bucketWidth;
+      // Four pixels of the row at a time: overlapTimes() along x, lane by lane.
+      for (int px4 = px0; px4 <= px1; px4 += 4) {
+        const Lanes left = Lanes{0, 1, 2, 3} + float(px4);  // float(px) for each lane's pixel px
+        const Lanes a = (left + 1.0f + kPad) - loX, b = (left - kPad) - hiX;
+        Lanes tx0 = Lanes{} + 0.0f, tx1 = Lanes{} + 1.0f;
+        if (dloX > 0) tx1 = laneMin(tx1, a * invDloX);
+        else if (dloX < 0) tx0 = laneMax(tx0, a * invDloX);
+        else tx1 = a < 0 ? Lanes{} - 1.0f : tx1;
+        if (dhiX > 0) tx0 = laneMax(tx0, b * invDhiX);
+        else if (dhiX < 0) tx1 = laneMin(tx1, b * invDhiX);
+        else tx1 = b > 0 ? Lanes{} - 1.0f : tx1;
+        const Lanes t0 = laneMax(tx0, Lanes{} + ty0) - kTimePad, t1 = laneMin(tx1, Lanes{} + ty1) + kTimePad;
+        int pixels = laneBits(~(t0 > t1) & ((Mask{0, 1, 2, 3} + px4) <= px1));
+        // int(t * n), truncated toward zero, lane by lane; clamped first so
+        // that the lanes skipped (whose times may be far outside the
+        // shutter) convert too. The lanes kept have -kTimePad <= t0 <= t1 <= 1 + kTimePad.
+        const Mask first0 = __builtin_convertvector(laneMin(t0, Lanes{} + 2.0f) * n, Mask);
+        const Mask last0 = __builtin_convertvector(laneMax(t1, Lanes{} - 2.0f) * n, Mask);
+        for (; pixels; pixels &= pixels - 1) {
+          const int k = __builtin_ctz(unsigned(pixels));
+          const int i0 = std::max(0, first0[k]), i1 = std::min(lastInterval, last0[k]);
+          const size_t first = (rowSlots + size_t(px4 + k - bucketX0)) * slotsPerPixel;
+          for (int g = i0; g <= i1; g += 4) {
+            // The sweeps' bound at each slot's sample's time.
+            const size_t base = first + size_t(g);
+            Lanes x, y, t;
+            std::memcpy(&x, xs + base, sizeof x);
+            std::memcpy(&y, ys + base, sizeof y);
+            std::memcpy(&t, ts + base, sizeof t);
+            const Mask outside = (x < loX4 + t * dloX4 - kPad) | (x > hiX4 + t * dhiX4 + kPad) |
+                                 (y < loY4 + t * dloY4 - kPad) | (y > hiY4 + t * dhiY4 + kPad);
+            const int bits = laneBits(((Mask{0, 1, 2, 3} + g) <= i1) & ~outside);
+            // Appended without a branch: the lanes that passed, in order.
+            Mask slotsPassed;
+            std::memcpy(&slotsPassed, kPassedLanes[bits], sizeof slotsPassed);
+            slotsPassed += int(base);
+            std::memcpy(buffer + count, &slotsPassed, sizeof slotsPassed);
+            count += kPassedCount[bits];
+            if (count > kBuffer - 4) flush(count), count = 0;
+          }
         }
       }
     }
+    flush(count);
   };
 
   // A linear sweep's occlusion in time (occludedThroughShutter()) for the
@@ -887,7 +1079,28 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
     return occludedThroughShutter(glm::vec4(lo, hi), glm::vec4(lo1, hi1), minZ);
   };
 
+  // Micropolygon (i, j) and its bound over the whole shutter and lens;
+  // false when it misses the bucket or is culled throughout.
+  auto begin = [&](Micropolygon& mp, int i, int j, Box& whole) {
+    mp.i = i, mp.j = j;
+    mp.k[0] = j * nu + i, mp.k[1] = mp.k[0] + 1, mp.k[3] = mp.k[0] + nu, mp.k[2] = mp.k[3] + 1;
+    if (grid.clipped) {
+      bool clipped = false;
+      for (int c = 0; c < 4; ++c) clipped = clipped || std::isnan(grid.raster[size_t(mp.k[c])].x);
+      if (clipped) return false;
+    }
+    // Most of a block's micropolygons miss a bucket the block touches.
+    for (int c = 0; c < 4; ++c)
+      for (size_t key = 0; key < keys; ++key) whole.add(keyVertex(key, mp.k[c]));
+    whole.defocus(lens, kPad);
+    if (whole.maxX < bx0 || whole.minX >= bx1 || whole.maxY < by0 || whole.minY >= by1) return false;
+    if (linearSweep && facesAwayThroughout(grid, mp.k)) return false;
+    if (!grid.smooth) mp.setFlatColor(grid);
+    return true;
+  };
+
   constexpr int kBlock = 4;
+  Moving row[kBlock];  // a linear sweep's micropolygons of one row of a block (made once: they are large)
   for (int bj = 0; bj + 1 < nv; bj += kBlock)
     for (int bi = 0; bi + 1 < nu; bi += kBlock) {
       const int iEnd = std::min(bi + kBlock, nu - 1), jEnd = std::min(bj + kBlock, nv - 1);
@@ -906,32 +1119,41 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
         continue;
       }
       stats.testedBlocks++;
-      for (int j = bj; j < jEnd; ++j)
+      for (int j = bj; j < jEnd; ++j) {
+        int members = 0;  // of `row`
         for (int i = bi; i < iEnd; ++i) {
-          Micropolygon mp;
-          mp.i = i, mp.j = j;
-          mp.k[0] = j * nu + i, mp.k[1] = mp.k[0] + 1, mp.k[3] = mp.k[0] + nu, mp.k[2] = mp.k[3] + 1;
-          if (grid.clipped) {
-            bool clipped = false;
-            for (int c = 0; c < 4; ++c) clipped = clipped || std::isnan(grid.raster[size_t(mp.k[c])].x);
-            if (clipped) continue;
-          }
-          // The micropolygon over the whole shutter and lens: most of a
-          // block's micropolygons miss a bucket the block touches.
           Box whole;
-          for (int c = 0; c < 4; ++c)
-            for (size_t key = 0; key < keys; ++key) whole.add(keyVertex(key, mp.k[c]));
-          whole.defocus(lens, kPad);
-          if (whole.maxX < bx0 || whole.minX >= bx1 || whole.maxY < by0 || whole.minY >= by1) continue;
-          if (linearSweep && facesAwayThroughout(grid, mp.k)) continue;
-          if (!grid.smooth) mp.setFlatColor(grid);
-          if (moves) sweep.set(grid, mp.k);
-          glm::vec3 opened[4], travel[4];  // a linear sweep's corners at shutter open, and how far they move
-          if (linearSweep)
+          if (linearSweep) {  // swept with its row of the block (sweepRow())
+            // Made in its place in the row (every field it reads is set for
+            // it before it is read).
+            Moving& m = row[members];
+            if (!begin(m.mp, i, j, whole)) continue;
+            ++members;
+            const Micropolygon& mp = m.mp;
+            MovingQuadLanes& quad = m.quad;
+            // MicropolygonSweep::set() for one span, written out.
+            glm::vec3 lo = grid.keyRaster[0][size_t(mp.k[0])], hi = lo, dlo(INFINITY), dhi(-INFINITY);
             for (int c = 0; c < 4; ++c) {
-              opened[c] = grid.keyRaster[0][size_t(mp.k[c])];
-              travel[c] = grid.keyRaster[1][size_t(mp.k[c])] - opened[c];
+              m.opened[c] = grid.keyRaster[0][size_t(mp.k[c])];
+              m.travel[c] = grid.keyRaster[1][size_t(mp.k[c])] - m.opened[c];
+              lo = glm::min(lo, m.opened[c]), hi = glm::max(hi, m.opened[c]);
+              dlo = glm::min(dlo, m.travel[c]), dhi = glm::max(dhi, m.travel[c]);
+              quad.openX[c] = m.opened[c].x, quad.openY[c] = m.opened[c].y;
+              quad.travelX[c] = m.travel[c].x, quad.travelY[c] = m.travel[c].y;
             }
+            m.loX = lo.x, m.loY = lo.y, m.hiX = hi.x, m.hiY = hi.y;
+            m.dloX = dlo.x, m.dloY = dlo.y, m.dhiX = dhi.x, m.dhiY = dhi.y;
+            m.minZ = whole.minZ;
+            // Edges on the grid's boundary lie on seams shared with other grids (as setUpForPoint()).
+            const bool seam[4] = {j == 0, i + 2 == nu, j + 2 == nv, i == 0};
+            for (int e = 0; e < 4; ++e) quad.widen[e] = seam[e] ? kSeamSlack : 0.0f;
+            quad.cullFront = grid.cullBackFaces ? grid.frontSign : 0.0f;
+            quad.cullOutside = grid.opaque && grid.cullHiddenBackFaces ? grid.outsideSign : 0.0f;
+            continue;
+          }
+          Micropolygon mp;
+          if (!begin(mp, i, j, whole)) continue;
+          if (moves) sweep.set(grid, mp.k);
           // Sample s, inside a bound of the micropolygon and not hidden:
           // where its own time and lens put the micropolygon. Out of line
           // (few candidates get this far), so the loops keep their registers.
@@ -940,10 +1162,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             // The corners at this sample's time and lens position.
             const PixelSample& ps = table[cellSample[s]];
             for (int c = 0; c < 4; ++c) {
-              // (vertexAt() with the key's corners looked up once per micropolygon.)
-              glm::vec3 r = linearSweep ? opened[c] + span.f * travel[c]
-                            : moves     ? vertexAt(grid, mp.k[c], span)
-                                        : grid.raster[size_t(mp.k[c])];
+              glm::vec3 r = moves ? vertexAt(grid, mp.k[c], span) : grid.raster[size_t(mp.k[c])];
               if (lens.active) {
                 const glm::vec2 shift = ps.lens * lens.shift(r.z);
                 r.x += shift.x, r.y += shift.y;
@@ -961,10 +1180,6 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             if (mp.convex) mp.setTrianglesFor(p);
             sample(s, mp, part, grid);
           };
-          if (linearSweep) {
-            sweepPixels(sweep, whole.minZ, test);
-            continue;
-          }
           // Still but defocused: at lens position l each corner c moves by
           // l * shift(z_c), so the micropolygon lies within its corners' box
           // moved by l times the least and most shift, per axis.
@@ -1020,6 +1235,8 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             }
           }
         }
+        if (members > 0) sweepRow(row, members);
+      }
     }
 }
 
