@@ -36,6 +36,7 @@ std::optional<sl::FoundShader> findSlShader(const std::string& name, const std::
   }
   if (!found)
     if (auto program = stdlib::standardShader(name)) found = sl::FoundShader{program, stdlib::standardShaderPath(name)};
+  if (found) found->standard = stdlib::isStandardShaderPath(found->path);
   return found;
 }
 
@@ -146,7 +147,7 @@ void RiContext::surface(RequestArgs& args) {
   ParamList params = shaderParams(args, name, "surface", at, found);
   if (!found) args.fail(at, "unknown surface shader " + quote(name) + "; the current surface is kept");
   std::shared_ptr<const SurfaceShader> shader = sl::makeSlSurface(found->program, params, slSetup(), args.loc());
-  if (stdlib::isStandardShaderPath(found->path))
+  if (found->standard)
     stdlib::checkStandardParams(*found->program, params, ctm_, args.name(), args.loc());
   noteTextureNames(*found->program, params);
   warnUnusedParams(params, args.name(), quote(name), sink_);
@@ -210,7 +211,7 @@ void RiContext::lightSource(RequestArgs& args) {
                    "area lights are not supported yet; treated as a LightSource");
   if (!found) args.fail(at, "unknown light shader " + quote(name) + "; ignored");
   std::shared_ptr<const LightShader> light = sl::makeSlLight(found->program, params, slSetup(), args.loc());
-  if (stdlib::isStandardShaderPath(found->path))
+  if (found->standard)
     stdlib::checkStandardParams(*found->program, params, ctm_, args.name(), args.loc());
   noteTextureNames(*found->program, params);
   warnUnusedParams(params, args.name(), quote(name), sink_);

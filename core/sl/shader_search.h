@@ -34,7 +34,8 @@ class LocalShaderFiles : public ShaderFiles {
 
 struct FoundShader {
   std::shared_ptr<const Program> program;
-  std::string path;  // the file it came from
+  std::string path;       // the file it came from
+  bool standard = false;  // one of the standard library built into the program (set by its finder)
 };
 
 // The directory of the compiled standard shaders.
