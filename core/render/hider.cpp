@@ -501,6 +501,20 @@ inline void BucketHider::sample(size_t s, const Micropolygon& mp, int part, cons
     hit(s, z, C, O, grid, mp.sign);
 }
 
+// Inlined into the one-sample tests of moving and defocused micropolygons.
+__attribute__((always_inline)) inline void BucketHider::sampleAtItsTime(size_t s, glm::vec2 p, Micropolygon& mp,
+                                                                       const RasterGrid& grid) {
+  if (p.x < std::min(std::min(mp.r[0].x, mp.r[1].x), std::min(mp.r[2].x, mp.r[3].x)) ||
+      p.x > std::max(std::max(mp.r[0].x, mp.r[1].x), std::max(mp.r[2].x, mp.r[3].x)) ||
+      p.y < std::min(std::min(mp.r[0].y, mp.r[1].y), std::min(mp.r[2].y, mp.r[3].y)) ||
+      p.y > std::max(std::max(mp.r[0].y, mp.r[1].y), std::max(mp.r[2].y, mp.r[3].y)))
+    return;
+  const int part = mp.setUpForPoint(grid, p);
+  if (part < 0) return;
+  if (mp.convex) mp.setTrianglesFor(p);
+  sample(s, mp, part, grid);
+}
+
 void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
   const auto start = Clock::now();
   // Invariant 6: a frame with no motion and no depth of field never takes
@@ -885,15 +899,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
   auto testOne = [&](Moving& m, size_t s, const glm::vec2 p, float f) __attribute__((noinline)) {
     Micropolygon& mp = m.mp;
     for (int c = 0; c < 4; ++c) mp.r[c] = m.opened[c] + f * m.travel[c];
-    if (p.x < std::min(std::min(mp.r[0].x, mp.r[1].x), std::min(mp.r[2].x, mp.r[3].x)) ||
-        p.x > std::max(std::max(mp.r[0].x, mp.r[1].x), std::max(mp.r[2].x, mp.r[3].x)) ||
-        p.y < std::min(std::min(mp.r[0].y, mp.r[1].y), std::min(mp.r[2].y, mp.r[3].y)) ||
-        p.y > std::max(std::max(mp.r[0].y, mp.r[1].y), std::max(mp.r[2].y, mp.r[3].y)))
-      return;
-    const int part = mp.setUpForPoint(grid, p);
-    if (part < 0) return;
-    if (mp.convex) mp.setTrianglesFor(p);
-    sample(s, mp, part, grid);
+    sampleAtItsTime(s, p, mp, grid);
   };
   // Sample s inside convex micropolygon m at fraction f (MovingQuadLanes
   // said so): what testOne() does then, without its tests.
@@ -1169,16 +1175,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
               }
               mp.r[c] = r;
             }
-            // Its bound at the sample's time, then its edges, then its triangles.
-            if (p.x < std::min(std::min(mp.r[0].x, mp.r[1].x), std::min(mp.r[2].x, mp.r[3].x)) ||
-                p.x > std::max(std::max(mp.r[0].x, mp.r[1].x), std::max(mp.r[2].x, mp.r[3].x)) ||
-                p.y < std::min(std::min(mp.r[0].y, mp.r[1].y), std::min(mp.r[2].y, mp.r[3].y)) ||
-                p.y > std::max(std::max(mp.r[0].y, mp.r[1].y), std::max(mp.r[2].y, mp.r[3].y)))
-              return;
-            const int part = mp.setUpForPoint(grid, p);
-            if (part < 0) return;
-            if (mp.convex) mp.setTrianglesFor(p);
-            sample(s, mp, part, grid);
+            sampleAtItsTime(s, p, mp, grid);
           };
           // Still but defocused: at lens position l each corner c moves by
           // l * shift(z_c), so the micropolygon lies within its corners' box
