@@ -108,14 +108,22 @@ const std::vector<std::shared_ptr<const LightShader>>& lightsReaching(
 struct MotionOffsets {
   std::vector<double> times;                   // RIB times, one per key
   std::vector<std::vector<glm::vec3>> offset;  // [key][vertex]; key 0 is zero
-  glm::vec3 at(double t, size_t v) const {
-    if (t <= times.front()) return offset.front()[v];
+  // Where a time falls between the keys: found once for all of a grid's
+  // vertices, not for each.
+  struct Span {
+    size_t key = 0;       // the key at or before the time
+    bool between = false;  // false: at that key (before the first or after the last)
+    float f = 0;          // between: the fraction of the way to key + 1
+  };
+  Span spanAt(double t) const {
+    if (t <= times.front()) return {};
     for (size_t k = 1; k < times.size(); ++k)
-      if (t <= times[k]) {
-        const float f = float((t - times[k - 1]) / (times[k] - times[k - 1]));
-        return offset[k - 1][v] + f * (offset[k][v] - offset[k - 1][v]);
-      }
-    return offset.back()[v];
+      if (t <= times[k]) return {k - 1, true, float((t - times[k - 1]) / (times[k] - times[k - 1]))};
+    return {times.size() - 1, false, 0};
+  }
+  glm::vec3 at(const Span& s, size_t v) const {
+    if (!s.between) return offset[s.key][v];
+    return offset[s.key][v] + s.f * (offset[s.key + 1][v] - offset[s.key][v]);
   }
 };
 
@@ -152,10 +160,12 @@ size_t projectMotion(const MotionOffsets& motion, const ShadingGrid& grid, const
   out.keyTimes.clear();
   out.keyRaster.assign(times.size(), std::vector<glm::vec3>(n));
   std::vector<uint8_t> clipped(n, 0);
+  const MotionOffsets::Span opened = motion.spanAt(open);
   for (size_t key = 0; key < times.size(); ++key) {
     out.keyTimes.push_back(key + 1 == times.size() ? 1.0f : frame.shutterFraction(times[key]));
+    const MotionOffsets::Span then = motion.spanAt(times[key]);
     for (size_t k = 0; k < n; ++k) {
-      const glm::vec3 p = grid.P[k] + (motion.at(times[key], k) - motion.at(open, k));
+      const glm::vec3 p = grid.P[k] + (motion.at(then, k) - motion.at(opened, k));
       if (!(p.z >= nearClip) || !(p.z <= farClip) || !finite(p)) {
         clipped[k] = 1;
         continue;
@@ -413,8 +423,8 @@ std::shared_ptr<const RasterGrid> makeRasterGrid(const Surface& surface, const U
   MotionOffsets motion;
   if (surface.motion()) {
     motion = motionOffsets(surface, *surface.motion(), uv, nu, nv);
-    const double open = frame.options.shutterOpen;
-    for (size_t k = 0; k < n; ++k) grid.P[k] += motion.at(open, k);
+    const MotionOffsets::Span opened = motion.spanAt(frame.options.shutterOpen);
+    for (size_t k = 0; k < n; ++k) grid.P[k] += motion.at(opened, k);
   }
 
   auto out = std::make_shared<RasterGrid>();
