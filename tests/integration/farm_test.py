@@ -384,6 +384,24 @@ def requested_buckets(envelope):
     return buckets
 
 
+def raw_peer(ctx, endpoint):
+    """A DEALER connected to `endpoint` that drops what it has not sent when closed."""
+    peer = ctx.socket(zmq.DEALER)
+    peer.setsockopt(zmq.LINGER, 0)
+    peer.connect(endpoint)
+    return peer
+
+
+def buckets_requested_within(peer, seconds):
+    """The buckets the dispatcher asks `peer` for in the next `seconds`."""
+    got = []
+    deadline = time.time() + seconds
+    while time.time() < deadline:
+        if peer.poll(50):
+            got += requested_buckets(peer.recv())
+    return got
+
+
 def tool(name):
     return os.path.join(BIN, name)
 
@@ -1243,9 +1261,7 @@ class ComputedNames(FarmCase):
         # A rogue server: says hello, learns the scene's hash from its bucket
         # request, then asks for files no render of the scene reads, and junk.
         ctx = zmq.Context()
-        rogue = ctx.socket(zmq.DEALER)
-        rogue.setsockopt(zmq.LINGER, 0)
-        rogue.connect(endpoint)
+        rogue = raw_peer(ctx, endpoint)
         rogue.send(hello_claiming("rogue:1", threads=1, free_slots=1))
         scene_hash, frame = None, 0
         deadline = time.time() + 10
@@ -1472,9 +1488,7 @@ class BadInput(FarmCase):
         d, endpoint = self.dispatcher(rib, "-o", out, "--min-servers", "1")
         ctx = zmq.Context()
         # Junk to the dispatcher from a raw DEALER.
-        junk = ctx.socket(zmq.DEALER)
-        junk.setsockopt(zmq.LINGER, 0)
-        junk.connect(endpoint)
+        junk = raw_peer(ctx, endpoint)
         rng = random.Random(3)
         for n in (0, 1, 7, 100, 5000):
             junk.send(bytes(rng.randrange(256) for _ in range(n)))
@@ -1485,9 +1499,7 @@ class BadInput(FarmCase):
         relay = ctx.socket(zmq.ROUTER)
         relay.setsockopt(zmq.LINGER, 0)
         port = relay.bind_to_random_port("tcp://127.0.0.1")
-        upstream = ctx.socket(zmq.DEALER)
-        upstream.setsockopt(zmq.LINGER, 0)
-        upstream.connect(endpoint)
+        upstream = raw_peer(ctx, endpoint)
         server = self.server(f"tcp://127.0.0.1:{port}")
         poller = zmq.Poller()
         poller.register(relay, zmq.POLLIN)
@@ -1544,15 +1556,9 @@ class BadInput(FarmCase):
         out = os.path.join(self.tmp, "o.exr")
         d, endpoint = self.dispatcher(rib, "-o", out, "--heartbeat-timeout", "1")
         ctx = zmq.Context()
-        greedy = ctx.socket(zmq.DEALER)
-        greedy.setsockopt(zmq.LINGER, 0)
-        greedy.connect(endpoint)
+        greedy = raw_peer(ctx, endpoint)
         greedy.send(hello_claiming("greedy:1", threads=1, free_slots=1000000))
-        asked = []
-        deadline = time.time() + 0.8
-        while time.time() < deadline:
-            if greedy.poll(50):
-                asked += requested_buckets(greedy.recv())
+        asked = buckets_requested_within(greedy, 0.8)
         ctx.destroy(linger=0)
         self.assertGreater(len(asked), 0, d.text())
         self.assertLessEqual(len(asked), 16, "16 bucket slots per thread, whatever the server claims")
@@ -1571,26 +1577,16 @@ class BadInput(FarmCase):
         out = os.path.join(self.tmp, "o.exr")
         d, endpoint = self.dispatcher(rib, "-o", out, "--heartbeat-timeout", "2")
         ctx = zmq.Context()
-        peer = ctx.socket(zmq.DEALER)
-        peer.setsockopt(zmq.LINGER, 0)
-        peer.connect(endpoint)
-
-        def buckets_within(seconds):
-            got = []
-            deadline = time.time() + seconds
-            while time.time() < deadline:
-                if peer.poll(50):
-                    got += requested_buckets(peer.recv())
-            return got
+        peer = raw_peer(ctx, endpoint)
 
         peer.send(hello_claiming("again:1", threads=1, free_slots=2))
-        first = buckets_within(0.6)
+        first = buckets_requested_within(peer, 0.6)
         self.assertEqual(len(first), 2, d.text())
         peer.send(hello_claiming("again:1", threads=1, free_slots=2, requests_received=2))
-        second = buckets_within(0.6)
+        second = buckets_requested_within(peer, 0.6)
         self.assertEqual(len(second), 2, "two free slots after the second hello, not more: " + d.text())
         peer.send(heartbeat_claiming(free_slots=2, requests_received=4))
-        third = buckets_within(0.6)
+        third = buckets_requested_within(peer, 0.6)
         self.assertEqual(len(third), 2, "the heartbeat's credit is taken: " + d.text())
         ctx.destroy(linger=0)
         self.server(endpoint)  # takes over when the fake one misses its heartbeats
@@ -1604,9 +1600,7 @@ class BadInput(FarmCase):
         out = os.path.join(self.tmp, "o.exr")
         d, endpoint = self.dispatcher(rib, "-o", out)
         ctx = zmq.Context()
-        big = ctx.socket(zmq.DEALER)
-        big.setsockopt(zmq.LINGER, 0)
-        big.connect(endpoint)
+        big = raw_peer(ctx, endpoint)
         big.send(b"\0" * ((64 << 20) + 1))  # one byte over the dispatcher's limit
         time.sleep(0.5)
         ctx.destroy(linger=0)
