@@ -201,26 +201,56 @@ TEST(DepthOfField, ASmallDiskBlursToTheThinLensCircleOfConfusion) {
   const double f = 0.5, N = 0.25, focus = 2, z = 4, pixelsPerUnit = 32, rho = 0.125;
   const double coc = f / (2 * N) * std::abs(1 / focus - 1 / z) * pixelsPerUnit;
   const std::string disk = "Translate 0 0 " + std::to_string(z) + "\nDisk 0 " + std::to_string(rho) + " 360\nWorldEnd\n";
-  const FilmImage sharp = render(lensCamera("16 16", "") + disk);
-  const FilmImage blurred = render(lensCamera("16 16", "DepthOfField 0.25 0.5 2\n") + disk);
-  const Moments s = momentsOf(sharp), b = momentsOf(blurred);
-  // The blur spreads the disk's light without losing any.
-  EXPECT_NEAR(b.total, s.total, 0.03 * s.total);
-  EXPECT_NEAR(b.cx, 32, 0.1);
-  EXPECT_NEAR(b.cy, 32, 0.1);
+  // Each pixel sees the blurred disk through about 4 of its 256 lens
+  // samples, so its moments are estimates: they are measured over kSeeds
+  // sampling seeds, sharp and blurred alike, and their means must lie
+  // within 3 standard errors of the truth (and the errors be small).
+  constexpr int kSeeds = 16;
+  std::vector<Moments> sharp, blurred;
+  std::vector<FilmImage> images;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const std::string option = "Option \"sampling\" \"seed\" [" + std::to_string(seed) + "]\n";
+    sharp.push_back(momentsOf(render(lensCamera("16 16", option) + disk)));
+    images.push_back(render(lensCamera("16 16", option + "DepthOfField 0.25 0.5 2\n") + disk));
+    blurred.push_back(momentsOf(images.back()));
+  }
+  struct Estimate {
+    double mean = 0, error = 0;  // the mean over the seeds and its standard error
+  };
+  auto estimate = [&](const std::vector<Moments>& runs, auto value) {
+    Estimate e;
+    for (const Moments& m : runs) e.mean += value(m) / kSeeds;
+    for (const Moments& m : runs) e.error += (value(m) - e.mean) * (value(m) - e.mean);
+    e.error = std::sqrt(e.error / (kSeeds - 1) / kSeeds);
+    return e;
+  };
+  auto total = [](const Moments& m) { return m.total; };
+  const Estimate sharpTotal = estimate(sharp, total), blurTotal = estimate(blurred, total);
+  const Estimate cx = estimate(blurred, [](const Moments& m) { return m.cx; });
+  const Estimate cy = estimate(blurred, [](const Moments& m) { return m.cy; });
   // A uniform disk of radius R has mean squared radius R^2 / 2; the sharp
   // image's own spread (the disk and the pixel box) adds to it.
-  const double measured = std::sqrt(2 * (b.r2 - s.r2));
-  EXPECT_NEAR(measured, coc, 0.03 * coc) << "thin lens: " << coc << " pixels";
+  const double sharpR2 = estimate(sharp, [](const Moments& m) { return m.r2; }).mean;
+  const Estimate radius = estimate(blurred, [&](const Moments& m) { return std::sqrt(2 * (m.r2 - sharpR2)); });
+  // The blur spreads the disk's light without losing any (a blurred disk
+  // once lost 2.5% of it: diced coarser, as if its blur were its size).
+  EXPECT_NEAR(blurTotal.mean, sharpTotal.mean, 3 * std::hypot(blurTotal.error, sharpTotal.error))
+      << "+- " << blurTotal.error << " and " << sharpTotal.error;
+  EXPECT_LT(blurTotal.error, 0.01 * sharpTotal.mean);
+  EXPECT_NEAR(cx.mean, 32, 3 * cx.error) << "+- " << cx.error;
+  EXPECT_NEAR(cy.mean, 32, 3 * cy.error) << "+- " << cy.error;
+  EXPECT_LT(std::max(cx.error, cy.error), 0.05);
+  EXPECT_NEAR(radius.mean, coc, 3 * radius.error) << "thin lens: " << coc << " pixels, +- " << radius.error;
+  EXPECT_LT(radius.error, 0.01 * coc);
   // Uniform inside: the pixels well within the circle hold the light of the
-  // disk spread evenly (about 4 of a pixel's 256 samples see it: their
-  // mean over 64 pixels is within 15%).
-  const double inside = s.total / (M_PI * coc * coc);
+  // disk spread evenly (their mean over 64 pixels and the seeds within 10%).
+  const double inside = sharpTotal.mean / (M_PI * coc * coc);
   double mean = 0;
-  for (int y = 28; y < 36; ++y)
-    for (int x = 28; x < 36; ++x) mean += alphaAt(blurred, x, y) / 64;
-  EXPECT_NEAR(mean, inside, 0.15 * inside);
-  EXPECT_EQ(alphaAt(blurred, 32 + 10, 32), 0.0f) << "nothing beyond the circle";
+  for (const FilmImage& image : images)
+    for (int y = 28; y < 36; ++y)
+      for (int x = 28; x < 36; ++x) mean += alphaAt(image, x, y) / (64 * kSeeds);
+  EXPECT_NEAR(mean, inside, 0.10 * inside);
+  for (const FilmImage& image : images) EXPECT_EQ(alphaAt(image, 32 + 10, 32), 0.0f) << "nothing beyond the circle";
 }
 
 TEST(DepthOfField, APointInTheFocalPlaneStaysSharp) {

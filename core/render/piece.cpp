@@ -146,6 +146,7 @@ std::unique_ptr<Piece> Piece::make(const Surface& surface, const UvRect& uv, con
     minX = std::min(minX, r.x), maxX = std::max(maxX, r.x);
     minY = std::min(minY, r.y), maxY = std::max(maxY, r.y);
   }
+  float across = std::max(maxX - minX, maxY - minY);
   if (frame.lens.active) {  // out of focus, the piece spreads over its circle of confusion
     const glm::vec2 c = frame.lens.confusion(std::max(seen.min.z, camera.nearClip()), seen.max.z);
     minX -= c.x, maxX += c.x, minY -= c.y, maxY += c.y;
@@ -154,11 +155,13 @@ std::unique_ptr<Piece> Piece::make(const Surface& surface, const UvRect& uv, con
     // Projected beyond float range: the piece covers the whole frame as far as we know.
     const PixelRect& crop = frame.layout.crop();
     minX = float(crop.x0), minY = float(crop.y0), maxX = float(crop.x1), maxY = float(crop.y1);
+    if (!std::isfinite(across)) across = std::max(maxX - minX, maxY - minY);
   }
   int i0, j0, i1, j1;
   if (!frame.layout.range(minX, minY, maxX, maxY, &i0, &j0, &i1, &j1)) return nullptr;
   std::unique_ptr<Piece> piece(new Piece(surface, uv, bound, eyeSplits));
   piece->rasterMinX = minX, piece->rasterMinY = minY, piece->rasterMaxX = maxX, piece->rasterMaxY = maxY;
+  piece->rasterAcross = across;
   // Two keys, at shutter open and close: the grid's raster keys are the
   // keys' own positions (projectMotion()), inside each key's bound.
   const SurfaceMotion* motion = surface.motion();
@@ -263,7 +266,9 @@ void Piece::decide(const FrameContext& frame, RenderStats& stats) {
   // more coarsely (GeometricApproximation "motionfactor").
   if (needsOuterSeams_) {
     edge_ = std::sqrt(std::max(surface_->attributes().shadingRate, 1e-4f) * blurShadingFactor(P, R, projectable, frame));
-    small_ = std::max(rasterMaxX - rasterMinX, rasterMaxY - rasterMinY) < kSmallAcross * edge_;
+    // Its size in focus: the blur of a small disk spreads the area its
+    // seams keep (it lost 2.5% to 16 chords when this counted the blur).
+    small_ = rasterAcross < kSmallAcross * edge_;
     // Made here rather than in makeRoot: only the process that renders the
     // piece pays for them, and every use of the seams comes after decide().
     Seam::ofSurface(*surface_, small_, seams_, &frame.diagnostics);

@@ -33,6 +33,9 @@ class Piece {
   float zMin() const { return bound_.min.z; }
   // Raster bound (x, y in pixels) and the inclusive bucket range it touches.
   float rasterMinX, rasterMinY, rasterMaxX, rasterMaxY;
+  // The raster bound's longer side before the circle of confusion grows it:
+  // the piece's own size on screen, which sets how finely it is diced.
+  float rasterAcross;
   // A piece moving from one key at shutter open to one at close, with no
   // lens: its raster bounds at open and at close (x0, y0, x1, y1). The
   // hider moves raster points linearly between them, so at a fraction t of
