@@ -177,10 +177,13 @@ TEST(PointsImage, MovingAndDefocusedPointsKeepTheirArea) {
                                   "MotionBegin [0 1]\nTranslate -10 0 0\nTranslate 10 0 0\nMotionEnd\n" + f.points +
                                   "WorldEnd\n");
   EXPECT_NEAR(alphaSum(moving), f.area, 4 * f.sigma);
-  // Streaked: no pixel is as covered as a still disc's centre.
+  // Streaked: no pixel is as covered as a still disc's centre (1). A pixel
+  // on a row's centre line is crossed by 20 / 7 discs (7 pixels apart), each
+  // over it about 3 / 20 of the shutter: 0.43 expected, 0.06 the noise of 64
+  // samples, so the most of a few hundred such pixels stays below 0.75.
   float most = 0;
   for (size_t p = 3; p < moving.rgba.size(); p += 4) most = std::max(most, moving.rgba[p]);
-  EXPECT_LT(most, 0.5f);
+  EXPECT_LT(most, 0.75f);
   // Out of focus: perspective, fov 90, the discs at depth z = half the
   // frame's width (one unit is one pixel there), in focus at 2z: the lens
   // (focal length 10, f/1) spreads each over its circle of confusion, a few

@@ -39,10 +39,20 @@ class SamplePattern {
   // more; a smaller frame makes one per 8 pixels (at least kMinPatterns), so
   // no frame reuses a pattern more often than a 128x128 one, and a thumbnail
   // does not spend its start-up on patterns it would use once or twice.
+  // More samples per pixel than 2x2 make fewer patterns, so that the table
+  // (and the filter taps of each of its samples) holds at most
+  // kMaxTableSamples, about 1 MB: the hider and the filter read it at
+  // random, every farm server on a machine has its own, and eight servers'
+  // 8x8 tables of 2048 patterns (67 MB) overflowed a 32 MB cache and cost
+  // them a fifth more CPU. The error against a converged image is the same
+  // (tests/bench/sample_table_quality.py); each pixel still has its own
+  // nx x ny stratified samples.
   static constexpr uint32_t kMaxPatterns = 2048;
   static constexpr uint32_t kMinPatterns = 64;
-  static uint32_t patternsFor(int64_t pixels) {
-    return uint32_t(std::clamp<int64_t>(pixels / 8, kMinPatterns, kMaxPatterns));
+  static constexpr uint32_t kMaxTableSamples = 16384;
+  static uint32_t patternsFor(int64_t pixels, int samplesPerPixel = 1) {
+    const int64_t byTable = std::max<int64_t>(kMinPatterns, kMaxTableSamples / std::max(1, samplesPerPixel));
+    return uint32_t(std::min(std::clamp<int64_t>(pixels / 8, kMinPatterns, kMaxPatterns), byTable));
   }
   uint32_t patterns() const { return patterns_; }
   SampleKind kind() const { return kind_; }

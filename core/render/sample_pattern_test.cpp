@@ -242,5 +242,29 @@ TEST(SamplePattern, SmallFramesMakeFewerPatternsButNeverReuseOneMoreThanA128Squa
   EXPECT_GT(std::count_if(used.begin(), used.end(), [](int n) { return n > 0; }), int(pattern.patterns()) * 9 / 10);
 }
 
+TEST(SamplePattern, ManySamplesPerPixelMakeFewerPatternsSoTheTableStaysSmall) {
+  // Up to 2x2 samples a large frame keeps every pattern.
+  EXPECT_EQ(SamplePattern::patternsFor(1920 * 1080, 4), SamplePattern::kMaxPatterns);
+  EXPECT_EQ(SamplePattern::patternsFor(1920 * 1080, 16), 1024u);
+  EXPECT_EQ(SamplePattern::patternsFor(1920 * 1080, 64), 256u);
+  EXPECT_EQ(SamplePattern::patternsFor(1920 * 1080, 256), SamplePattern::kMinPatterns);
+  EXPECT_EQ(SamplePattern::patternsFor(1920 * 1080, 64 * 64), SamplePattern::kMinPatterns);
+  // A small frame's own limit still applies.
+  EXPECT_EQ(SamplePattern::patternsFor(32 * 32, 4), 128u);
+  EXPECT_EQ(SamplePattern::patternsFor(64 * 64, 64), 256u);
+  for (int spp : {1, 4, 16, 64, 100, 256})
+    EXPECT_LE(int64_t(SamplePattern::patternsFor(1920 * 1080, spp)) * spp,
+              std::max<int64_t>(SamplePattern::kMaxTableSamples, int64_t(SamplePattern::kMinPatterns) * spp));
+  // The frame's pattern is made with that count, and its pixels still use
+  // nearly all of them.
+  const SamplePattern pattern(8, 8, 0, false, false, SampleKind::CorrelatedMultiJitter, 0,
+                              SamplePattern::patternsFor(1920 * 1080, 64));
+  EXPECT_EQ(pattern.all().size(), size_t(256 * 64));
+  std::vector<int> used(pattern.patterns());
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) used[pattern.firstSample(x, y) / 64]++;
+  EXPECT_GT(std::count_if(used.begin(), used.end(), [](int n) { return n > 0; }), int(pattern.patterns()) * 9 / 10);
+}
+
 }  // namespace
 }  // namespace reyes

@@ -15,6 +15,7 @@ namespace {
 constexpr int kMaxResolution = 32768;
 constexpr long long kMaxPixels = 1LL << 27;
 constexpr int kMaxPixelSamples = 256;
+constexpr int kMaxSamplePatterns = 16384;
 
 float toFloat(double x) { return float(glm::clamp(x, double(-FLT_MAX), double(FLT_MAX))); }
 }  // namespace
@@ -222,6 +223,7 @@ DeclarationTable optionDeclarations(const std::string& name) {
   } else if (name == "sampling") {
     add("pattern", "uniform string");
     add("seed", "uniform integer");
+    add("patterns", "uniform integer");
   } else if (name == "statistics") {
     add("endofframe", "uniform integer");
     add("filename", "uniform string");
@@ -234,7 +236,7 @@ DeclarationTable optionDeclarations(const std::string& name) {
 
 // Option "name" ...parameterlist...
 //   Option "limits" "bucketsize" [w h] "gridsize" n "eyesplits" n
-//   Option "sampling" "pattern" "cmj"|"jittered"|"random"|"sobol" "seed" n
+//   Option "sampling" "pattern" "cmj"|"jittered"|"random"|"sobol" "seed" n "patterns" n
 //   Option "user" "type name" value ...
 void RiContext::option(RequestArgs& args) {
   std::string name = args.string("an option name");
@@ -267,6 +269,10 @@ void RiContext::option(RequestArgs& args) {
     const double seed = params.getFloat("seed", double(options_.sampleSeed));
     if (!(seed >= 0 && seed <= 4294967295.0))
       args.fail(params.find("seed")->loc, "the sampling seed must be between 0 and 4294967295");
+    const double patterns = params.getFloat("patterns", double(options_.samplePatterns));
+    if (!(patterns >= 0 && patterns <= kMaxSamplePatterns))
+      args.fail(params.find("patterns")->loc,
+                "the number of sample patterns must be between 0 (automatic) and " + std::to_string(kMaxSamplePatterns));
     if (const Param* p = params.find("pattern")) {
       const std::string pattern = params.getString("pattern", "");
       if (std::optional<SampleKind> kind = sampleKindNamed(pattern)) {
@@ -280,6 +286,7 @@ void RiContext::option(RequestArgs& args) {
       }
     }
     options_.sampleSeed = uint32_t(seed);
+    options_.samplePatterns = uint32_t(patterns);
   } else if (name == "searchpath") {
     for (const Param& p : params.params()) {
       p.used = true;

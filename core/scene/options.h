@@ -51,6 +51,9 @@ struct Options {
   // and a seed mixed into the per-pixel scrambling (0 keeps the frame's own).
   SampleKind samplePattern = SampleKind::CorrelatedMultiJitter;
   uint32_t sampleSeed = 0;
+  // Option "sampling" "patterns": how many scrambled patterns the pixels
+  // choose from; 0: SamplePattern::patternsFor() decides.
+  uint32_t samplePatterns = 0;
   std::string filter = "gaussian";
   float filterXWidth = 2, filterYWidth = 2;
   float exposureGain = 1, exposureGamma = 1;
