@@ -6,19 +6,18 @@ namespace reyes {
 
 namespace {
 
-// Option "sampling" "patterns", or the frame's own count; a requested count
-// is held to a table of kMaxRequestedTable samples.
+// Option "sampling" "patterns", or the frame's own count.
 uint32_t patternCount(const Options& o, int64_t pixels, DiagnosticSink& sink) {
-  constexpr int64_t kMaxRequestedTable = int64_t(1) << 24;
   const int samplesPerPixel = std::max(1, o.xSamples) * std::max(1, o.ySamples);
   if (o.samplePatterns == 0) return SamplePattern::patternsFor(pixels, samplesPerPixel);
-  const int64_t most = std::max<int64_t>(1, kMaxRequestedTable / samplesPerPixel);
-  if (o.samplePatterns <= most) return o.samplePatterns;
-  sink.warnOnce("sampling patterns", {}, "Option",
-                "\"sampling\" \"patterns\" " + std::to_string(o.samplePatterns) + " at " +
-                    std::to_string(samplesPerPixel) + " samples per pixel would make a table of more than " +
-                    std::to_string(kMaxRequestedTable) + " samples; " + std::to_string(most) + " are made");
-  return uint32_t(most);
+  const uint32_t allowed = SamplePattern::patternsAllowed(o.samplePatterns, samplesPerPixel);
+  if (allowed < o.samplePatterns)
+    sink.warnOnce("sampling patterns", {}, "Option",
+                  "\"sampling\" \"patterns\" " + std::to_string(o.samplePatterns) + " at " +
+                      std::to_string(samplesPerPixel) + " samples per pixel would make a table of more than " +
+                      std::to_string(SamplePattern::kMaxRequestedTable) + " samples; " + std::to_string(allowed) +
+                      " are made");
+  return allowed;
 }
 
 }  // namespace

@@ -54,6 +54,12 @@ class SamplePattern {
     const int64_t byTable = std::max<int64_t>(kMinPatterns, kMaxTableSamples / std::max(1, samplesPerPixel));
     return uint32_t(std::min(std::clamp<int64_t>(pixels / 8, kMinPatterns, kMaxPatterns), byTable));
   }
+  // Option "sampling" "patterns": a requested count, held to a table of
+  // kMaxRequestedTable samples.
+  static constexpr int64_t kMaxRequestedTable = int64_t(1) << 24;
+  static uint32_t patternsAllowed(uint32_t requested, int samplesPerPixel) {
+    return uint32_t(std::clamp<int64_t>(kMaxRequestedTable / std::max(1, samplesPerPixel), 1, requested));
+  }
   uint32_t patterns() const { return patterns_; }
   SampleKind kind() const { return kind_; }
   // Every pixel's samples lie one in each cell of its nx x ny grid (checked on

@@ -1,5 +1,7 @@
 #include "core/render/sample_pattern.h"
 
+#include "core/render/frame_context.h"
+
 #include <gtest/gtest.h>
 
 #include <set>
@@ -264,6 +266,25 @@ TEST(SamplePattern, ManySamplesPerPixelMakeFewerPatternsSoTheTableStaysSmall) {
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x) used[pattern.firstSample(x, y) / 64]++;
   EXPECT_GT(std::count_if(used.begin(), used.end(), [](int n) { return n > 0; }), int(pattern.patterns()) * 9 / 10);
+}
+
+TEST(SamplePattern, ARequestedCountIsHeldToATableOfLimitedSize) {
+  EXPECT_EQ(SamplePattern::patternsAllowed(300, 64), 300u);
+  EXPECT_EQ(SamplePattern::patternsAllowed(16384, 256), 16384u);
+  EXPECT_EQ(SamplePattern::patternsAllowed(16384, 256 * 256), 256u);
+  EXPECT_EQ(SamplePattern::patternsAllowed(16384, 4096), 4096u);
+  EXPECT_EQ(SamplePattern::patternsAllowed(7, 1), 7u);
+}
+
+TEST(SamplePattern, TheFrameMakesTheRequestedCountOrItsOwn) {
+  DiagnosticSink sink;
+  Options options;  // 640x480, 2x2 samples
+  EXPECT_EQ(FrameContext(options, 0, sink).pattern.patterns(), SamplePattern::patternsFor(640 * 480, 4));
+  options.xSamples = options.ySamples = 8;
+  EXPECT_EQ(FrameContext(options, 0, sink).pattern.patterns(), 256u);
+  options.samplePatterns = 300;
+  EXPECT_EQ(FrameContext(options, 0, sink).pattern.patterns(), 300u);
+  EXPECT_EQ(sink.warningCount(), 0);
 }
 
 }  // namespace

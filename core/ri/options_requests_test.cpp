@@ -220,6 +220,18 @@ TEST(OptionsRequests, ABadSamplingSeedIsRefused) {
   EXPECT_EQ(run.ri().options().sampleSeed, 0u);
 }
 
+TEST(OptionsRequests, OptionSamplingSetsThePatternCountOrRefusesABadOne) {
+  EXPECT_EQ(RiRun("").ri().options().samplePatterns, 0u) << "0: the frame decides";
+  RiRun run("Option \"sampling\" \"patterns\" 300\n");
+  EXPECT_TRUE(run.errors().empty()) << run.firstError();
+  EXPECT_EQ(run.ri().options().samplePatterns, 300u);
+  RiRun bad("Option \"sampling\" \"patterns\" -1\nOption \"sampling\" \"patterns\" 20000\n");
+  ASSERT_EQ(bad.errors().size(), 2u);
+  EXPECT_EQ(bad.errors()[0],
+            "t.rib:1:19: error: Option: the number of sample patterns must be between 0 (automatic) and 16384");
+  EXPECT_EQ(bad.ri().options().samplePatterns, 0u) << "nothing changed";
+}
+
 TEST(OptionsRequests, OptionsCannotChangeInsideTheWorld) {
   RiRun run("WorldBegin\nFormat 10 10 1\nWorldEnd\n");
   EXPECT_EQ(run.firstError(), "t.rib:2:1: error: Format: options cannot change inside WorldBegin/WorldEnd; ignored");
