@@ -41,11 +41,10 @@ class SamplePattern {
   // does not spend its start-up on patterns it would use once or twice.
   // More samples per pixel than 2x2 make fewer patterns, so that the table
   // (and the filter taps of each of its samples) holds at most
-  // kMaxTableSamples, about 1 MB: the hider and the filter read it at
-  // random, every farm server on a machine has its own, and eight servers'
-  // 8x8 tables of 2048 patterns (67 MB) overflowed a 32 MB cache and cost
-  // them a fifth more CPU. The error against a converged image is the same
-  // (tests/bench/sample_table_quality.py); each pixel still has its own
+  // kMaxTableSamples, about 1 MB: at 8x8, 2048 patterns took 8 MB and 74 M
+  // instructions to make, in every process (each farm server makes its
+  // own), for an error against a converged image no smaller than 256 give
+  // (tests/bench/sample_table_quality.py). Each pixel still has its own
   // nx x ny stratified samples.
   static constexpr uint32_t kMaxPatterns = 2048;
   static constexpr uint32_t kMinPatterns = 64;
