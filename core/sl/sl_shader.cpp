@@ -72,13 +72,41 @@ std::map<int32_t, BoundValue> bindParams(const Program& prog, const ParamList& p
   return out;
 }
 
+// What the interpreter derives from a program (its Plan and the messages it
+// reads), made once per program, not per instance: 4000 `Surface "plastic"`
+// requests made it 4000 times, 15 M instructions of a scene's load.
+struct ProgramAnalysis {
+  explicit ProgramAnalysis(const Program& p) : plan(std::make_shared<const Plan>(p)), reads(MessageReads::scan(p)) {}
+  std::shared_ptr<const Plan> plan;
+  MessageReads reads;
+};
+
+std::shared_ptr<const ProgramAnalysis> analysisOf(const std::shared_ptr<const Program>& program) {
+  // Keyed by the program's address while it lives: an entry whose program
+  // is gone is made again (its address may be reused) or dropped.
+  struct Entry {
+    std::weak_ptr<const Program> program;
+    std::shared_ptr<const ProgramAnalysis> analysis;
+  };
+  static std::mutex mutex;
+  static std::map<const Program*, Entry> analyses;
+  std::lock_guard lock(mutex);
+  auto it = analyses.find(program.get());
+  if (it != analyses.end() && it->second.program.lock() == program) return it->second.analysis;
+  for (auto e = analyses.begin(); e != analyses.end();) e = e->second.program.expired() ? analyses.erase(e) : std::next(e);
+  auto analysis = std::make_shared<const ProgramAnalysis>(*program);
+  analyses[program.get()] = {program, analysis};
+  return analysis;
+}
+
 // The state a shader instance shares by all the grids it shades.
 class Instance final : public MessageSource {
  public:
   Instance(std::shared_ptr<const Program> program, std::map<int32_t, BoundValue> bound, ShaderSetup setup)
       : prog_(std::move(program)),
-        plan_(std::make_shared<const Plan>(*prog_)),
-        reads_(MessageReads::scan(*prog_)),
+        analysis_(analysisOf(prog_)),
+        plan_(analysis_->plan),
+        reads_(analysis_->reads),
         bound_(std::move(bound)),
         setup_(std::move(setup)) {}
 
@@ -148,8 +176,9 @@ class Instance final : public MessageSource {
 
  private:
   std::shared_ptr<const Program> prog_;
+  std::shared_ptr<const ProgramAnalysis> analysis_;
   std::shared_ptr<const Plan> plan_;
-  MessageReads reads_;
+  const MessageReads& reads_;
   std::map<int32_t, BoundValue> bound_;
   ShaderSetup setup_;
   mutable std::atomic<bool> reported_{false};
