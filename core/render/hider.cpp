@@ -825,17 +825,21 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
   const float bx0 = float(rect_.x0), bx1 = float(rect_.x1), by0 = float(rect_.y0), by1 = float(rect_.y1);
   const bool opaque = grid.opaque;
   const PixelSample* table = frame_.pattern.all().data();
-  const size_t keys = moves ? grid.keyRaster.size() : 1;
-  auto keyVertex = [&](size_t key, int k) -> const glm::vec3& {
-    return moves ? grid.keyRaster[key][size_t(k)] : grid.raster[size_t(k)];
+  // Vertex k over every key.
+  auto addVertex = [&](auto& box, int k) {
+    if (moves)
+      box.add(grid.sweptLo[size_t(k)], grid.sweptHi[size_t(k)]);
+    else
+      box.add(grid.raster[size_t(k)]);
   };
   // A bound of raster points grown by the circle of confusion over their depths.
   struct Box {
     float minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY, minZ = INFINITY, maxZ = -INFINITY;
-    void add(const glm::vec3& r) {
-      minX = std::min(minX, r.x), maxX = std::max(maxX, r.x);
-      minY = std::min(minY, r.y), maxY = std::max(maxY, r.y);
-      minZ = std::min(minZ, r.z), maxZ = std::max(maxZ, r.z);
+    void add(const glm::vec3& r) { add(r, r); }
+    void add(const glm::vec3& lo, const glm::vec3& hi) {
+      minX = std::min(minX, lo.x), maxX = std::max(maxX, hi.x);
+      minY = std::min(minY, lo.y), maxY = std::max(maxY, hi.y);
+      minZ = std::min(minZ, lo.z), maxZ = std::max(maxZ, hi.z);
     }
     void defocus(const ThinLens& lens, float pad) {
       glm::vec2 c(pad);
@@ -1096,8 +1100,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
       if (clipped) return false;
     }
     // Most of a block's micropolygons miss a bucket the block touches.
-    for (int c = 0; c < 4; ++c)
-      for (size_t key = 0; key < keys; ++key) whole.add(keyVertex(key, mp.k[c]));
+    for (int c = 0; c < 4; ++c) addVertex(whole, mp.k[c]);
     whole.defocus(lens, kPad);
     if (whole.maxX < bx0 || whole.minX >= bx1 || whole.maxY < by0 || whole.minY >= by1) return false;
     if (linearSweep && facesAwayThroughout(grid, mp.k)) return false;
@@ -1115,7 +1118,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
       for (int j = bj; j <= jEnd; ++j)
         for (int i = bi; i <= iEnd; ++i) {
           if (std::isnan(grid.raster[size_t(j) * size_t(nu) + size_t(i)].x)) continue;
-          for (size_t key = 0; key < keys; ++key) block.add(keyVertex(key, j * nu + i));
+          addVertex(block, j * nu + i);
         }
       block.defocus(lens, kPad);
       if (block.maxX < bx0 || block.minX >= bx1 || block.maxY < by0 || block.minY >= by1) continue;

@@ -183,6 +183,13 @@ size_t projectMotion(const MotionOffsets& motion, const ShadingGrid& grid, const
     out.clipped = true;
   }
   out.raster = out.keyRaster[0];
+  out.sweptLo = out.keyRaster[0];
+  out.sweptHi = out.keyRaster[0];
+  for (size_t key = 1; key < out.keyRaster.size(); ++key)
+    for (size_t k = 0; k < n; ++k) {
+      out.sweptLo[k] = glm::min(out.sweptLo[k], out.keyRaster[key][k]);
+      out.sweptHi[k] = glm::max(out.sweptHi[k], out.keyRaster[key][k]);
+    }
   return visible;
 }
 

@@ -65,6 +65,10 @@ struct RasterGrid {
   // vertex clipped at any key is clipped at all (NaN x in every key).
   std::vector<float> keyTimes;
   std::vector<std::vector<glm::vec3>> keyRaster;
+  // Each vertex's least and most raster coordinates over its keys (x, y and
+  // depth): the box its motion stays in. Made once per grid, where every
+  // bucket the grid reaches would gather them from every key.
+  std::vector<glm::vec3> sweptLo, sweptHi;
   bool moving() const { return !keyTimes.empty(); }
 };
 
