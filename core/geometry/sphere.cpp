@@ -74,6 +74,13 @@ class Sphere final : public Quadric {
   Interval sweepRange(double A0, double A1, double A2, double ta, double tb, double v0, double v1) const override {
     const double a = phiMin_ + v0 * (phiMax_ - phiMin_), b = phiMin_ + v1 * (phiMax_ - phiMin_);
     const double lo = std::min(a, b), hi = std::max(a, b);
+    // The whole sphere (every longitude, pole to pole), as a scene's spheres
+    // are before they split: A . p over a ball of radius r ranges over
+    // +- r |A|, exactly, for a tenth of the work of sweeping the profile.
+    if (tb - ta >= 2 * std::numbers::pi && lo <= -std::numbers::pi / 2 && hi >= std::numbers::pi / 2) {
+      const double reach = std::abs(r_) * std::sqrt(A0 * A0 + A1 * A1 + A2 * A2);
+      return {-reach, reach};
+    }
     return sweepOfProfile(A0, A1, ta, tb, [&](double G) { return harmonicRange(G, A2, lo, hi) * r_; });
   }
 
