@@ -603,6 +603,8 @@ def main():
         if args.instructions:
             try:
                 instructions = [bench_instructions(bins, s, args, work) for s in scenes]
+                for counted, r in zip(instructions, results):
+                    counted["scene"] = r["scene"]  # the heavy frame by its name, not its work file
             except RunFailed as e:
                 results[0]["errors"].append(f"instruction count: {e}")
     finally:
