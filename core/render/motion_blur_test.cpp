@@ -232,8 +232,8 @@ TEST(DepthOfField, ASmallDiskBlursToTheThinLensCircleOfConfusion) {
   // image's own spread (the disk and the pixel box) adds to it.
   const double sharpR2 = estimate(sharp, [](const Moments& m) { return m.r2; }).mean;
   const Estimate radius = estimate(blurred, [&](const Moments& m) { return std::sqrt(2 * (m.r2 - sharpR2)); });
-  // The blur spreads the disk's light without losing any (a blurred disk
-  // once lost 2.5% of it: diced coarser, as if its blur were its size).
+  // The blur spreads the disk's light without losing any (diced as if its
+  // blur were its size, the disk would get 16 chords and lose 2.5%).
   EXPECT_NEAR(blurTotal.mean, sharpTotal.mean, 3 * std::hypot(blurTotal.error, sharpTotal.error))
       << "+- " << blurTotal.error << " and " << sharpTotal.error;
   EXPECT_LT(blurTotal.error, 0.01 * sharpTotal.mean);

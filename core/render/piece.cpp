@@ -266,8 +266,9 @@ void Piece::decide(const FrameContext& frame, RenderStats& stats) {
   // more coarsely (GeometricApproximation "motionfactor").
   if (needsOuterSeams_) {
     edge_ = std::sqrt(std::max(surface_->attributes().shadingRate, 1e-4f) * blurShadingFactor(P, R, projectable, frame));
-    // Its size in focus: the blur of a small disk spreads the area its
-    // seams keep (it lost 2.5% to 16 chords when this counted the blur).
+    // Its size in focus: the blur spreads the area its seams keep (counting
+    // the blur, a 1-pixel disk out of focus would get 16 chords and lose
+    // 2.5% of its light).
     small_ = rasterAcross < kSmallAcross * edge_;
     // Made here rather than in makeRoot: only the process that renders the
     // piece pays for them, and every use of the seams comes after decide().

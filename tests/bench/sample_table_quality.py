@@ -20,19 +20,19 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import motion_blur_benchmark  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 COUNTS = [2048, 1024, 512, 256, 128]
 VARIANTS = {
     "still": "",
     "defocus": "DepthOfField 8 1 30\n",
-    "moving": None,  # made by motion_blur_benchmark.moving()
+    "moving": None,  # motion_blur_benchmark.moving(): every sphere 20 pixels
 }
 
 
 def variant_scene(base, name, samples, patterns, seed, out):
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import motion_blur_benchmark  # noqa: E402
-
     text = motion_blur_benchmark.moving(base) if name == "moving" else VARIANTS[name] + base
     text = re.sub(r"^PixelSamples .*$", f"PixelSamples {samples} {samples}", text, flags=re.M)
     text = re.sub(r"^Display .*$", f'Display "{out}" "openexr" "rgba"', text, flags=re.M)
