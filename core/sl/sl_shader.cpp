@@ -73,8 +73,9 @@ std::map<int32_t, BoundValue> bindParams(const Program& prog, const ParamList& p
 }
 
 // What the interpreter derives from a program (its Plan and the messages it
-// reads), made once per program, not per instance: 4000 `Surface "plastic"`
-// requests made it 4000 times, 15 M instructions of a scene's load.
+// reads), made once per program, not per instance: a scene of 4000
+// `Surface "plastic"` requests would otherwise make it 4000 times, 15 M
+// instructions of its load.
 struct ProgramAnalysis {
   explicit ProgramAnalysis(const Program& p) : plan(std::make_shared<const Plan>(p)), reads(MessageReads::scan(p)) {}
   std::shared_ptr<const Plan> plan;
@@ -105,18 +106,16 @@ class Instance final : public MessageSource {
   Instance(std::shared_ptr<const Program> program, std::map<int32_t, BoundValue> bound, ShaderSetup setup)
       : prog_(std::move(program)),
         analysis_(analysisOf(prog_)),
-        plan_(analysis_->plan),
-        reads_(analysis_->reads),
         bound_(std::move(bound)),
         setup_(std::move(setup)) {}
 
   const Program& program() const override { return *prog_; }
-  const Plan& plan() const { return *plan_; }
-  const MessageReads& reads() const override { return reads_; }
+  const Plan& plan() const { return *analysis_->plan; }
+  const MessageReads& reads() const override { return analysis_->reads; }
   std::shared_ptr<const ShaderMessages> startValues(const ShadingGrid& grid) const override;
   // A machine for one grid of n vertices; its messages on board (null: ctx's).
   Machine machine(ShadingContext* ctx, const ShadingGrid* grid, size_t n, MessageBoard* board = nullptr) const {
-    return Machine(*prog_, n, environment(ctx, grid, board), plan_);
+    return Machine(*prog_, n, environment(ctx, grid, board), analysis_->plan);
   }
 
   Environment environment(ShadingContext* ctx, const ShadingGrid* grid, MessageBoard* board) const {
@@ -177,8 +176,6 @@ class Instance final : public MessageSource {
  private:
   std::shared_ptr<const Program> prog_;
   std::shared_ptr<const ProgramAnalysis> analysis_;
-  std::shared_ptr<const Plan> plan_;
-  const MessageReads& reads_;
   std::map<int32_t, BoundValue> bound_;
   ShaderSetup setup_;
   mutable std::atomic<bool> reported_{false};
