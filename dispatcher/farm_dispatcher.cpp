@@ -624,6 +624,7 @@ FarmStats Dispatcher::stats(double wall) const {
     r.loadSortSeconds = tally.last.load_sort_seconds() - tally.first.load_sort_seconds();
     r.gridsDiced = tally.last.grids_diced() - tally.first.grids_diced();
     r.micropolygons = tally.last.micropolygons() - tally.first.micropolygons();
+    r.involuntarySwitches = tally.last.involuntary_switches() - tally.first.involuntary_switches();
     s.servers.push_back(r);
   }
   return s;

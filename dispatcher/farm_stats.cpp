@@ -63,7 +63,8 @@ std::string farmStatsJson(const FarmStats& s) {
         << ", \"wall_seconds\": " << v.wallSeconds << ", \"load_sort_seconds\": " << v.loadSortSeconds
         << ",\n     \"bytes_sent\": " << v.bytesSent << ", \"bytes_received\": " << v.bytesReceived
         << ", \"grids_diced\": " << v.gridsDiced << ", \"micropolygons\": " << v.micropolygons
-        << ", \"duplicate_tiles\": " << v.duplicateTiles << "}";
+        << ", \"involuntary_switches\": " << v.involuntarySwitches << ", \"duplicate_tiles\": " << v.duplicateTiles
+        << "}";
     cpu += v.cpuSeconds;
     bytes += v.bytesSent + v.bytesReceived;
     grids += v.gridsDiced;

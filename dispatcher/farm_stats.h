@@ -24,6 +24,7 @@ struct ServerRecord {
   double cpuSeconds = 0, wallSeconds = 0, loadSortSeconds = 0;
   uint64_t bytesSent = 0, bytesReceived = 0;
   uint64_t gridsDiced = 0, micropolygons = 0;
+  uint64_t involuntarySwitches = 0;  // times the kernel took a core from it for another task
   uint64_t duplicateTiles = 0;  // tiles that arrived after another server's
 };
 

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "core/stdlib/standard_library.h"
+#include "server/batch_scheduling.h"
 
 namespace reyes::farm {
 
@@ -25,6 +26,9 @@ namespace {
   signal(SIGTERM, SIG_DFL);
   signal(SIGINT, SIG_DFL);
   signal(SIGPIPE, SIG_DFL);
+  // Local servers share this machine's cores, often more servers than
+  // cores: as batch work they take turns less often (server/batch_scheduling.h).
+  (void)scheduleAsBatchWork();
   std::string endpoint;
   char buffer[256];
   for (ssize_t n; (n = read(endpointPipe, buffer, sizeof buffer)) != 0;) {

@@ -31,6 +31,8 @@ class LocalServers {
   // Tells every server the dispatcher's endpoint, once it is bound.
   void connect(const std::string& endpoint);
 
+  const std::vector<pid_t>& pids() const { return pids_; }
+
  private:
   // Made before the forks and never used: ZeroMQ's first context in a
   // process initialises its transports (OpenPGM looks its protocol up

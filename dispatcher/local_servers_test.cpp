@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <sched.h>
+
 #include <cerrno>
 
 namespace reyes::farm {
@@ -33,6 +35,19 @@ TEST(StopProcesses, TermsThenKillsWhatIgnoresItAfterTheDeadline) {
   EXPECT_EQ(waitpid(polite, nullptr, WNOHANG), -1);
   EXPECT_EQ(waitpid(stubborn, nullptr, WNOHANG), -1);
   EXPECT_EQ(errno, ECHILD);
+}
+
+// Local servers share the machine's cores: they run as batch work
+// (server/batch_scheduling.h) from their start, before any thread of theirs.
+TEST(LocalServers, RunAsBatchWork) {
+  const LocalServers servers(2, ServerOptions{});
+  ASSERT_EQ(servers.pids().size(), 2u);
+  for (pid_t pid : servers.pids()) {
+    int policy = -1;
+    for (int tries = 0; tries < 200 && (policy = sched_getscheduler(pid)) != SCHED_BATCH; ++tries) usleep(10000);
+    EXPECT_EQ(policy, SCHED_BATCH) << "server " << pid;
+  }
+  EXPECT_EQ(sched_getscheduler(0), SCHED_OTHER);  // the dispatcher stays interactive
 }
 
 }  // namespace

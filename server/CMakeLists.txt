@@ -1,4 +1,4 @@
-add_library(reyes_server_lib STATIC file_fetcher.cpp frame_feed.cpp render_server.cpp scene_store.cpp shipped_textures.cpp
+add_library(reyes_server_lib STATIC batch_scheduling.cpp file_fetcher.cpp frame_feed.cpp render_server.cpp scene_store.cpp shipped_textures.cpp
             texture_cache_pruning.cpp)
 target_link_libraries(reyes_server_lib PUBLIC reyes_farm PRIVATE TBB::tbb Threads::Threads)
 

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "farm/endpoint_policy.h"
+#include "server/batch_scheduling.h"
 #include "server/render_server.h"
 
 int main(int argc, char** argv) {
@@ -32,6 +33,10 @@ int main(int argc, char** argv) {
   app.add_option("--fail-buckets", options.failBuckets, "fail to render these buckets (for tests)")
       ->delimiter(',')
       ->group("");
+  bool normalScheduling = false;
+  app.add_flag("--normal-scheduling", normalScheduling,
+               "keep the scheduling the server was started with (default: batch work, SCHED_BATCH with a 20 ms time "
+               "slice)");
   app.add_flag("-q,--quiet", options.quiet, "print errors only");
   CLI11_PARSE(app, argc, argv);
   if (const std::string why = reyes::farm::endpointRefusal("reyes-server", "--connect", options.endpoint,
@@ -39,6 +44,11 @@ int main(int argc, char** argv) {
       !why.empty()) {
     std::cerr << why << "\n";
     return 2;
+  }
+  if (!normalScheduling) {
+    const reyes::farm::BatchScheduling batch = reyes::farm::scheduleAsBatchWork();
+    if (!batch.slice && !options.quiet)
+      std::cerr << "reyes-server: not scheduled as batch work with a 20 ms time slice (" << batch.error << ")\n";
   }
   return reyes::farm::runRenderServer(options);
 }

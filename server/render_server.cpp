@@ -1,6 +1,7 @@
 #include "server/render_server.h"
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 #include <unistd.h>
@@ -211,6 +212,8 @@ void RenderServer::fillStatus(wire::Credit* credit, wire::ServerCounters* counte
   counters->set_buckets(buckets_);
   counters->set_grids_diced(grids_);
   counters->set_micropolygons(micropolygons_);
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) == 0) counters->set_involuntary_switches(uint64_t(usage.ru_nivcsw));
 }
 
 void RenderServer::sayHello() {

@@ -72,7 +72,7 @@ PEERS = "NetRenderMan reported 70-80% parallel efficiency; openRender's multi-pr
 DISPATCH_KEYS = ("wall_seconds", "dispatcher_cpu_seconds", "dispatcher_overhead_seconds", "frames", "servers", "totals",
                  "timeline")
 SERVER_KEYS = ("name", "threads", "buckets", "cpu_seconds", "wall_seconds", "load_sort_seconds", "bytes_sent",
-               "bytes_received", "grids_diced", "micropolygons", "duplicate_tiles")
+               "bytes_received", "grids_diced", "micropolygons", "involuntary_switches", "duplicate_tiles")
 TOTAL_KEYS = ("server_cpu_seconds", "bytes_moved", "grids_diced", "buckets")
 
 
@@ -238,6 +238,7 @@ def farm_run(bins, scene, servers, work, tag, timeout, reference_images):
         "grids_diced": s["totals"]["grids_diced"],
         "bytes_moved": s["totals"]["bytes_moved"],
         "duplicate_tiles": sum(srv["duplicate_tiles"] for srv in s["servers"]),
+        "involuntary_switches": sum(srv["involuntary_switches"] for srv in s["servers"]),
         "buckets": s["totals"]["buckets"],
         "buckets_per_server": [srv["buckets"] for srv in s["servers"]],
         "identical": identical,
@@ -424,13 +425,13 @@ def markdown(report):
             c = r["single_one_core"]
             lines += ["| run | wall (s) | CPU (s) | speedup T1/TN | parallel eff. "
                       "| work eff. | load+sort Σ (s) | extra load+sort (s) | extra process start (s) "
-                      "| extra grids diced | MiB moved | duplicate tiles | dispatcher CPU (s/MP) | image |",
-                      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+                      "| extra grids diced | MiB moved | duplicate tiles | forced switches | dispatcher CPU (s/MP) | image |",
+                      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
                       f"| reyes --threads 1, on one core (T1) | {c['wall_seconds']:.2f} | "
                       f"{c['measured_cpu_seconds']:.2f} | 1.00 | | | | | | "
-                      f"({s['grids_diced']:.0f} grids) | | | | reference |",
+                      f"({s['grids_diced']:.0f} grids) | | | | | reference |",
                       f"| reyes --threads 1, unconfined | {s['wall_seconds']:.2f} | {s['measured_cpu_seconds']:.2f} "
-                      "| | | | | | | | | | | |"]
+                      "| | | | | | | | | | | | |"]
             for f in r["farm"]:
                 par = percent(f["parallel_efficiency"]) + ("" if f["parallel_efficiency_meaningful"] else " *")
                 extra_ls = f"{f['extra_load_sort_seconds']:.2f}" if "extra_load_sort_seconds" in f else ""
@@ -439,7 +440,7 @@ def markdown(report):
                     f"| {f['measured_cpu_seconds']:.2f} | {f['speedup']:.2f} | {par} | {percent(f['work_efficiency'])} "
                     f"| {f['load_sort_seconds']:.2f} | {extra_ls} | {f['extra_process_start_cpu_seconds']:.2f} "
                     f"| {f['extra_grids_diced']:.0f} "
-                    f"| {f['bytes_moved'] / 2**20:.1f} | {f['duplicate_tiles']:.0f} "
+                    f"| {f['bytes_moved'] / 2**20:.1f} | {f['duplicate_tiles']:.0f} | {f['involuntary_switches']:.0f} "
                     f"| {f['dispatcher_cpu_per_megapixel']:.2f} "
                     f"| {'identical' if f['identical'] else 'DIFFERS'} |")
         if r.get("timeline"):
@@ -469,6 +470,9 @@ def markdown(report):
         f"- Extra process start: each process spends {report['process_start_cpu_seconds']:.3f} s of CPU before"
         " main (dynamic linking, static constructors; measured as `reyes-server --help`); the farm starts N"
         " servers and a dispatcher where the single process starts once. It is inside the servers' CPU.",
+        "- Forced switches: the times the kernel took a core from a server to run another task (getrusage"
+        " ru_nivcsw, summed over the servers). Servers run as batch work with a 20 ms time slice"
+        " (server/batch_scheduling.h), so servers sharing a core take turns every 20 ms, not every millisecond or so.",
         "- Image: the farm's EXR compared with reyes's pixel for pixel (exact float equality).",
         f"- Goal: work efficiency ≥ {percent(WORK_GOAL)} at {WORK_GOAL_SERVERS} servers: "
         f"{'met' if g['work_efficiency']['met'] else 'NOT met'} "

@@ -622,7 +622,7 @@ class Images(FarmCase):
         self.assertEqual(set(s["frames"][0]), {"frame", "wall_seconds", "buckets", "images"})
         self.assertEqual(set(s["servers"][0]), {"name", "threads", "buckets", "cpu_seconds", "wall_seconds",
                                                 "load_sort_seconds", "bytes_sent", "bytes_received", "grids_diced",
-                                                "micropolygons", "duplicate_tiles"})
+                                                "micropolygons", "involuntary_switches", "duplicate_tiles"})
         self.assertEqual(set(s["totals"]), {"server_cpu_seconds", "bytes_moved", "grids_diced", "buckets"})
         self.assertEqual(len(s["servers"]), 2)
         self.assertEqual(sum(v["buckets"] for v in s["servers"]), s["totals"]["buckets"])
