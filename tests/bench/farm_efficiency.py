@@ -211,6 +211,34 @@ def reyes_run(bins, scene, work, tag, timeout, one_core=False):
             "grids_diced": s["totals"]["diced"], "images": frame_images(s, out)}
 
 
+def loaded_run(bins, scene, work, tag, timeout):
+    """reyes --threads 1 on every core at once, each copy pinned to its own
+    core: what one frame costs in CPU seconds when the machine's cores are
+    all busy (they share caches, memory and the host), as they are while a
+    farm of as many servers as cores, or more, renders."""
+    cores = sorted(os.sched_getaffinity(0))
+    cpu_start = children_cpu()
+    start = time.monotonic()
+    procs = []
+    for i, core in enumerate(cores):
+        out, log = (os.path.join(work, f"{tag}-{i}{ext}") for ext in (".exr", ".log"))
+        with open(log, "w") as f:
+            procs.append(subprocess.Popen(["taskset", "-c", str(core), bins["reyes"], scene, "-o", out, "--threads",
+                                           "1", "--quiet"], stdout=f, stderr=subprocess.STDOUT, cwd=ROOT))
+    deadline = start + timeout
+    for proc in procs:
+        try:
+            if proc.wait(timeout=max(1.0, deadline - time.monotonic())) != 0:
+                raise RunFailed(f"reyes on every core: exit status {proc.returncode} ({tag})")
+        except subprocess.TimeoutExpired:
+            for q in procs:
+                q.kill()
+                q.wait()
+            raise RunFailed(f"reyes on every core timed out after {timeout} s ({tag})")
+    return {"copies": len(cores), "wall_seconds": time.monotonic() - start,
+            "measured_cpu_seconds": (children_cpu() - cpu_start) / len(cores)}
+
+
 def farm_run(bins, scene, servers, work, tag, timeout, reference_images):
     out, stats, log = (os.path.join(work, tag + ext) for ext in (".exr", ".json", ".log"))
     wall, measured_cpu = run_timed(farm_command(bins, scene, out, stats, servers), log, timeout)
@@ -260,7 +288,7 @@ def median_of(runs):
     return out
 
 
-def derive(single, one_core, farm, servers, one_server_load_sort):
+def derive(single, one_core, loaded, farm, servers, one_server_load_sort):
     # T1 is reyes confined to one core: `reyes --threads 1` alone compresses
     # its image on a second core while it renders, so its wall time is not a
     # one-processor time.
@@ -271,6 +299,10 @@ def derive(single, one_core, farm, servers, one_server_load_sort):
     farm["parallel_efficiency_meaningful"] = servers <= (os.cpu_count() or 1)
     # Whole processes as the kernel counts them: start-up is work too.
     farm["work_efficiency"] = one_core["measured_cpu_seconds"] / farm["measured_cpu_seconds"]
+    if loaded is not None:
+        # Against the frame's cost on this machine with every core busy:
+        # the farm's own overhead, without what sharing the machine costs.
+        farm["work_efficiency_loaded"] = loaded["measured_cpu_seconds"] / farm["measured_cpu_seconds"]
     farm["extra_grids_diced"] = farm["grids_diced"] - single["grids_diced"]
     # N servers and a dispatcher start where the single process starts once.
     farm["extra_process_start_cpu_seconds"] = servers * PROCESS_START_CPU[0]
@@ -299,12 +331,14 @@ def bench_scene(bins, scene, args, work):
     result = {"scene": os.path.relpath(scene, ROOT), "farm": [], "errors": []}
     print(f"farm_efficiency: {result['scene']}: {args.runs} round(s) of reyes --threads 1 and the farm at "
           f"{', '.join(map(str, args.servers))} server(s)", file=sys.stderr)
-    singles, one_cores, farms = [], [], {n: [] for n in args.servers}
+    singles, one_cores, loadeds, farms = [], [], [], {n: [] for n in args.servers}
     reference = []
     for k in range(args.runs):
         try:
             singles.append(reyes_run(bins, scene, work, f"{name}-reyes-{k}", args.timeout))
             one_cores.append(reyes_run(bins, scene, work, f"{name}-reyes1core-{k}", args.timeout, one_core=True))
+            if len(os.sched_getaffinity(0)) > 1:
+                loadeds.append(loaded_run(bins, scene, work, f"{name}-reyesloaded-{k}", args.timeout))
         except RunFailed as e:
             result["errors"].append(f"reyes: {e}")
             return result
@@ -323,6 +357,10 @@ def bench_scene(bins, scene, args, work):
     single = median_of(singles)
     result["single"] = single
     result["single_one_core"] = one_core = median_of(one_cores)
+    loaded = median_of(loadeds) if loadeds else None
+    if loaded is not None:
+        result["single_loaded"] = loaded
+        loaded["machine_efficiency"] = one_core["measured_cpu_seconds"] / loaded["measured_cpu_seconds"]
     result["megapixels"] = megapixels(scene)
     one_server_load_sort = None
     for n, runs in farms.items():
@@ -331,7 +369,7 @@ def bench_scene(bins, scene, args, work):
         if n == 1:
             one_server_load_sort = farm["load_sort_seconds"]
         farm["dispatcher_cpu_per_megapixel"] = farm["dispatcher_cpu_seconds"] / result["megapixels"]
-        result["farm"].append(derive(single, one_core, farm, n, one_server_load_sort))
+        result["farm"].append(derive(single, one_core, loaded, farm, n, one_server_load_sort))
     if 1 in farms and os.access(args.model, os.X_OK):
         # The scale model, traced from the one-server run of median wall time.
         run = sorted(farms[1], key=lambda r: r["wall_seconds"])[len(farms[1]) // 2]
@@ -432,12 +470,19 @@ def markdown(report):
                       f"({s['grids_diced']:.0f} grids) | | | | | reference |",
                       f"| reyes --threads 1, unconfined | {s['wall_seconds']:.2f} | {s['measured_cpu_seconds']:.2f} "
                       "| | | | | | | | | | | | |"]
+            if r.get("single_loaded"):
+                ld = r["single_loaded"]
+                lines.append(f"| reyes --threads 1 on each of the {ld['copies']} cores at once (CPU: each copy) "
+                             f"| {ld['wall_seconds']:.2f} | {ld['measured_cpu_seconds']:.2f} | | "
+                             f"| {percent(ld['machine_efficiency'])} (the machine loaded) | | | | | | | | | |")
             for f in r["farm"]:
                 par = percent(f["parallel_efficiency"]) + ("" if f["parallel_efficiency_meaningful"] else " *")
                 extra_ls = f"{f['extra_load_sort_seconds']:.2f}" if "extra_load_sort_seconds" in f else ""
                 lines.append(
                     f"| farm, {f['servers']} server{'s' if f['servers'] > 1 else ''} | {f['wall_seconds']:.2f} "
-                    f"| {f['measured_cpu_seconds']:.2f} | {f['speedup']:.2f} | {par} | {percent(f['work_efficiency'])} "
+                    f"| {f['measured_cpu_seconds']:.2f} | {f['speedup']:.2f} | {par} | {percent(f['work_efficiency'])}"
+                    + (f" ({percent(f['work_efficiency_loaded'])} against the loaded machine)"
+                       if "work_efficiency_loaded" in f else "") + " "
                     f"| {f['load_sort_seconds']:.2f} | {extra_ls} | {f['extra_process_start_cpu_seconds']:.2f} "
                     f"| {f['extra_grids_diced']:.0f} "
                     f"| {f['bytes_moved'] / 2**20:.1f} | {f['duplicate_tiles']:.0f} | {f['involuntary_switches']:.0f} "
@@ -464,6 +509,10 @@ def markdown(report):
         " the values marked * run more servers than cores, so they share cores and say nothing about scaling.",
         "- Work efficiency = one-core reyes's CPU / the farm's CPU (all servers + dispatcher, whole processes):"
         " meaningful for every N, since it counts work done, not time.",
+        "- The machine loaded: reyes --threads 1 on every core at once, one copy pinned to each core; its CPU is"
+        " each copy's. Its work efficiency (one-core reyes alone / each copy) is what sharing the machine costs"
+        " any process (caches, memory, the host), farm or not. 'Against the loaded machine' divides the farm's CPU"
+        " into that copy's instead: the farm's own overhead.",
         "- Redundant work: every server loads and sorts the whole scene (load+sort Σ, CPU seconds; 'extra' is Σ minus the one"
         " server's load+sort), a grid straddling buckets of different servers is diced by each"
         " ('extra grids diced' = Σ servers' grids − reyes's), and bytes moved = scene out + tiles back.",
