@@ -377,7 +377,8 @@ def bench_scene(bins, scene, args, work):
             result["model"] = farm_model.study(
                 args.model, load_json(run["stats_path"], "dispatcher"), one_core["wall_seconds"],
                 {f["servers"]: f["wall_seconds"] for f in result["farm"]}, os.cpu_count() or 1,
-                farm_model.CLUSTER_SERVERS, farm_model.CLUSTER_LATENCY, farm_model.CLUSTER_BANDWIDTH)
+                farm_model.CLUSTER_SERVERS, farm_model.CLUSTER_LATENCY, farm_model.CLUSTER_BANDWIDTH,
+                loaded["machine_efficiency"] if loaded is not None else 1.0)
         except (RuntimeError, ValueError, KeyError) as e:
             result["errors"].append(f"scale model: {e}")
     if farms:

@@ -5,7 +5,7 @@
 // the trace from a --stats file), and the network's latency and bandwidth as
 // parameters. It prints the predicted wall time of a frame on N servers.
 //
-//   farm_model TRACE --servers N [--threads K] [--cores C] [--latency S] [--bandwidth B]
+//   farm_model TRACE --servers N [--threads K] [--cores C] [--loaded-speed E] [--latency S] [--bandwidth B]
 //
 // What it models, as the real farm does it:
 //   - servers start together; each says hello after `server_start` seconds,
@@ -22,7 +22,11 @@
 //     the frame idle servers duplicate outstanding buckets and the first tile
 //     wins, the others are cancelled (a bucket already started runs on);
 //   - with --cores C, everything that runs (server threads, the dispatcher)
-//     shares C cores: each goes at min(1, C / running) of its speed.
+//     shares C cores: each goes at min(1, C / running) of its speed, times
+//     the speed of a core while b = min(running, C) of them are busy:
+//     1 alone, E (--loaded-speed, measured) with all C busy, linear between
+//     (busy cores share caches, memory and the host; the trace's costs come
+//     from a run that kept one core busy).
 //   - the frame ends when every bucket is in and the writer has caught up
 //     (then `finish` seconds to close the image).
 #include <algorithm>
@@ -123,6 +127,7 @@ Trace readTrace(const std::string& path) {
 struct Settings {
   int servers = 1, threads = 1;
   double cores = 0;  // 0: every thread has a core of its own
+  double loadedSpeed = 1;  // a core's speed with all `cores` busy, against one busy alone
   double latency = 0.0001, bandwidth = 1e9;
 };
 
@@ -193,7 +198,9 @@ Prediction simulate(const Trace& t, const Settings& s) {
       if (srv.joined && !srv.ready && now >= srv.readyAt) running += 1;
       for (const Thread& th : srv.threads) running += th.bucket >= 0;
     }
-    const double speed = s.cores > 0 && running > s.cores ? s.cores / running : 1.0;
+    double speed = s.cores > 0 && running > s.cores ? s.cores / running : 1.0;
+    if (s.cores > 1 && running > 1)
+      speed *= 1 - (1 - s.loadedSpeed) * (std::min(double(running), s.cores) - 1) / (s.cores - 1);
     const double work = dt * speed;
     for (Server& srv : servers) {
       if (!srv.joined && started && now >= srv.helloAt) {
@@ -290,7 +297,8 @@ Prediction simulate(const Trace& t, const Settings& s) {
 int main(int argc, char** argv) {
   try {
     if (argc < 2) {
-      std::cerr << "usage: farm_model TRACE --servers N [--threads K] [--cores C] [--latency S] [--bandwidth B]\n";
+      std::cerr << "usage: farm_model TRACE --servers N [--threads K] [--cores C] [--loaded-speed E] [--latency S] "
+                   "[--bandwidth B]\n";
       return 2;
     }
     Trace trace = readTrace(argv[1]);
@@ -301,6 +309,7 @@ int main(int argc, char** argv) {
       if (option == "--servers") s.servers = std::max(1, int(value));
       else if (option == "--threads") s.threads = std::max(1, int(value));
       else if (option == "--cores") s.cores = value;
+      else if (option == "--loaded-speed") s.loadedSpeed = std::clamp(value, 0.05, 1.0);
       else if (option == "--latency") s.latency = value;
       else if (option == "--bandwidth") s.bandwidth = value;
       else throw std::runtime_error("unknown option " + option);

@@ -91,14 +91,15 @@ def write_trace(trace, path):
             f.write(f"cost {b} {seconds!r}\n")
 
 
-def predict(model, trace, servers, cores=0, latency=0.0001, bandwidth=1e9, threads=1):
-    """The model's prediction (a dict: wall_seconds, ...) for `servers` servers."""
+def predict(model, trace, servers, cores=0, latency=0.0001, bandwidth=1e9, threads=1, loaded_speed=1.0):
+    """The model's prediction (a dict: wall_seconds, ...) for `servers` servers.
+    `loaded_speed`: a core's speed with all `cores` busy, against one alone."""
     with tempfile.NamedTemporaryFile("w", suffix=".trace", delete=False) as f:
         path = f.name
     try:
         write_trace(trace, path)
         r = subprocess.run([model, path, "--servers", str(servers), "--threads", str(threads), "--cores", str(cores),
-                            "--latency", str(latency), "--bandwidth", str(bandwidth)],
+                            "--loaded-speed", str(loaded_speed), "--latency", str(latency), "--bandwidth", str(bandwidth)],
                            capture_output=True, text=True, timeout=600)
         if r.returncode != 0:
             raise RuntimeError(f"farm_model failed: {r.stderr.strip()}")
@@ -126,12 +127,15 @@ def ceiling(trace, servers):
     return max(parts.items(), key=lambda kv: kv[1])
 
 
-def study(model, stats, t1, measured, cores, cluster_servers, latency, bandwidth):
-    """The model checked against measured local runs, and its cluster predictions."""
+def study(model, stats, t1, measured, cores, cluster_servers, latency, bandwidth, loaded_speed=1.0):
+    """The model checked against measured local runs, and its cluster predictions.
+    `loaded_speed`: on this machine, a core's speed with every core busy
+    against one busy alone (farm_efficiency.py measures it: reyes on every
+    core at once); a cluster's servers each have a machine of their own."""
     trace = trace_from_stats(stats)
     check = []
     for n, wall in sorted(measured.items()):
-        p = predict(model, trace, n, cores=cores)
+        p = predict(model, trace, n, cores=cores, loaded_speed=loaded_speed)
         check.append({"servers": n, "measured_wall_seconds": wall, "model_wall_seconds": p["wall_seconds"],
                       "error": p["wall_seconds"] / wall - 1})
     resolutions = []
@@ -150,7 +154,8 @@ def study(model, stats, t1, measured, cores, cluster_servers, latency, bandwidth
         resolutions.append({"resolution": label, "columns": t["columns"], "rows": t["rows"], "t1_seconds": t1_here,
                             "predictions": rows})
     return {"trace": {k: v for k, v in trace.items() if k != "costs"}, "check": check, "cluster": resolutions,
-            "cores": cores, "latency_seconds": latency, "bandwidth_bytes_per_second": bandwidth}
+            "cores": cores, "loaded_speed": loaded_speed, "latency_seconds": latency,
+            "bandwidth_bytes_per_second": bandwidth}
 
 
 def markdown(name, result):
@@ -162,7 +167,8 @@ def markdown(name, result):
     lines.append("")
     if result["check"]:
         lines += [f"Checked against this machine ({result['cores']} cores shared by the local servers and the "
-                  "dispatcher):", "", "| servers | measured wall | model wall | error |", "|---|---|---|---|"]
+                  f"dispatcher; a core runs at {result.get('loaded_speed', 1.0) * 100:.0f}% of its speed alone while "
+                  "all are busy, as measured):", "", "| servers | measured wall | model wall | error |", "|---|---|---|---|"]
         for c in result["check"]:
             lines.append(f"| {c['servers']} | {c['measured_wall_seconds']:.2f} s | {c['model_wall_seconds']:.2f} s "
                          f"| {c['error'] * 100:+.0f}% |")
@@ -210,6 +216,8 @@ def main():
     ap.add_argument("--measured", nargs="*", default=[], help="N=WALL")
     ap.add_argument("--servers", type=int, nargs="+", default=CLUSTER_SERVERS)
     ap.add_argument("--cores", type=float, default=os.cpu_count() or 1)
+    ap.add_argument("--loaded-speed", type=float, default=1.0,
+                    help="a core's speed with every core busy, against one busy alone (measured)")
     ap.add_argument("--latency", type=float, default=CLUSTER_LATENCY)
     ap.add_argument("--bandwidth", type=float, default=CLUSTER_BANDWIDTH)
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
@@ -219,7 +227,8 @@ def main():
         stats = json.load(f)
     measured = {int(n): float(w) for n, w in (m.split("=") for m in args.measured)}
     model = os.path.join(args.build, "bin", "farm_model")
-    result = study(model, stats, args.t1, measured, args.cores, args.servers, args.latency, args.bandwidth)
+    result = study(model, stats, args.t1, measured, args.cores, args.servers, args.latency, args.bandwidth,
+                   args.loaded_speed)
     print(markdown(os.path.basename(args.stats), result))
     if args.plot:
         draw([(os.path.basename(args.stats), result)], args.plot)

@@ -38,6 +38,15 @@ class Arithmetic(unittest.TestCase):
     def test_servers_sharing_one_core_take_turns_loading_and_rendering(self):
         self.assertTail(self.wall(trace(16, 16), 4, cores=1), 0.1 + 4 * 0.2 + 256 * 0.01, 0.01)
 
+    def test_busy_cores_go_at_the_loaded_speed(self):
+        # Two servers on two cores, both rendering: each core at 80% of its speed alone.
+        # Loading (0.2 s each, at once) and rendering (128 buckets each) both slow by 1/0.8.
+        self.assertTail(self.wall(trace(16, 16), 2, cores=2, loaded_speed=0.8),
+                        0.1 + (0.2 + 128 * 0.01) / 0.8, 0.02)
+        # One server keeps one core busy: it goes at its own speed.
+        self.assertAlmostEqual(self.wall(trace(), 1, cores=2, loaded_speed=0.8), 0.1 + 0.2 + 16 * 0.01,
+                               delta=0.002)
+
     def test_a_slow_dispatcher_sets_the_pace(self):
         # Tiles queue at the dispatcher: the last is handled 16 handlings after the first tile.
         self.assertAlmostEqual(self.wall(trace(per_tile=0.02), 4), 0.1 + 0.2 + 0.01 + 16 * 0.02, delta=0.011)
