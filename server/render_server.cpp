@@ -19,7 +19,6 @@
 #include <tuple>
 #include <zmq.hpp>
 
-#include "core/util/process_time.h"
 #include "farm/drop_log.h"
 #include "farm/socket_setup.h"
 #include "farm/tile_codec.h"
@@ -206,14 +205,16 @@ void RenderServer::fillStatus(wire::Credit* credit, wire::ServerCounters* counte
   credit->set_requests_received(requestsReceived_);
   credit->set_free_slots(uint32_t(std::max(0, slots_ - held_)));
   std::lock_guard lock(countersMutex_);
-  counters->set_cpu_seconds(processCpuSeconds());
+  rusage usage{};  // one call for the CPU time and the switches: every tile message carries them
+  getrusage(RUSAGE_SELF, &usage);
+  counters->set_cpu_seconds(double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                            1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec));
   counters->set_wall_seconds(secondsSince(started_));
   counters->set_load_sort_seconds(loadSortSeconds_);
   counters->set_buckets(buckets_);
   counters->set_grids_diced(grids_);
   counters->set_micropolygons(micropolygons_);
-  rusage usage{};
-  if (getrusage(RUSAGE_SELF, &usage) == 0) counters->set_involuntary_switches(uint64_t(usage.ru_nivcsw));
+  counters->set_involuntary_switches(uint64_t(usage.ru_nivcsw));
 }
 
 void RenderServer::sayHello() {
