@@ -1,13 +1,15 @@
 #include "dispatcher/local_servers.h"
 
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <sched.h>
-
 #include <cerrno>
+#include <thread>
+
+#include "server/batch_scheduling.h"
 
 namespace reyes::farm {
 namespace {
@@ -40,6 +42,12 @@ TEST(StopProcesses, TermsThenKillsWhatIgnoresItAfterTheDeadline) {
 // Local servers share the machine's cores: they run as batch work
 // (server/batch_scheduling.h) from their start, before any thread of theirs.
 TEST(LocalServers, RunAsBatchWork) {
+  const BatchScheduling probe = [] {  // may this machine's threads choose SCHED_BATCH?
+    BatchScheduling b;
+    std::thread([&] { b = scheduleAsBatchWork(); }).join();
+    return b;
+  }();
+  if (!probe.batch) GTEST_SKIP() << "this machine does not let a process choose SCHED_BATCH: " << probe.error;
   const LocalServers servers(2, ServerOptions{});
   ASSERT_EQ(servers.pids().size(), 2u);
   for (pid_t pid : servers.pids()) {

@@ -7,14 +7,28 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <iostream>
+#include <string>
 #include <thread>
 
 namespace reyes::farm {
 namespace {
 
 pid_t threadId() { return pid_t(syscall(SYS_gettid)); }
+
+// Whether this machine lets a thread make itself SCHED_BATCH at all (a
+// sandbox's seccomp filter may not): empty if so, else why not.
+std::string batchRefused() {
+  std::string why;
+  std::thread([&] {
+    sched_param none{};
+    if (sched_setscheduler(0, SCHED_BATCH, &none) != 0) why = std::strerror(errno);
+  }).join();
+  return why;
+}
 
 // The calling thread's requested time slice in nanoseconds (sched_getattr's
 // sched_runtime; 0 where the kernel keeps its own).
@@ -33,6 +47,8 @@ uint64_t requestedSlice() {
 // Each test runs in a thread of its own: scheduling is per thread, and the
 // test runner's thread keeps its own.
 TEST(BatchScheduling, MakesTheThreadAndThoseItStartsBatchWorkWithTheLongSlice) {
+  if (const std::string why = batchRefused(); !why.empty())
+    GTEST_SKIP() << "this machine does not let a thread choose SCHED_BATCH: " << why;
   std::thread([] {
     const BatchScheduling batch = scheduleAsBatchWork();
     ASSERT_TRUE(batch.batch) << batch.error;
@@ -53,6 +69,8 @@ TEST(BatchScheduling, MakesTheThreadAndThoseItStartsBatchWorkWithTheLongSlice) {
 }
 
 TEST(BatchScheduling, KeepsTheNiceValueTheServerWasStartedWith) {
+  if (const std::string why = batchRefused(); !why.empty())
+    GTEST_SKIP() << "this machine does not let a thread choose SCHED_BATCH: " << why;
   std::thread([] {
     const int before = getpriority(PRIO_PROCESS, id_t(threadId()));
     ASSERT_EQ(setpriority(PRIO_PROCESS, id_t(threadId()), std::min(19, before + 3)), 0);
@@ -62,6 +80,8 @@ TEST(BatchScheduling, KeepsTheNiceValueTheServerWasStartedWith) {
 }
 
 TEST(BatchScheduling, LeavesAnIdlePolicyAlone) {
+  if (const std::string why = batchRefused(); !why.empty())
+    GTEST_SKIP() << "this machine does not let a thread choose its scheduling policy: " << why;
   std::thread([] {
     sched_param none{};
     ASSERT_EQ(sched_setscheduler(0, SCHED_IDLE, &none), 0);

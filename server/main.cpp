@@ -47,8 +47,8 @@ int main(int argc, char** argv) {
   }
   if (!normalScheduling) {
     const reyes::farm::BatchScheduling batch = reyes::farm::scheduleAsBatchWork();
-    if (!batch.slice && !options.quiet)
-      std::cerr << "reyes-server: not scheduled as batch work with a 20 ms time slice (" << batch.error << ")\n";
+    if (!batch.batch && !options.quiet)
+      std::cerr << "reyes-server: not scheduled as batch work (" << batch.error << ")\n";
   }
   return reyes::farm::runRenderServer(options);
 }
