@@ -15,7 +15,9 @@ and reports for every farm size:
   machine (more servers than cores just take turns on the same cores);
 - work efficiency: the one-core reyes's CPU time / the farm's (all servers,
   the dispatcher, their start-up included), meaningful for every N because
-  it counts work, not time;
+  it counts work, not time; beside it, against the loaded machine: reyes on
+  every core at once, one copy pinned to each, whose CPU per copy is what a
+  frame costs any process while every core is busy;
 - the redundant work split out: scene load and sort in CPU seconds (every server loads and
   sorts the whole scene), grids diced more than once (a grid that straddles
   buckets rendered by different servers is diced by each), bytes moved;
