@@ -5,8 +5,9 @@
 // one, Linux 6.12), servers that share cores (--local with more servers than
 // cores, or a farm node that also runs other jobs) take turns every 20 ms
 // instead of every millisecond or so, and each turn starts with warmer
-// caches. Measured on 2 cores with 8 local servers: about 10% less CPU time
-// for the same frame (tests/bench/farm_efficiency.py). The dispatcher stays
+// caches. Measured on 2 cores with 8 local servers, in interleaved rounds
+// with and without it: about 10% less CPU time for the same frame, and the
+// same with 2 servers (one per core). The dispatcher stays
 // interactive: it wakes for every tile and, with the shorter slice, gets the
 // core at once.
 #include <chrono>
