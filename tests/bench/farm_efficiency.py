@@ -380,7 +380,7 @@ def bench_scene(bins, scene, args, work):
                 args.model, load_json(run["stats_path"], "dispatcher"), one_core["wall_seconds"],
                 {f["servers"]: f["wall_seconds"] for f in result["farm"]}, os.cpu_count() or 1,
                 farm_model.CLUSTER_SERVERS, farm_model.CLUSTER_LATENCY, farm_model.CLUSTER_BANDWIDTH,
-                loaded["machine_efficiency"] if loaded is not None else 1.0)
+                loaded["machine_efficiency"] if loaded is not None else 1.0, run["measured_cpu_seconds"])
         except (RuntimeError, ValueError, KeyError) as e:
             result["errors"].append(f"scale model: {e}")
     if farms:

@@ -21,8 +21,12 @@
 //     rows (`writer_per_tile` seconds, in turn); at the end of
 //     the frame idle servers duplicate outstanding buckets and the first tile
 //     wins, the others are cancelled (a bucket already started runs on);
-//   - with --cores C, everything that runs (server threads, the dispatcher)
-//     shares C cores: each goes at min(1, C / running) of its speed, times
+//   - each tile also costs `message_per_tile` seconds of CPU that no timer
+//     sees (the kernel's side of its messages and wake-ups, the ZeroMQ I/O
+//     threads), spent as the tile crosses from the server to the dispatcher
+//     by one more thing that runs; the frame does not wait for it;
+//   - with --cores C, everything that runs (server threads, the dispatcher,
+//     that messaging) shares C cores: each goes at min(1, C / running) of its speed, times
 //     the speed of a core while b = min(running, C) of them are busy:
 //     1 alone, E (--loaded-speed, measured) with all C busy, linear between
 //     (busy cores share caches, memory and the host; the trace's costs come
@@ -61,6 +65,9 @@ struct Trace {
   double tileBytes = 0;     // one tile on the wire
   double perTile = 0;       // the dispatcher's work per tile (its main thread: check, journal, assemble)
   double writerPerTile = 0;  // the image writer's work per tile (its own thread: encoding, compression)
+  // CPU per tile that no timer of the farm sees: the kernel's side of each
+  // message and wake-up and the ZeroMQ I/O threads, on both ends.
+  double messagePerTile = 0;
   double finish = 0;         // after the last tile is written: closing the image
   std::vector<double> cost;  // render seconds of each bucket
 };
@@ -101,6 +108,8 @@ Trace readTrace(const std::string& path) {
       t.perTile = number();
     } else if (key == "writer_per_tile") {
       t.writerPerTile = number();
+    } else if (key == "message_per_tile") {
+      t.messagePerTile = number();
     } else if (key == "finish") {
       t.finish = number();
     } else if (key == "cost") {
@@ -135,7 +144,7 @@ struct Prediction {
   double wall = 0;
   double renderSeconds = 0;     // every bucket rendered, duplicates included
   double duplicateSeconds = 0;  // of which the copies that lost
-  double dispatcherSeconds = 0, writerSeconds = 0;
+  double dispatcherSeconds = 0, writerSeconds = 0, messagingSeconds = 0;
   double firstTile = 0;  // when the first tile reached the dispatcher
 };
 
@@ -173,6 +182,7 @@ Prediction simulate(const Trace& t, const Settings& s) {
   double dispatcherLeft = 0;
   int writerQueue = 0;  // tiles assembled, not yet encoded
   double writerLeft = 0;
+  double messagingLeft = 0;  // the unseen CPU of the tiles sent so far, not yet spent
   int dispatcherTile = -1, dispatcherFrom = -1;
   Prediction p;
   bool firstTile = true;
@@ -193,7 +203,7 @@ Prediction simulate(const Trace& t, const Settings& s) {
     now = double(step) * dt;
     if (!started && now >= t.parse) started = true;
     // Who runs now, for the share of the cores each gets.
-    int running = (dispatcherTile >= 0 ? 1 : 0) + (writerLeft > 0 ? 1 : 0);
+    int running = (dispatcherTile >= 0 ? 1 : 0) + (writerLeft > 0 ? 1 : 0) + (messagingLeft > 0 ? 1 : 0);
     for (const Server& srv : servers) {
       if (srv.joined && !srv.ready && now >= srv.readyAt) running += 1;
       for (const Thread& th : srv.threads) running += th.bucket >= 0;
@@ -227,6 +237,7 @@ Prediction simulate(const Trace& t, const Settings& s) {
           if (th.left <= 0) {
             tilesOnWire.emplace(now + s.latency + t.tileBytes / s.bandwidth,
                                 std::make_pair(int(&srv - servers.data()), th.bucket));
+            messagingLeft += t.messagePerTile;
             th.bucket = -1;
           }
         }
@@ -283,6 +294,10 @@ Prediction simulate(const Trace& t, const Settings& s) {
       writerLeft -= work;
       p.writerSeconds += work;
     }
+    if (messagingLeft > 0) {
+      messagingLeft -= work;
+      p.messagingSeconds += work;
+    }
     if (scheduler.complete() && dispatcherTile < 0 && dispatcherQueue.empty() && writerQueue == 0 &&
         writerLeft <= 0)
       break;
@@ -317,8 +332,10 @@ int main(int argc, char** argv) {
     const Prediction p = simulate(trace, s);
     std::printf(
         "{\"servers\": %d, \"wall_seconds\": %.6f, \"render_seconds\": %.6f, \"duplicate_seconds\": %.6f, "
-        "\"dispatcher_seconds\": %.6f, \"writer_seconds\": %.6f, \"first_tile_seconds\": %.6f}\n",
-        s.servers, p.wall, p.renderSeconds, p.duplicateSeconds, p.dispatcherSeconds, p.writerSeconds, p.firstTile);
+        "\"dispatcher_seconds\": %.6f, \"writer_seconds\": %.6f, \"messaging_seconds\": %.6f, "
+        "\"first_tile_seconds\": %.6f}\n",
+        s.servers, p.wall, p.renderSeconds, p.duplicateSeconds, p.dispatcherSeconds, p.writerSeconds, p.messagingSeconds,
+        p.firstTile);
   } catch (const std::exception& e) {
     std::cerr << "farm_model: " << e.what() << "\n";
     return 1;

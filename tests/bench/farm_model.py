@@ -41,8 +41,11 @@ NETRENDERMAN_BAND = (0.70, 0.80)
 MAIN_THREAD = ("receive", "check", "journal", "assemble", "send")
 
 
-def trace_from_stats(stats):
-    """The model's trace from one run's --stats (a one-frame run; a local server)."""
+def trace_from_stats(stats, measured_cpu=None):
+    """The model's trace from one run's --stats (a one-frame run; a local server).
+    `measured_cpu`: the CPU seconds the kernel counted for that run's
+    processes; what of it no timer of the farm accounts for (bucket bars, the
+    dispatcher's busy time, scene loads) becomes the messaging cost per tile."""
     timeline = stats["timeline"]
     frame = timeline["frames"][0]
     bars = [b for b in timeline["buckets"] if b["frame"] == frame["frame"] and not b["duplicate"]]
@@ -52,6 +55,11 @@ def trace_from_stats(stats):
     busy = timeline["dispatcher_busy_seconds"]
     first_bucket = min(b["start"] for b in bars)
     servers = stats["servers"]
+    message_per_tile = 0.0
+    if measured_cpu is not None:
+        seen = (sum(b["end"] - b["start"] for b in timeline["buckets"]) + sum(busy.values()) +
+                len(servers) * max(0.0, first_bucket - frame["start"]))
+        message_per_tile = max(0.0, measured_cpu - seen) / tiles
     return {
         "columns": frame["columns"],
         "rows": frame["rows"],
@@ -61,6 +69,7 @@ def trace_from_stats(stats):
         "tile_bytes": sum(s["bytes_received"] for s in servers) / tiles,
         "per_tile": sum(busy.get(k, 0.0) for k in MAIN_THREAD) / tiles,
         "writer_per_tile": busy.get("write", 0.0) / tiles,
+        "message_per_tile": message_per_tile,
         # Closing the image and the process after the last tile.
         "finish": max(0.0, stats["wall_seconds"] - frame["end"]),
         "costs": {b["bucket"]: b["end"] - b["start"] for b in bars},
@@ -85,7 +94,8 @@ def scaled(trace, factor):
 def write_trace(trace, path):
     with open(path, "w") as f:
         f.write(f"grid {trace['columns']} {trace['rows']}\n")
-        for key in ("parse", "load_sort", "scene_bytes", "tile_bytes", "per_tile", "writer_per_tile", "finish"):
+        for key in ("parse", "load_sort", "scene_bytes", "tile_bytes", "per_tile", "writer_per_tile",
+                    "message_per_tile", "finish"):
             f.write(f"{key} {trace[key]!r}\n")
         for b, seconds in sorted(trace["costs"].items()):
             f.write(f"cost {b} {seconds!r}\n")
@@ -127,12 +137,15 @@ def ceiling(trace, servers):
     return max(parts.items(), key=lambda kv: kv[1])
 
 
-def study(model, stats, t1, measured, cores, cluster_servers, latency, bandwidth, loaded_speed=1.0):
+def study(model, stats, t1, measured, cores, cluster_servers, latency, bandwidth, loaded_speed=1.0,
+          measured_cpu=None):
     """The model checked against measured local runs, and its cluster predictions.
     `loaded_speed`: on this machine, a core's speed with every core busy
     against one busy alone (farm_efficiency.py measures it: reyes on every
-    core at once); a cluster's servers each have a machine of their own."""
-    trace = trace_from_stats(stats)
+    core at once); a cluster's servers each have a machine of their own.
+    `measured_cpu`: the kernel's CPU seconds for the traced run (see
+    trace_from_stats)."""
+    trace = trace_from_stats(stats, measured_cpu)
     check = []
     for n, wall in sorted(measured.items()):
         p = predict(model, trace, n, cores=cores, loaded_speed=loaded_speed)
@@ -163,7 +176,8 @@ def markdown(name, result):
     tr = result["trace"]
     lines.append(f"Trace: {tr['columns']}x{tr['rows']} buckets, render {tr['render_seconds']:.2f} s in all, "
                  f"parse {tr['parse']:.3f} s, server set-up {tr['load_sort']:.3f} s, dispatcher "
-                 f"{tr['per_tile'] * 1e6:.0f} us + writer {tr['writer_per_tile'] * 1e6:.0f} us per tile.")
+                 f"{tr['per_tile'] * 1e6:.0f} us + writer {tr['writer_per_tile'] * 1e6:.0f} us per tile, "
+                 f"messaging {tr.get('message_per_tile', 0.0) * 1e6:.0f} us per tile (CPU no timer sees).")
     lines.append("")
     if result["check"]:
         lines += [f"Checked against this machine ({result['cores']} cores shared by the local servers and the "
@@ -220,6 +234,8 @@ def main():
                     help="a core's speed with every core busy, against one busy alone (measured)")
     ap.add_argument("--latency", type=float, default=CLUSTER_LATENCY)
     ap.add_argument("--bandwidth", type=float, default=CLUSTER_BANDWIDTH)
+    ap.add_argument("--measured-cpu", type=float,
+                    help="CPU seconds the kernel counted for the traced run (its unseen part is spread per tile)")
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--plot")
     args = ap.parse_args()
@@ -228,7 +244,7 @@ def main():
     measured = {int(n): float(w) for n, w in (m.split("=") for m in args.measured)}
     model = os.path.join(args.build, "bin", "farm_model")
     result = study(model, stats, args.t1, measured, args.cores, args.servers, args.latency, args.bandwidth,
-                   args.loaded_speed)
+                   args.loaded_speed, args.measured_cpu)
     print(markdown(os.path.basename(args.stats), result))
     if args.plot:
         draw([(os.path.basename(args.stats), result)], args.plot)

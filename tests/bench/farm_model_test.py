@@ -13,9 +13,11 @@ import farm_model  # noqa: E402
 MODEL = ""
 
 
-def trace(columns=4, rows=4, cost=0.01, parse=0.1, load_sort=0.2, per_tile=0.0, writer_per_tile=0.0, finish=0.0):
+def trace(columns=4, rows=4, cost=0.01, parse=0.1, load_sort=0.2, per_tile=0.0, writer_per_tile=0.0, finish=0.0,
+          message_per_tile=0.0):
     return {"columns": columns, "rows": rows, "parse": parse, "load_sort": load_sort, "scene_bytes": 0,
             "tile_bytes": 0, "per_tile": per_tile, "writer_per_tile": writer_per_tile, "finish": finish,
+            "message_per_tile": message_per_tile,
             "costs": {b: cost for b in range(columns * rows)}, "render_seconds": cost * columns * rows}
 
 
@@ -46,6 +48,26 @@ class Arithmetic(unittest.TestCase):
         # One server keeps one core busy: it goes at its own speed.
         self.assertAlmostEqual(self.wall(trace(), 1, cores=2, loaded_speed=0.8), 0.1 + 0.2 + 16 * 0.01,
                                delta=0.002)
+
+    def test_messaging_takes_its_share_of_the_cores(self):
+        # 16 buckets of 0.1 s: the model's 1 ms steps cost at most a step a tile.
+        plain, busy = trace(cost=0.1), trace(cost=0.1, message_per_tile=0.05)
+        # One core: the tiles' unseen messaging (50 ms each) is work on that core too,
+        # all but the last tile's before the frame ends.
+        self.assertAlmostEqual(self.wall(busy, 1, cores=1) - self.wall(plain, 1, cores=1), 15 * 0.05, delta=0.016)
+        # A core each: it overlaps the rendering and costs the frame nothing.
+        self.assertAlmostEqual(self.wall(busy, 1, cores=2), self.wall(plain, 1, cores=2), delta=0.002)
+
+    def test_unseen_cpu_of_the_traced_run_becomes_messaging(self):
+        stats = {"wall_seconds": 1.2, "servers": [{"bytes_sent": 10, "bytes_received": 4000}],
+                 "timeline": {"frames": [{"frame": 1, "columns": 2, "rows": 2, "start": 0.1, "end": 1.1}],
+                              "buckets": [{"frame": 1, "bucket": b, "start": 0.3 + 0.2 * b, "end": 0.5 + 0.2 * b,
+                                           "duplicate": False} for b in range(4)],
+                              "dispatcher_busy_seconds": {"receive": 0.01, "write": 0.03}}}
+        # Seen: 0.8 s of bars, 0.04 s busy, 0.2 s of set-up (frame start to the first bar): 1.04 of 1.24 s.
+        t = farm_model.trace_from_stats(stats, measured_cpu=1.24)
+        self.assertAlmostEqual(t["message_per_tile"], 0.2 / 4)
+        self.assertEqual(farm_model.trace_from_stats(stats)["message_per_tile"], 0.0)
 
     def test_a_slow_dispatcher_sets_the_pace(self):
         # Tiles queue at the dispatcher: the last is handled 16 handlings after the first tile.
