@@ -1,7 +1,6 @@
 #include "server/render_server.h"
 
 #include <fcntl.h>
-#include <sys/resource.h>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 #include <unistd.h>
@@ -19,6 +18,7 @@
 #include <tuple>
 #include <zmq.hpp>
 
+#include "core/util/process_time.h"
 #include "farm/drop_log.h"
 #include "farm/socket_setup.h"
 #include "farm/tile_codec.h"
@@ -205,16 +205,14 @@ void RenderServer::fillStatus(wire::Credit* credit, wire::ServerCounters* counte
   credit->set_requests_received(requestsReceived_);
   credit->set_free_slots(uint32_t(std::max(0, slots_ - held_)));
   std::lock_guard lock(countersMutex_);
-  rusage usage{};  // one call for the CPU time and the switches: every tile message carries them
-  getrusage(RUSAGE_SELF, &usage);
-  counters->set_cpu_seconds(double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-                            1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec));
+  const ProcessUsage usage = processUsage();  // every tile message carries it
+  counters->set_cpu_seconds(usage.cpuSeconds);
   counters->set_wall_seconds(secondsSince(started_));
   counters->set_load_sort_seconds(loadSortSeconds_);
   counters->set_buckets(buckets_);
   counters->set_grids_diced(grids_);
   counters->set_micropolygons(micropolygons_);
-  counters->set_involuntary_switches(uint64_t(usage.ru_nivcsw));
+  counters->set_involuntary_switches(usage.involuntarySwitches);
 }
 
 void RenderServer::sayHello() {

@@ -5,12 +5,15 @@
 
 namespace reyes {
 
-double processCpuSeconds() {
+ProcessUsage processUsage() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-         1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  return {double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+              1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec),
+          uint64_t(usage.ru_nivcsw)};
 }
+
+double processCpuSeconds() { return processUsage().cpuSeconds; }
 
 double threadCpuSeconds() {
   timespec t{};

@@ -26,11 +26,11 @@
 //     threads), spent as the tile crosses from the server to the dispatcher
 //     by one more thing that runs; the frame does not wait for it;
 //   - with --cores C, everything that runs (server threads, the dispatcher,
-//     that messaging) shares C cores: each goes at min(1, C / running) of its speed, times
-//     the speed of a core while b = min(running, C) of them are busy:
-//     1 alone, E (--loaded-speed, measured) with all C busy, linear between
-//     (busy cores share caches, memory and the host; the trace's costs come
-//     from a run that kept one core busy).
+//     that messaging) shares C cores: each goes at min(1, C / running) of
+//     its speed, times the speed of a core while b = min(running, C) of them
+//     are busy: 1 alone, E (--loaded-speed, measured) with all C busy, linear
+//     between (busy cores share caches, memory and the host; the trace's
+//     costs come from a run that kept one core busy).
 //   - the frame ends when every bucket is in and the writer has caught up
 //     (then `finish` seconds to close the image).
 #include <algorithm>
