@@ -387,21 +387,18 @@ struct BucketHider::Micropolygon {
     tris[0].set(k[0], k[1], k[2], r[0], r[1], r[2]);
     tris[1].set(k[0], k[2], k[3], r[0], r[2], r[3]);
   }
-  // setTriangles() for triangleAt(p) alone: the triangle on p's side of the
-  // diagonal, and the other only when that one is degenerate (triangleAt()
-  // reads the other only then).
-  void setTrianglesFor(const glm::vec2& p) {
+  // setTriangles() for triangleIndexAt(p, 0) alone: the triangle on p's
+  // side of the diagonal, and the other only when that one is degenerate;
+  // its index. The side picks the corners by index, not by a branch: it is
+  // a coin toss for the branch predictor.
+  int setTriangleFor(const glm::vec2& p) {
     const glm::vec2 a(r[0]), c(r[2]);
-    const bool acd = cross(c - a, p - a) * sign > 0;  // triangleAt()'s side
-    if (acd)
-      tris[1].set(k[0], k[2], k[3], r[0], r[2], r[3]);
-    else
-      tris[0].set(k[0], k[1], k[2], r[0], r[1], r[2]);
-    if (tris[acd ? 1 : 0].invArea != 0) return;
-    if (acd)
-      tris[0].set(k[0], k[1], k[2], r[0], r[1], r[2]);
-    else
-      tris[1].set(k[0], k[2], k[3], r[0], r[2], r[3]);
+    const int t = cross(c - a, p - a) * sign > 0;  // triangleIndexAt()'s side: 1, the (a, c, d) half
+    tris[t].set(k[0], k[1 + t], k[2 + t], r[0], r[1 + t], r[2 + t]);
+    if (tris[t].invArea != 0) return t;
+    const int o = 1 - t;
+    tris[o].set(k[0], k[1 + o], k[2 + o], r[0], r[1 + o], r[2 + o]);
+    return o;
   }
 
   // setup(grid, true), then partHoldingOnePoint(p): the part holding p, or
@@ -453,12 +450,12 @@ struct BucketHider::Micropolygon {
     return -1;
   }
 
-  // The triangle to interpolate in for point p of part `part`.
-  const Triangle& triangleAt(const glm::vec2& p, int part) const {
-    if (!convex) return tris[part];
+  // The triangle to interpolate in for point p of part `part`: its index in tris.
+  int triangleIndexAt(const glm::vec2& p, int part) const {
+    if (!convex) return part;
     const glm::vec2 a(r[0]), c(r[2]);
     const float side = cross(c - a, p - a) * sign;  // > 0: the (a, c, d) half
-    return (side > 0 && tris[1].invArea != 0) || tris[0].invArea == 0 ? tris[1] : tris[0];
+    return (side > 0 && tris[1].invArea != 0) || tris[0].invArea == 0 ? 1 : 0;
   }
 };
 
@@ -466,9 +463,14 @@ struct BucketHider::Micropolygon {
 // triangle that holds it and keep it if it is nearer. Shared by still and
 // moving micropolygons.
 inline void BucketHider::sample(size_t s, const Micropolygon& mp, int part, const RasterGrid& grid) {
+  sampleInTriangle(s, mp, mp.triangleIndexAt(position_[s], part), grid);
+}
+
+// sample() in mp's triangle `triangle`, the one that holds the sample.
+inline void BucketHider::sampleInTriangle(size_t s, const Micropolygon& mp, int triangle, const RasterGrid& grid) {
   if (grid.dissolved() && !grid.keeps(dissolveNumber(s))) return;
   const glm::vec2 p = position_[s];
-  const Triangle& tri = mp.triangleAt(p, part);
+  const Triangle& tri = mp.tris[triangle];
   if (tri.invArea == 0) return;
   float beta, gamma;
   tri.weights(p, &beta, &gamma);
@@ -511,8 +513,7 @@ __attribute__((always_inline)) inline void BucketHider::sampleAtItsTime(size_t s
     return;
   const int part = mp.setUpForPoint(grid, p);
   if (part < 0) return;
-  if (mp.convex) mp.setTrianglesFor(p);
-  sample(s, mp, part, grid);
+  sampleInTriangle(s, mp, mp.convex ? mp.setTriangleFor(p) : part, grid);
 }
 
 void BucketHider::rasterize(const RasterGrid& grid, RenderStats& stats) {
@@ -913,8 +914,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
     mp.sign = positive ? 1.0f : -1.0f;
     mp.convex = true;
     mp.partCount = 1;
-    mp.setTrianglesFor(p);
-    sample(s, mp, 0, grid);
+    sampleInTriangle(s, mp, mp.setTriangleFor(p), grid);
   };
   // The micropolygons of a linear sweep's row of a block (neighbours, which
   // sweep over nearly the same pixels) swept together, four samples at a

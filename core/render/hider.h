@@ -61,6 +61,7 @@ class BucketHider {
   // The cells (strata) a raster bound that overlaps the bucket touches, inclusive.
   void cellsTouched(float minX, float minY, float maxX, float maxY, int& cx0, int& cy0, int& cx1, int& cy1) const;
   void sample(size_t s, const Micropolygon& mp, int part, const RasterGrid& grid);
+  void sampleInTriangle(size_t s, const Micropolygon& mp, int triangle, const RasterGrid& grid);
   // Sample s at point p, with mp's corners (r) placed where the sample's time
   // and lens put them: its bound there, then its edges, then its triangles.
   void sampleAtItsTime(size_t s, glm::vec2 p, Micropolygon& mp, const RasterGrid& grid);

@@ -161,16 +161,35 @@ size_t projectMotion(const MotionOffsets& motion, const ShadingGrid& grid, const
   out.keyRaster.assign(times.size(), std::vector<glm::vec3>(n));
   std::vector<uint8_t> clipped(n, 0);
   const MotionOffsets::Span opened = motion.spanAt(open);
+  // The usual motion: the shutter opens at the first key, whose offsets are
+  // zero. The grid is then where project() put it at shutter open, and each
+  // vertex at a key is grid.P plus that key's offset: the same sums as the
+  // general case's, without finding the spans again for every vertex.
+  const bool openAtFirstKey = !opened.between && opened.key == 0;
   for (size_t key = 0; key < times.size(); ++key) {
     out.keyTimes.push_back(key + 1 == times.size() ? 1.0f : frame.shutterFraction(times[key]));
-    const MotionOffsets::Span then = motion.spanAt(times[key]);
-    for (size_t k = 0; k < n; ++k) {
-      const glm::vec3 p = grid.P[k] + (motion.at(then, k) - motion.at(opened, k));
-      if (!(p.z >= nearClip) || !(p.z <= farClip) || !finite(p)) {
-        clipped[k] = 1;
-        continue;
+    std::vector<glm::vec3>& raster = out.keyRaster[key];
+    if (key == 0 && openAtFirstKey) {
+      for (size_t k = 0; k < n; ++k) {
+        if (std::isnan(out.raster[k].x))
+          clipped[k] = 1;
+        else
+          raster[k] = out.raster[k];
       }
-      out.keyRaster[key][k] = camera.rasterFromCamera(p);
+      continue;
+    }
+    auto place = [&](size_t k, const glm::vec3& p) {
+      if (!(p.z >= nearClip) || !(p.z <= farClip) || !finite(p))
+        clipped[k] = 1;
+      else
+        raster[k] = camera.rasterFromCamera(p);
+    };
+    const MotionOffsets::Span then = motion.spanAt(times[key]);
+    if (openAtFirstKey && !then.between) {
+      const std::vector<glm::vec3>& offset = motion.offset[then.key];
+      for (size_t k = 0; k < n; ++k) place(k, grid.P[k] + offset[k]);
+    } else {
+      for (size_t k = 0; k < n; ++k) place(k, grid.P[k] + (motion.at(then, k) - motion.at(opened, k)));
     }
   }
   size_t visible = 0;
