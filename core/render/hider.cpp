@@ -1071,24 +1071,6 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
     flush(count);
   };
 
-  // A linear sweep's occlusion in time (occludedThroughShutter()) for the
-  // vertices [bi, iEnd] x [bj, jEnd]: then each of their micropolygons would
-  // fail every sample's depth test. A moving occluder hides the same samples
-  // at the same times, where the bound over the whole shutter would also see
-  // the pixels it uncovers.
-  auto hiddenThroughShutter = [&](const RasterGrid& g, int bi, int bj, int iEnd, int jEnd, float minZ) {
-    glm::vec2 lo(INFINITY), hi(-INFINITY), lo1(INFINITY), hi1(-INFINITY);
-    for (int j = bj; j <= jEnd; ++j)
-      for (int i = bi; i <= iEnd; ++i) {
-        const size_t k = size_t(j) * size_t(nu) + size_t(i);
-        const glm::vec3 &a = g.keyRaster[0][k], &b = g.keyRaster[1][k];
-        if (std::isnan(a.x)) continue;
-        lo = glm::min(lo, glm::vec2(a)), hi = glm::max(hi, glm::vec2(a));
-        lo1 = glm::min(lo1, glm::vec2(b)), hi1 = glm::max(hi1, glm::vec2(b));
-      }
-    return occludedThroughShutter(glm::vec4(lo, hi), glm::vec4(lo1, hi1), minZ);
-  };
-
   // Micropolygon (i, j) and its bound over the whole shutter and lens;
   // false when it misses the bucket or is culled throughout.
   auto begin = [&](Micropolygon& mp, int i, int j, Box& whole) {
@@ -1108,22 +1090,34 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
     return true;
   };
 
-  constexpr int kBlock = 4;
+  constexpr int kBlock = RasterGrid::kBlock;
   Moving row[kBlock];  // a linear sweep's micropolygons of one row of a block (made once: they are large)
+  const RasterGrid::BlockBound* movingBlock = grid.movingBlocks.data();  // in the order of the loop below
   for (int bj = 0; bj + 1 < nv; bj += kBlock)
     for (int bi = 0; bi + 1 < nu; bi += kBlock) {
       const int iEnd = std::min(bi + kBlock, nu - 1), jEnd = std::min(bj + kBlock, nv - 1);
       // The block over the whole shutter and lens, as in the still path.
       Box block;
-      for (int j = bj; j <= jEnd; ++j)
-        for (int i = bi; i <= iEnd; ++i) {
-          if (std::isnan(grid.raster[size_t(j) * size_t(nu) + size_t(i)].x)) continue;
-          addVertex(block, j * nu + i);
-        }
+      const RasterGrid::BlockBound* bound = moves ? movingBlock++ : nullptr;
+      if (moves) {
+        block.add(bound->sweptLo, bound->sweptHi);
+      } else {
+        for (int j = bj; j <= jEnd; ++j)
+          for (int i = bi; i <= iEnd; ++i) {
+            if (std::isnan(grid.raster[size_t(j) * size_t(nu) + size_t(i)].x)) continue;
+            addVertex(block, j * nu + i);
+          }
+      }
       block.defocus(lens, kPad);
       if (block.maxX < bx0 || block.minX >= bx1 || block.maxY < by0 || block.minY >= by1) continue;
+      // A linear sweep's occlusion in time: then each of the block's
+      // micropolygons would fail every sample's depth test. A moving
+      // occluder hides the same samples at the same times, where the bound
+      // over the whole shutter would also see the pixels it uncovers.
       if (occluded(block.minX, block.minY, block.maxX, block.maxY, block.minZ) ||
-          (linearSweep && opaque && hiddenThroughShutter(grid, bi, bj, iEnd, jEnd, block.minZ))) {
+          (linearSweep && opaque &&
+           occludedThroughShutter(glm::vec4(bound->firstLo, bound->firstHi), glm::vec4(bound->lastLo, bound->lastHi),
+                                  block.minZ))) {
         stats.occludedBlocks++;
         continue;
       }

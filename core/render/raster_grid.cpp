@@ -145,6 +145,31 @@ MotionOffsets motionOffsets(const Surface& surface, const SurfaceMotion& motion,
   return out;
 }
 
+// RasterGrid::movingBlocks, from the keys and the swept boxes.
+void blockBounds(RasterGrid& out) {
+  constexpr int kBlock = RasterGrid::kBlock;
+  const int nu = out.nu, nv = out.nv;
+  out.movingBlocks.assign(size_t(out.blockColumns()) * size_t((nv - 1 + kBlock - 1) / kBlock), {});
+  const std::vector<glm::vec3>&first = out.keyRaster.front(), &last = out.keyRaster.back();
+  size_t b = 0;
+  for (int bj = 0; bj + 1 < nv; bj += kBlock)
+    for (int bi = 0; bi + 1 < nu; bi += kBlock, ++b) {
+      RasterGrid::BlockBound& block = out.movingBlocks[b];
+      const int iEnd = std::min(bi + kBlock, nu - 1), jEnd = std::min(bj + kBlock, nv - 1);
+      for (int j = bj; j <= jEnd; ++j)
+        for (int i = bi; i <= iEnd; ++i) {
+          const size_t k = size_t(j) * size_t(nu) + size_t(i);
+          if (std::isnan(first[k].x)) continue;
+          block.sweptLo = glm::min(block.sweptLo, out.sweptLo[k]);
+          block.sweptHi = glm::max(block.sweptHi, out.sweptHi[k]);
+          block.firstLo = glm::min(block.firstLo, glm::vec2(first[k]));
+          block.firstHi = glm::max(block.firstHi, glm::vec2(first[k]));
+          block.lastLo = glm::min(block.lastLo, glm::vec2(last[k]));
+          block.lastHi = glm::max(block.lastHi, glm::vec2(last[k]));
+        }
+    }
+}
+
 // The grid's raster positions at its time keys over the shutter: its open
 // and close, and every key time between. grid.P is the position at shutter
 // open. Returns the number of vertices visible at every key.
@@ -209,6 +234,7 @@ size_t projectMotion(const MotionOffsets& motion, const ShadingGrid& grid, const
       out.sweptLo[k] = glm::min(out.sweptLo[k], out.keyRaster[key][k]);
       out.sweptHi[k] = glm::max(out.sweptHi[k], out.keyRaster[key][k]);
     }
+  blockBounds(out);
   return visible;
 }
 

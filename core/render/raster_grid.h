@@ -70,6 +70,18 @@ struct RasterGrid {
   // bucket the grid reaches would gather them from every key.
   std::vector<glm::vec3> sweptLo, sweptHi;
   bool moving() const { return !keyTimes.empty(); }
+  // The hider takes a grid's micropolygons in blocks of kBlock x kBlock
+  // (fewer at the grid's far edges), row by row. For a moving grid, each
+  // block's unclipped vertices: the box of their sweeps (sweptLo, sweptHi)
+  // and their raster x, y boxes at the first and the last key. Made once
+  // per grid, where every bucket the grid reaches would gather them again.
+  static constexpr int kBlock = 4;
+  struct BlockBound {
+    glm::vec3 sweptLo{INFINITY}, sweptHi{-INFINITY};
+    glm::vec2 firstLo{INFINITY}, firstHi{-INFINITY}, lastLo{INFINITY}, lastHi{-INFINITY};
+  };
+  std::vector<BlockBound> movingBlocks;
+  int blockColumns() const { return (nu - 1 + kBlock - 1) / kBlock; }
 };
 
 // Dices piece `uv` of `surface` into an nu x nv grid, places its boundary on
