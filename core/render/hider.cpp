@@ -1,6 +1,7 @@
 #include "core/render/hider.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -9,6 +10,10 @@
 
 #include "core/render/micropolygon.h"
 #include "core/render/moving_quad.h"
+
+// The moving hider's 8-lane code is always inlined into its AVX2 function:
+// see simd_lanes.h on why GCC's ABI note is silenced.
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace reyes {
 
@@ -106,9 +111,31 @@ EdgeQuad::Lanes laneMax(EdgeQuad::Lanes a, EdgeQuad::Lanes b) { return a < b ? b
 constexpr int kPassedLanes[16][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
                                      {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
                                      {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+// Pixels: rounding may put a point at a sample's time a hair outside its
+// interval's bound.
+constexpr float kBoundPad = 1e-3f;
+// The samples a linear sweep's row buffers before testing them against each
+// micropolygon of the row.
+constexpr int kSweepBuffer = 64;
+
 constexpr int kPassedCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
 
 }  // namespace
+
+namespace {
+std::atomic<bool> wideLanesAllowed{true};
+}  // namespace
+
+bool wideLanesInUse() {
+#if defined(__x86_64__)
+  static const bool available = __builtin_cpu_supports("avx2");
+  return available && wideLanesAllowed.load(std::memory_order_relaxed);
+#else
+  return false;
+#endif
+}
+
+void allowWideLanes(bool allowed) { wideLanesAllowed.store(allowed, std::memory_order_relaxed); }
 
 BucketHider::BucketHider(const FrameContext& frame, int bucket) : BucketHider(frame, bucket, /*placeSamples=*/true) {}
 
@@ -826,6 +853,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
   const float bx0 = float(rect_.x0), bx1 = float(rect_.x1), by0 = float(rect_.y0), by1 = float(rect_.y1);
   const bool opaque = grid.opaque;
   const PixelSample* table = frame_.pattern.all().data();
+  const bool wideLanes = wideLanesInUse();
   // Vertex k over every key.
   auto addVertex = [&](auto& box, int k) {
     if (moves)
@@ -848,8 +876,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
       minX -= c.x, maxX += c.x, minY -= c.y, maxY += c.y;
     }
   };
-  // Rounding may put a point at a sample's time a hair outside its interval's bound.
-  constexpr float kPad = 1e-3f;
+  constexpr float kPad = kBoundPad;
   // Locals, not members, in the sample loop: stores through the hider's
   // arrays would otherwise make the compiler reload every member.
   const uint32_t* const timeStart = timeStart_.data();
@@ -945,59 +972,67 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
     const float n = float(intervals);
     constexpr float kTimePad = 1e-4f;  // rounding of the solved times
     const float invDloX = 1.0f / dloX, invDhiX = 1.0f / dhiX, invDloY = 1.0f / dloY, invDhiY = 1.0f / dhiY;
-    constexpr int kBuffer = 64;
+    constexpr int kBuffer = kSweepBuffer;
     uint32_t buffer[kBuffer + 4];  // slots; four more: the last group's unused lanes
-    // Out of line: it runs once per row or so, and inlined it would make
-    // the slot loop keep its values in memory.
-    auto flush = [&](int count) __attribute__((noinline)) {
-      if (count == 0) return;
+    // The buffered samples against each member, N samples at a time.
+    // Inlined into flushNarrow() and flushWide() below, one per width (see
+    // simd_lanes.h on why GCC's ABI note is silenced in this file).
+    auto flushLanes = [&]<int N>(int count) __attribute__((always_inline)) {
+      using L = SimdLanes<N>;
+      using F = typename L::Float;
+      using M = typename L::Int;
       // The buffered samples' positions, times and indices, in lanes' order;
-      // four more: the last group's unused lanes.
-      alignas(16) float bx[kBuffer + 4], by[kBuffer + 4], bt[kBuffer + 4];
-      uint32_t bs[kBuffer + 4];
+      // N more: the last group's unused lanes.
+      alignas(32) float bx[kSweepBuffer + 8], by[kSweepBuffer + 8], bt[kSweepBuffer + 8];
+      uint32_t bs[kSweepBuffer + 8];
       const float *const xs = slotX, *const ys = slotY, *const ts = slotTime;
       const uint32_t* const order = timeOrder;
       const float* const depths = nearestZ;  // (read again after each hit: the hits write it)
       const bool hidesBehind = opaque;
-      for (int k = 0; k < count + 4; ++k) {
+      for (int k = 0; k < count + N; ++k) {
         const uint32_t slot = buffer[k < count ? k : 0];
         bx[k] = xs[slot], by[k] = ys[slot], bt[k] = ts[slot], bs[k] = order[slot];
       }
+      const M iota = L::iota();
       for (int member = 0; member < members; ++member) {
         Moving& m = row[member];
         // Its sweep's bound at each sample's time (spanAt() and mayHold(),
         // written out for one span): the samples that pass, in order.
-        int passed[kBuffer + 4];
+        int passed[kSweepBuffer + 8];
         int passing = 0;
-        for (int q = 0; q < count; q += 4) {
-          Lanes x, y, t;
+        for (int q = 0; q < count; q += N) {
+          F x, y, t;
           std::memcpy(&x, bx + q, sizeof x);
           std::memcpy(&y, by + q, sizeof y);
           std::memcpy(&t, bt + q, sizeof t);
-          const Mask outside = (x < m.loX + t * m.dloX - kPad) | (x > m.hiX + t * m.dhiX + kPad) |
-                               (y < m.loY + t * m.dloY - kPad) | (y > m.hiY + t * m.dhiY + kPad);
-          const int bits = laneBits(((Mask{0, 1, 2, 3} + q) < count) & ~outside);
-          Mask lanes;
-          std::memcpy(&lanes, kPassedLanes[bits], sizeof lanes);
-          lanes += q;
-          std::memcpy(passed + passing, &lanes, sizeof lanes);
-          passing += kPassedCount[bits];
+          const M outside = (x < m.loX + t * m.dloX - kBoundPad) | (x > m.hiX + t * m.dhiX + kBoundPad) |
+                            (y < m.loY + t * m.dloY - kBoundPad) | (y > m.hiY + t * m.dhiY + kBoundPad);
+          const int bits = L::bits(((iota + q) < count) & ~outside);
+          // Appended without a branch, four lanes at a time.
+          for (int h = 0; h < N; h += 4) {
+            const int four = (bits >> h) & 15;
+            Mask lanes;
+            std::memcpy(&lanes, kPassedLanes[four], sizeof lanes);
+            lanes += q + h;
+            std::memcpy(passed + passing, &lanes, sizeof lanes);
+            passing += kPassedCount[four];
+          }
         }
-        for (int k = 0; k < 4; ++k) passed[passing + k] = passed[0];
-        // Then their depth and the micropolygon at their times, four at a time.
-        for (int q = 0; q < passing; q += 4) {
-          int lanes = passing - q >= 4 ? 15 : (1 << (passing - q)) - 1;
-          Lanes x, y, f, z;
-          uint32_t s[4];
-          for (int k = 0; k < 4; ++k) {
+        for (int k = 0; k < N; ++k) passed[passing + k] = passed[0];
+        // Then their depth and the micropolygon at their times, N at a time.
+        for (int q = 0; q < passing; q += N) {
+          int lanes = passing - q >= N ? (1 << N) - 1 : (1 << (passing - q)) - 1;
+          F x, y, f, z;
+          uint32_t s[N];
+          for (int k = 0; k < N; ++k) {
             const int b = passed[q + k];
             s[k] = bs[b];
             x[k] = bx[b], y[k] = by[b], f[k] = std::clamp(bt[b], 0.0f, 1.0f);
             z[k] = depths[s[k]];
           }
-          if (hidesBehind) lanes &= ~laneBits(m.minZ >= z);
+          if (hidesBehind) lanes &= ~L::bits(m.minZ >= z);
           if (!lanes) continue;
-          const MovingQuadLanes::Result r = m.quad.test(x, y, f, lanes);
+          const MovingQuadLanes::Result r = m.quad.test<N>(x, y, f, lanes);
           for (int todo = r.inside | r.concave; todo; todo &= todo - 1) {
             const int k = __builtin_ctz(unsigned(todo));
             const glm::vec2 p(x[k], y[k]);
@@ -1008,6 +1043,23 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
           }
         }
       }
+    };
+    // Out of line: they run once per row or so, and inlined they would make
+    // the slot loop keep its values in memory.
+    auto flushNarrow = [&](int count) __attribute__((noinline)) { flushLanes.template operator()<4>(count); };
+#if defined(__x86_64__)
+    // The same tests eight at a time, where the processor has AVX2 (no FMA:
+    // the same products and sums, so the same image).
+    auto flushWide = [&](int count) __attribute__((noinline, target("avx2"))) {
+      flushLanes.template operator()<8>(count);
+    };
+#endif
+    auto flush = [&](int count) {
+      if (count == 0) return;
+#if defined(__x86_64__)
+      if (wideLanes) return flushWide(count);
+#endif
+      flushNarrow(count);
     };
     // Locals for the slot loop (the stores to the buffer would otherwise
     // make the compiler reload them from the closure).

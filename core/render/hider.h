@@ -16,6 +16,12 @@
 
 namespace reyes {
 
+// Whether the hider tests moving micropolygons eight samples at a time
+// (AVX2, where the processor has it) or four (SSE2). Both give the same
+// image; a test turns the wide path off to compare them.
+bool wideLanesInUse();
+void allowWideLanes(bool allowed);
+
 class BucketHider {
  public:
   BucketHider(const FrameContext& frame, int bucket);

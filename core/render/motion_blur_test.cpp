@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/render/hider.h"
 #include "core/render/render_rib.h"
 
 namespace reyes {
@@ -113,6 +114,31 @@ TEST(MotionBlur, TransformAndDeformationMotionOfOneMovementAgree) {
   const FilmImage deformed = render(frame + "Translate 0 0 5\nMotionBegin [0 1]\n" + kSquare + kSquareMoved +
                                     "MotionEnd\nWorldEnd\n");
   EXPECT_EQ(moved.rgba, deformed.rgba);
+}
+
+// The moving hider's eight-lane path (AVX2) and its four-lane path give the
+// same image bit for bit, on motion that turns micropolygons over (concave
+// at some times), back faces culled and not, opaque and translucent grids.
+TEST(MotionBlur, EightLanesAndFourLanesGiveTheSameImage) {
+  allowWideLanes(true);
+  if (!wideLanesInUse()) GTEST_SKIP() << "this processor has no AVX2: only the four-lane path runs";
+  const std::string scene =
+      "Format 96 64 1\nPixelSamples 4 4\nShutter 0 1\nProjection \"perspective\" \"fov\" [40]\n"
+      "WorldBegin\nLightSource \"distantlight\" 1\nSurface \"plastic\"\n"
+      "AttributeBegin\nMotionBegin [0 1]\nTranslate -1 0 6\nTranslate 1 0.3 6\nMotionEnd\n"
+      "Sphere 1 -1 1 360\nAttributeEnd\n"
+      "AttributeBegin\nSides 1\nOpacity [0.5 0.5 0.5]\nMotionBegin [0 1]\nTranslate 0.5 -0.5 5\n"
+      "Translate -0.5 -0.3 5\nMotionEnd\nSphere 0.8 -0.8 0.8 360\nAttributeEnd\n"
+      "AttributeBegin\nTranslate 0 0 7\nMotionBegin [0 1]\nRotate 0 0 1 0\nRotate 80 0 1 0\nMotionEnd\n"
+      "Patch \"bilinear\" \"P\" [-2 -1.5 0  2 -1.5 0  -2 1.5 0  2 1.5 0]\nAttributeEnd\nWorldEnd\n";
+  const FilmImage wide = render(scene);
+  allowWideLanes(false);
+  const FilmImage narrow = render(scene);
+  allowWideLanes(true);
+  EXPECT_EQ(wide.rgba, narrow.rgba);
+  double coverage = 0;
+  for (size_t k = 3; k < wide.rgba.size(); k += 4) coverage += wide.rgba[k];
+  EXPECT_GT(coverage, 0.2 * double(wide.rgba.size() / 4)) << "the scene is seen";
 }
 
 TEST(MotionBlur, CameraMotionEqualsTheOppositeObjectMotion) {

@@ -1,7 +1,7 @@
 #pragma once
 // A micropolygon moving linearly over the shutter (corner c at shutter
-// fraction f: open[c] + f * travel[c]) tested at four samples' times at once,
-// one sample per SIMD lane (GCC and Clang vector extensions, as EdgeQuad).
+// fraction f: open[c] + f * travel[c]) tested at four (or eight) samples'
+// times at once, one sample per SIMD lane (SimdLanes).
 // Each lane does the float operations of the hider's test of one sample at
 // its time, in the same order: the corners at the time, the bound at that
 // time, the winding and back-face culling, the convexity test and a convex
@@ -9,15 +9,20 @@
 // it gives the same answers. A lane where the micropolygon is not convex at
 // its time is handed back for the one-sample test, which splits it into two
 // triangles. The branches of the one-sample test, each poorly predicted,
-// become one mask per four samples.
+// become one mask per four (or eight) samples.
 #include <glm/glm.hpp>
 
 #include "core/render/micropolygon.h"
+#include "core/render/simd_lanes.h"
+
+// test<8>() takes 8 lanes: see simd_lanes.h on why GCC's ABI note is silenced.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace reyes {
 
 struct MovingQuadLanes {
-  using Lanes = EdgeQuad::Lanes;
+  using Lanes = EdgeQuad::Lanes;  // four lanes
   using Mask = EdgeQuad::Mask;
 
   // Corners a, b, c, d (a to b along u, a to d along v) at shutter open and
@@ -34,30 +39,38 @@ struct MovingQuadLanes {
     int positive; // bit k: the winding is positive (the micropolygon's sign is +1)
   };
 
-  // Samples at (x, y) at shutter fractions f, in the lanes of `lanes` (bits).
-  Result test(Lanes x, Lanes y, Lanes f, int lanes) const {
-    Lanes cx[4], cy[4];
+  // Samples at (x, y) at shutter fractions f, in the lanes of `lanes` (bits),
+  // N of them. Always inlined, as SimdLanes requires.
+  template <int N = 4>
+  __attribute__((always_inline)) Result test(typename SimdLanes<N>::Float x, typename SimdLanes<N>::Float y, typename SimdLanes<N>::Float f,
+              int lanes) const {
+    using L = SimdLanes<N>;
+    using F = typename L::Float;
+    using M = typename L::Int;
+    F cx[4], cy[4];
     for (int c = 0; c < 4; ++c) {
       cx[c] = openX[c] + f * travelX[c];
       cy[c] = openY[c] + f * travelY[c];
     }
     // The bound at the sample's time.
-    const Lanes minX = min(min(cx[0], cx[1]), min(cx[2], cx[3])), maxX = max(max(cx[0], cx[1]), max(cx[2], cx[3]));
-    const Lanes minY = min(min(cy[0], cy[1]), min(cy[2], cy[3])), maxY = max(max(cy[0], cy[1]), max(cy[2], cy[3]));
-    const Mask outside = (x < minX) | (x > maxX) | (y < minY) | (y > maxY);
+    const F minX = L::min(L::min(cx[0], cx[1]), L::min(cx[2], cx[3]));
+    const F maxX = L::max(L::max(cx[0], cx[1]), L::max(cx[2], cx[3]));
+    const F minY = L::min(L::min(cy[0], cy[1]), L::min(cy[2], cy[3]));
+    const F maxY = L::max(L::max(cy[0], cy[1]), L::max(cy[2], cy[3]));
+    const M outside = (x < minX) | (x > maxX) | (y < minY) | (y > maxY);
     // Twice the signed area, as Micropolygon::orient computes it.
-    const Lanes bax = cx[1] - cx[0], bay = cy[1] - cy[0], cax = cx[2] - cx[0], cay = cy[2] - cy[0];
-    const Lanes dax = cx[3] - cx[0], day = cy[3] - cy[0];
-    const Lanes winding = (bax * cay - bay * cax) + (cax * day - cay * dax);
-    const Mask culled = (winding == 0) | (winding * cullFront < 0) | (winding * cullOutside < 0);
-    const Mask positive = winding > 0;
-    const Lanes one = Lanes{} + 1.0f;
-    const Lanes sign = positive ? one : -one;
+    const F bax = cx[1] - cx[0], bay = cy[1] - cy[0], cax = cx[2] - cx[0], cay = cy[2] - cy[0];
+    const F dax = cx[3] - cx[0], day = cy[3] - cy[0];
+    const F winding = (bax * cay - bay * cax) + (cax * day - cay * dax);
+    const M culled = (winding == 0) | (winding * cullFront < 0) | (winding * cullOutside < 0);
+    const M positive = winding > 0;
+    const F one = F{} + 1.0f;
+    const F sign = positive ? one : -one;
     // The turn at each corner: cross(incoming edge, outgoing edge) * sign.
-    Mask convex = Mask{} - 1;
+    M convex = M{} - 1;
     for (int c = 0; c < 4; ++c) {
       const int in = (c + 3) % 4, out = (c + 1) % 4;
-      const Lanes ix = cx[c] - cx[in], iy = cy[c] - cy[in], ox = cx[out] - cx[c], oy = cy[out] - cy[c];
+      const F ix = cx[c] - cx[in], iy = cy[c] - cy[in], ox = cx[out] - cx[c], oy = cy[out] - cy[c];
       convex &= (ix * oy - iy * ox) * sign >= 0;
     }
     // The edges, from corner e to corner e + 1, as EdgeFunction evaluates
@@ -65,54 +78,46 @@ struct MovingQuadLanes {
     // p, the other order's value is exactly the negation of the one from q
     // (IEEE rounding is symmetric; only the sign of a zero can differ, which
     // no comparison below sees), so one product serves both orders.
-    Mask in = Mask{} - 1;
-    const Mask signBit = Mask{} + int(0x80000000u);
+    M in = M{} - 1;
+    const M signBit = M{} + int(0x80000000u);
     for (int e = 0; e < 4; ++e) {
       const int n = (e + 1) % 4;
-      const Lanes px = cx[e], py = cy[e], qx = cx[n], qy = cy[n];
-      const Mask sameX = px == qx;
-      const Mask collapsed = sameX & (py == qy);
-      const Mask forward = (px < qx) | (sameX & (py < qy));
-      const Lanes dx = qx - px, dy = qy - py;
-      const Lanes sx = forward ? px : qx, sy = forward ? py : qy;
-      const Lanes w = dx * (y - sy) - dy * (x - sx);
-      Lanes v;  // the canonical value: w from p, -w from q
-      Mask bits;
+      const F px = cx[e], py = cy[e], qx = cx[n], qy = cy[n];
+      const M sameX = px == qx;
+      const M collapsed = sameX & (py == qy);
+      const M forward = (px < qx) | (sameX & (py < qy));
+      const F dx = qx - px, dy = qy - py;
+      const F sx = forward ? px : qx, sy = forward ? py : qy;
+      const F w = dx * (y - sy) - dy * (x - sx);
+      F v;  // the canonical value: w from p, -w from q
+      M bits;
       __builtin_memcpy(&bits, &w, sizeof bits);
       bits ^= ~forward & signBit;
       __builtin_memcpy(&v, &bits, sizeof v);
-      const Lanes slack = widen[e] != 0 ? widen[e] * (abs(dx) + abs(dy)) : Lanes{};
+      const F slack = widen[e] != 0 ? widen[e] * (abs<F, M>(dx) + abs<F, M>(dy)) : F{};
       // The interior is on the positive side when the winding and the canonical direction agree.
-      const Mask interiorPositive = ~(forward ^ positive);
+      const M interiorPositive = ~(forward ^ positive);
       in &= collapsed | (interiorPositive ? (v >= -slack) : (v < slack));
     }
-    const Mask reached = ~outside & ~culled;
+    const M reached = ~outside & ~culled;
     Result r;
-    r.inside = laneBits(reached & convex & in) & lanes;
-    r.concave = laneBits(reached & ~convex) & lanes;
-    r.positive = laneBits(positive);
+    r.inside = L::bits(reached & convex & in) & lanes;
+    r.concave = L::bits(reached & ~convex) & lanes;
+    r.positive = L::bits(positive);
     return r;
   }
 
  private:
-  // std::min and std::max lane by lane: (b < a ? b : a) and (a < b ? b : a).
-  static Lanes min(Lanes a, Lanes b) { return b < a ? b : a; }
-  static Lanes max(Lanes a, Lanes b) { return a < b ? b : a; }
-  static Lanes abs(Lanes v) {
-    Mask bits;
+  template <class F, class M>
+  __attribute__((always_inline)) static F abs(F v) {
+    M bits;
     __builtin_memcpy(&bits, &v, sizeof bits);
-    bits &= Mask{} + 0x7fffffff;
+    bits &= M{} + 0x7fffffff;
     __builtin_memcpy(&v, &bits, sizeof v);
     return v;
-  }
-  static int laneBits(Mask m) {
-#if defined(__SSE2__)
-    return __builtin_ia32_movmskps(reinterpret_cast<Lanes>(m));
-#else
-    const Mask bits = m & Mask{1, 2, 4, 8};
-    return bits[0] | bits[1] | bits[2] | bits[3];
-#endif
   }
 };
 
 }  // namespace reyes
+
+#pragma GCC diagnostic pop

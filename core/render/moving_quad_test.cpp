@@ -5,6 +5,10 @@
 #include <random>
 #include <vector>
 
+// Eight-lane values pass through this test's own functions: see
+// simd_lanes.h on GCC's ABI note.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace reyes {
 namespace {
 
@@ -41,7 +45,7 @@ Answer oneSample(const MovingQuadLanes& q, float x, float y, float f, bool& posi
   return Answer::Inside;
 }
 
-// Four lanes give, lane by lane, the one-sample test's answer: random
+// Four lanes (and eight) give, lane by lane, the one-sample test's answer: random
 // moving quads at raster scale (some collapsed to triangles, some turning
 // over or concave during the shutter), culled either way or not, seams
 // widened, and samples anywhere near them, exactly on their corners and on
@@ -49,7 +53,7 @@ Answer oneSample(const MovingQuadLanes& q, float x, float y, float f, bool& posi
 TEST(MovingQuadLanes, AgreesWithTheOneSampleTest) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-1, 1), unit(0, 1);
-  int disagreements = 0, counts[3] = {0, 0, 0}, culledOnly = 0;
+  int disagreements = 0, wideDisagreements = 0, counts[3] = {0, 0, 0}, culledOnly = 0;
   for (int quad = 0; quad < 3000; ++quad) {
     MovingQuadLanes q;
     const glm::vec2 origin(700.0f + 50 * u(rng), 400.0f + 50 * u(rng));
@@ -82,6 +86,21 @@ TEST(MovingQuadLanes, AgreesWithTheOneSampleTest) {
       const glm::vec2 mid = 0.5f * (rc + rn);
       points.push_back({mid.x, mid.y, f});  // on an edge, up to rounding
     }
+    // Eight lanes give the answers of two fours.
+    for (size_t first = 0; first + 8 <= points.size(); first += 8) {
+      SimdLanes<8>::Float x, y, f;
+      for (int k = 0; k < 8; ++k) x[k] = points[first + k].x, y[k] = points[first + k].y, f[k] = points[first + k].z;
+      const int lanes = quad % 2 ? 255 : 0b10111011;
+      const MovingQuadLanes::Result wide = q.test<8>(x, y, f, lanes);
+      for (int half = 0; half < 2; ++half) {
+        MovingQuadLanes::Lanes x4, y4, f4;
+        for (int k = 0; k < 4; ++k) x4[k] = x[4 * half + k], y4[k] = y[4 * half + k], f4[k] = f[4 * half + k];
+        const MovingQuadLanes::Result r = q.test(x4, y4, f4, (lanes >> (4 * half)) & 15);
+        wideDisagreements += ((wide.inside >> (4 * half)) & 15) != r.inside;
+        wideDisagreements += ((wide.concave >> (4 * half)) & 15) != r.concave;
+        wideDisagreements += ((wide.positive >> (4 * half)) & 15) != r.positive;
+      }
+    }
     for (size_t first = 0; first + 4 <= points.size(); first += 4) {
       MovingQuadLanes::Lanes x, y, f;
       for (int k = 0; k < 4; ++k) x[k] = points[first + k].x, y[k] = points[first + k].y, f[k] = points[first + k].z;
@@ -106,6 +125,7 @@ TEST(MovingQuadLanes, AgreesWithTheOneSampleTest) {
     }
   }
   EXPECT_EQ(disagreements, 0);
+  EXPECT_EQ(wideDisagreements, 0);
   // The test saw every answer, and culling deciding some.
   EXPECT_GT(counts[int(Answer::Inside)], 5000);
   EXPECT_GT(counts[int(Answer::Outside)], 5000);
