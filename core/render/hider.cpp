@@ -482,7 +482,8 @@ struct BucketHider::Micropolygon {
     if (!convex) return part;
     const glm::vec2 a(r[0]), c(r[2]);
     const float side = cross(c - a, p - a) * sign;  // > 0: the (a, c, d) half
-    return (side > 0 && tris[1].invArea != 0) || tris[0].invArea == 0 ? 1 : 0;
+    // Bitwise, not short-circuit: no branch.
+    return int(((side > 0) & (tris[1].invArea != 0)) | (tris[0].invArea == 0));
   }
 };
 

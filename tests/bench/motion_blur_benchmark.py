@@ -11,7 +11,8 @@ with `reyes --threads 1`, the whole process pinned to one core (taskset):
 With --baseline DIR (another build's bin/, say main's) it also renders the
 static scene with that binary, alternating with this one's in the same run,
 so that the two are compared under the same load. Medians of --runs, of
-wall time and of CPU time (steadier than wall time on a shared machine).
+wall time and of CPU time (steadier than wall time on a shared machine),
+and the median of each round's moving/static ratio.
 
     python3 tests/bench/motion_blur_benchmark.py [--runs 3] [--build build] [--baseline /path/to/main/build/bin]
 
@@ -92,6 +93,11 @@ def main():
         print(f"{label:4s} defocus / static:  {med['defocus'] / med['static']:.2f}x")
         if args.baseline:
             print(f"{label:4s} static / baseline: {med['static'] / med['static (baseline)']:.3f}x (target: not slower)")
+    # Each round's moving frame against the static frame just before it: the
+    # host's speed drifts between rounds more than within one.
+    paired = [m / s for m, s in zip(cpu["moving"], cpu["static"])]
+    print(f"CPU  moving / static, round by round: median {statistics.median(paired):.2f}x  (" +
+          " ".join(f"{r:.2f}" for r in paired) + ")")
 
 
 if __name__ == "__main__":
