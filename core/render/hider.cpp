@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -111,6 +112,8 @@ EdgeQuad::Lanes laneMax(EdgeQuad::Lanes a, EdgeQuad::Lanes b) { return a < b ? b
 constexpr int kPassedLanes[16][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0},
                                      {1, 2, 0, 0}, {0, 1, 2, 0}, {3, 0, 0, 0}, {0, 3, 0, 0}, {1, 3, 0, 0}, {0, 1, 3, 0},
                                      {2, 3, 0, 0}, {0, 2, 3, 0}, {1, 2, 3, 0}, {0, 1, 2, 3}};
+constexpr int kPassedCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+
 // Pixels: rounding may put a point at a sample's time a hair outside its
 // interval's bound.
 constexpr float kBoundPad = 1e-3f;
@@ -118,12 +121,8 @@ constexpr float kBoundPad = 1e-3f;
 // micropolygon of the row.
 constexpr int kSweepBuffer = 64;
 
-constexpr int kPassedCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
-
-}  // namespace
-
-namespace {
 std::atomic<bool> wideLanesAllowed{true};
+
 }  // namespace
 
 bool wideLanesInUse() {
@@ -1145,7 +1144,9 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
 
   constexpr int kBlock = RasterGrid::kBlock;
   Moving row[kBlock];  // a linear sweep's micropolygons of one row of a block (made once: they are large)
-  const RasterGrid::BlockBound* movingBlock = grid.movingBlocks.data();  // in the order of the loop below
+  // In the order of the loop below; made with the keys (RasterGrid::movingBlocks).
+  assert(!moves || grid.movingBlocks.size() == grid.blockCount());
+  const RasterGrid::BlockBound* movingBlock = grid.movingBlocks.data();
   for (int bj = 0; bj + 1 < nv; bj += kBlock)
     for (int bi = 0; bi + 1 < nu; bi += kBlock) {
       const int iEnd = std::min(bi + kBlock, nu - 1), jEnd = std::min(bj + kBlock, nv - 1);

@@ -149,7 +149,7 @@ MotionOffsets motionOffsets(const Surface& surface, const SurfaceMotion& motion,
 void blockBounds(RasterGrid& out) {
   constexpr int kBlock = RasterGrid::kBlock;
   const int nu = out.nu, nv = out.nv;
-  out.movingBlocks.assign(size_t(out.blockColumns()) * size_t((nv - 1 + kBlock - 1) / kBlock), {});
+  out.movingBlocks.assign(out.blockCount(), {});
   const std::vector<glm::vec3>&first = out.keyRaster.front(), &last = out.keyRaster.back();
   size_t b = 0;
   for (int bj = 0; bj + 1 < nv; bj += kBlock)

@@ -2,6 +2,7 @@
 // A grid ready for the hider: diced, shaded and projected to raster space.
 // Made once per diced piece and shared by every bucket the piece touches.
 #include <glm/glm.hpp>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -74,14 +75,15 @@ struct RasterGrid {
   // (fewer at the grid's far edges), row by row. For a moving grid, each
   // block's unclipped vertices: the box of their sweeps (sweptLo, sweptHi)
   // and their raster x, y boxes at the first and the last key. Made once
-  // per grid, where every bucket the grid reaches would gather them again.
+  // per grid with keyRaster (projectMotion()), where every bucket the grid
+  // reaches would gather them again; a moving grid always has them.
   static constexpr int kBlock = 4;
   struct BlockBound {
     glm::vec3 sweptLo{INFINITY}, sweptHi{-INFINITY};
     glm::vec2 firstLo{INFINITY}, firstHi{-INFINITY}, lastLo{INFINITY}, lastHi{-INFINITY};
   };
   std::vector<BlockBound> movingBlocks;
-  int blockColumns() const { return (nu - 1 + kBlock - 1) / kBlock; }
+  size_t blockCount() const { return size_t((nu - 1 + kBlock - 1) / kBlock) * size_t((nv - 1 + kBlock - 1) / kBlock); }
 };
 
 // Dices piece `uv` of `surface` into an nu x nv grid, places its boundary on
