@@ -8,7 +8,6 @@
 #include <memory>
 #include <vector>
 
-#include "core/geometry/bound.h"
 #include "core/geometry/surface.h"
 
 namespace reyes {
@@ -17,14 +16,5 @@ struct SurfaceMotion {
   std::vector<float> times;                    // increasing RIB times, one per key
   std::vector<std::unique_ptr<Surface>> later;  // the surface at times[1], times[2], ...
 };
-
-// The camera-space bound of piece r over the whole motion: linear motion
-// between keys stays inside the union of the keys' bounds.
-inline Bound3 motionBound(const Surface& surface, const UvRect& r) {
-  Bound3 b = surface.bound(r);
-  if (const SurfaceMotion* m = surface.motion())
-    for (const auto& key : m->later) b.extend(key->bound(r));
-  return b;
-}
 
 }  // namespace reyes

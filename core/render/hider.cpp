@@ -955,7 +955,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
   // micropolygons in their order, as one at a time (what the samples see
   // does not depend on the order in which the samples are visited), so the
   // image is the same.
-  auto sweepRow = [&](Moving* row, int members) __attribute__((noinline)) {
+  auto sweepRowBody = [&](Moving* row, int members) __attribute__((always_inline)) {
     float loX = row[0].loX, loY = row[0].loY, hiX = row[0].hiX, hiY = row[0].hiY;
     float dloX = row[0].dloX, dloY = row[0].dloY, dhiX = row[0].dhiX, dhiY = row[0].dhiY;
     for (int m = 1; m < members; ++m) {  // the box holding each sweep at every time
@@ -1121,6 +1121,21 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
       }
     }
     flush(count);
+  };
+  // Out of line (it would crowd the block loop's registers), and compiled a
+  // second time for AVX2 where the processor has it: the same four-lane
+  // code with three-operand instructions.
+  auto sweepRowNarrow = [&](Moving* row, int members) __attribute__((noinline)) { sweepRowBody(row, members); };
+#if defined(__x86_64__)
+  auto sweepRowWide = [&](Moving* row, int members) __attribute__((noinline, target("avx2"))) {
+    sweepRowBody(row, members);
+  };
+#endif
+  auto sweepRow = [&](Moving* row, int members) {
+#if defined(__x86_64__)
+    if (wideLanes) return sweepRowWide(row, members);
+#endif
+    sweepRowNarrow(row, members);
   };
 
   // Micropolygon (i, j) and its bound over the whole shutter and lens;

@@ -129,8 +129,21 @@ glm::vec4 rasterBox(const Bound3& bound, const Camera& camera) {
 
 }  // namespace
 
-std::unique_ptr<Piece> Piece::make(const Surface& surface, const UvRect& uv, const Bound3& bound, int eyeSplits,
+Piece::Bounds Piece::boundsOf(const Surface& surface, const UvRect& uv) {
+  // Linear motion between keys stays inside the union of the keys' bounds.
+  Bounds b;
+  b.first = b.last = b.all = surface.bound(uv);
+  if (const SurfaceMotion* m = surface.motion())
+    for (const auto& key : m->later) {
+      b.last = key->bound(uv);
+      b.all.extend(b.last);
+    }
+  return b;
+}
+
+std::unique_ptr<Piece> Piece::make(const Surface& surface, const UvRect& uv, const Bounds& bounds, int eyeSplits,
                                    const FrameContext& frame) {
+  const Bound3& bound = bounds.all;
   const Camera& camera = frame.camera;
   if (bound.empty() || !(bound.max.z >= camera.nearClip()) || !(bound.min.z <= camera.farClip())) return nullptr;
   // Trimmed away entirely: no sample of it would be kept.
@@ -167,7 +180,7 @@ std::unique_ptr<Piece> Piece::make(const Surface& surface, const UvRect& uv, con
   const SurfaceMotion* motion = surface.motion();
   if (motion && frame.motionBlur && !frame.lens.active && motion->times.size() == 2 &&
       motion->times[0] == double(frame.options.shutterOpen) && motion->times[1] == double(frame.options.shutterClose)) {
-    const glm::vec4 open = rasterBox(surface.bound(uv), camera), close = rasterBox(motion->later[0]->bound(uv), camera);
+    const glm::vec4 open = rasterBox(bounds.first, camera), close = rasterBox(bounds.last, camera);
     if (std::isfinite(open.x) && std::isfinite(open.y) && std::isfinite(open.z) && std::isfinite(open.w) &&
         std::isfinite(close.x) && std::isfinite(close.y) && std::isfinite(close.z) && std::isfinite(close.w)) {
       piece->sweeps = true;
@@ -182,7 +195,7 @@ std::unique_ptr<Piece> Piece::make(const Surface& surface, const UvRect& uv, con
 std::unique_ptr<Piece> Piece::makeRoot(const Surface& surface, const FrameContext& frame) {
   // A level of detail this frame does not show is never bound or diced.
   if (detailLevel(surface.attributes(), frame.camera, frame.options.relativeDetail).importance <= 0) return nullptr;
-  auto piece = make(surface, UvRect{}, motionBound(surface, UvRect{}), 0, frame);
+  auto piece = make(surface, UvRect{}, boundsOf(surface, UvRect{}), 0, frame);
   if (piece) piece->needsOuterSeams_ = true;
   return piece;
 }
@@ -405,8 +418,9 @@ void Piece::splitInto(bool alongU, float fraction, bool eyeSplit, const FrameCon
   seamsB[alongU ? 2 : 0] = seam;
   for (int side = 0; side < 2; ++side) {
     const UvRect& r = side == 0 ? a : b;
-    const Bound3 childBound = motionBound(*surface_, r).intersect(bound_);
-    auto child = make(*surface_, r, childBound, eyeSplits_ + (eyeSplit ? 1 : 0), frame);
+    Bounds childBounds = boundsOf(*surface_, r);
+    childBounds.all = childBounds.all.intersect(bound_);
+    auto child = make(*surface_, r, childBounds, eyeSplits_ + (eyeSplit ? 1 : 0), frame);
     if (!child) continue;
     for (int k = 0; k < 4; ++k) child->seams_[k] = side == 0 ? seamsA[k] : seamsB[k];
     child->dyadic_ = dyadic_ && fraction == 0.5f;

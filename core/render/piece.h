@@ -21,9 +21,15 @@ class Piece {
  public:
   enum class Action { Cull, Split, Dice };
 
-  // `bound` is the piece's camera-space bound (already clipped to its
-  // parent's). Returns nullptr when the piece touches no bucket.
-  static std::unique_ptr<Piece> make(const Surface& surface, const UvRect& uv, const Bound3& bound, int eyeSplits,
+  // The camera-space bounds of a piece: over its whole motion (already
+  // clipped to its parent's), and at its first and last motion key (a still
+  // surface's one bound all three).
+  struct Bounds {
+    Bound3 all, first, last;
+  };
+  static Bounds boundsOf(const Surface& surface, const UvRect& uv);
+  // Returns nullptr when the piece touches no bucket.
+  static std::unique_ptr<Piece> make(const Surface& surface, const UvRect& uv, const Bounds& bounds, int eyeSplits,
                                      const FrameContext& frame);
   // A whole surface; its outer seams are made when it is first decided on.
   static std::unique_ptr<Piece> makeRoot(const Surface& surface, const FrameContext& frame);
