@@ -208,7 +208,9 @@ TEST(Invariants, EmptyBucketsShortcutsLeaveTheImageBitForBitAsTheHiderMakesIt) {
     ASSERT_TRUE(parseRibString(rib, "<test>", ri, sink, files));
     EXPECT_EQ(sink.errorCount(), 0);
     EXPECT_GT(weightsOnly, 0) << "empty buckets next to a primitive";
-    if (std::string(filter).find("18") == std::string::npos) EXPECT_GT(blank, 0) << "empty buckets far from any";
+    if (std::string(filter).find("18") == std::string::npos) {
+      EXPECT_GT(blank, 0) << "empty buckets far from any";
+    }
   }
 }
 
