@@ -11,6 +11,7 @@
 
 #include "core/render/micropolygon.h"
 #include "core/render/moving_quad.h"
+#include "core/render/simd_lanes.h"
 
 // The moving hider's 8-lane code is always inlined into its AVX2 function:
 // see simd_lanes.h on why GCC's ABI note is silenced.
@@ -93,19 +94,8 @@ struct ConvexPart {
   }
 };
 
-// Lane k of a mask as bit k.
-int laneBits(EdgeQuad::Mask m) {
-#if defined(__SSE2__)
-  return __builtin_ia32_movmskps(reinterpret_cast<EdgeQuad::Lanes>(m));  // one instruction, not twelve
-#else
-  const EdgeQuad::Mask bits = m & EdgeQuad::Mask{1, 2, 4, 8};
-  return bits[0] | bits[1] | bits[2] | bits[3];
-#endif
-}
-
-// Lanes of four floats: std::min and std::max lane by lane.
-EdgeQuad::Lanes laneMin(EdgeQuad::Lanes a, EdgeQuad::Lanes b) { return b < a ? b : a; }
-EdgeQuad::Lanes laneMax(EdgeQuad::Lanes a, EdgeQuad::Lanes b) { return a < b ? b : a; }
+// Lanes of four floats (EdgeQuad::Lanes): bits of masks, min and max.
+using Four = SimdLanes<4>;
 
 // For the four lanes' bits (bit k: lane k passed): the passing lanes'
 // indices in order, and how many.
@@ -666,13 +656,13 @@ void BucketHider::rasterizeStill(const RasterGrid& grid, RenderStats& stats) {
               Mask candidates = (cell >= g) & (cell <= cx1);
               if (opaque) candidates &= ~(minZ >= z);
               candidates &= ~((x < minX) | (x > maxX) | (y < minY) | (y > maxY));
-              int bits = laneBits(candidates);
+              int bits = Four::bits(candidates);
               if (!bits) continue;
               if (!prepared && !prepare()) goto nextMicropolygon;
               const Mask in0 = mp.parts[0].insideLanes(x, y);
               const Mask in1 = mp.partCount > 1 ? mp.parts[1].insideLanes(x, y) : Mask{};
-              const int bits0 = laneBits(in0);
-              bits &= bits0 | laneBits(in1);
+              const int bits0 = Four::bits(in0);
+              bits &= bits0 | Four::bits(in1);
               for (; bits; bits &= bits - 1) {  // in cell order
                 const int k = __builtin_ctz(unsigned(bits));
                 sample(s0 + size_t(k), mp, (bits0 >> k) & 1 ? 0 : 1, grid);
@@ -1082,19 +1072,19 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
         const Lanes left = Lanes{0, 1, 2, 3} + float(px4);  // float(px) for each lane's pixel px
         const Lanes a = (left + 1.0f + kPad) - loX, b = (left - kPad) - hiX;
         Lanes tx0 = Lanes{} + 0.0f, tx1 = Lanes{} + 1.0f;
-        if (dloX > 0) tx1 = laneMin(tx1, a * invDloX);
-        else if (dloX < 0) tx0 = laneMax(tx0, a * invDloX);
+        if (dloX > 0) tx1 = Four::min(tx1, a * invDloX);
+        else if (dloX < 0) tx0 = Four::max(tx0, a * invDloX);
         else tx1 = a < 0 ? Lanes{} - 1.0f : tx1;
-        if (dhiX > 0) tx0 = laneMax(tx0, b * invDhiX);
-        else if (dhiX < 0) tx1 = laneMin(tx1, b * invDhiX);
+        if (dhiX > 0) tx0 = Four::max(tx0, b * invDhiX);
+        else if (dhiX < 0) tx1 = Four::min(tx1, b * invDhiX);
         else tx1 = b > 0 ? Lanes{} - 1.0f : tx1;
-        const Lanes t0 = laneMax(tx0, Lanes{} + ty0) - kTimePad, t1 = laneMin(tx1, Lanes{} + ty1) + kTimePad;
-        int pixels = laneBits(~(t0 > t1) & ((Mask{0, 1, 2, 3} + px4) <= px1));
+        const Lanes t0 = Four::max(tx0, Lanes{} + ty0) - kTimePad, t1 = Four::min(tx1, Lanes{} + ty1) + kTimePad;
+        int pixels = Four::bits(~(t0 > t1) & ((Mask{0, 1, 2, 3} + px4) <= px1));
         // int(t * n), truncated toward zero, lane by lane; clamped first so
         // that the lanes skipped (whose times may be far outside the
         // shutter) convert too. The lanes kept have -kTimePad <= t0 <= t1 <= 1 + kTimePad.
-        const Mask first0 = __builtin_convertvector(laneMin(t0, Lanes{} + 2.0f) * n, Mask);
-        const Mask last0 = __builtin_convertvector(laneMax(t1, Lanes{} - 2.0f) * n, Mask);
+        const Mask first0 = __builtin_convertvector(Four::min(t0, Lanes{} + 2.0f) * n, Mask);
+        const Mask last0 = __builtin_convertvector(Four::max(t1, Lanes{} - 2.0f) * n, Mask);
         for (; pixels; pixels &= pixels - 1) {
           const int k = __builtin_ctz(unsigned(pixels));
           const int i0 = std::max(0, first0[k]), i1 = std::min(lastInterval, last0[k]);
@@ -1108,7 +1098,7 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
             std::memcpy(&t, ts + base, sizeof t);
             const Mask outside = (x < loX4 + t * dloX4 - kPad) | (x > hiX4 + t * dhiX4 + kPad) |
                                  (y < loY4 + t * dloY4 - kPad) | (y > hiY4 + t * dhiY4 + kPad);
-            const int bits = laneBits(((Mask{0, 1, 2, 3} + g) <= i1) & ~outside);
+            const int bits = Four::bits(((Mask{0, 1, 2, 3} + g) <= i1) & ~outside);
             // Appended without a branch: the lanes that passed, in order.
             Mask slotsPassed;
             std::memcpy(&slotsPassed, kPassedLanes[bits], sizeof slotsPassed);
