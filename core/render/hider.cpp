@@ -1149,24 +1149,15 @@ void BucketHider::rasterizeBlurred(const RasterGrid& grid, RenderStats& stats) {
 
   constexpr int kBlock = RasterGrid::kBlock;
   Moving row[kBlock];  // a linear sweep's micropolygons of one row of a block (made once: they are large)
-  // In the order of the loop below; made with the keys (RasterGrid::movingBlocks).
-  assert(!moves || grid.movingBlocks.size() == grid.blockCount());
-  const RasterGrid::BlockBound* movingBlock = grid.movingBlocks.data();
+  // In the order of the loop below, made when the grid was projected (RasterGrid::blocks).
+  assert(grid.blocks.size() == grid.blockCount());
+  const RasterGrid::BlockBound* bound = grid.blocks.data();
   for (int bj = 0; bj + 1 < nv; bj += kBlock)
-    for (int bi = 0; bi + 1 < nu; bi += kBlock) {
+    for (int bi = 0; bi + 1 < nu; bi += kBlock, ++bound) {
       const int iEnd = std::min(bi + kBlock, nu - 1), jEnd = std::min(bj + kBlock, nv - 1);
       // The block over the whole shutter and lens, as in the still path.
       Box block;
-      const RasterGrid::BlockBound* bound = moves ? movingBlock++ : nullptr;
-      if (moves) {
-        block.add(bound->sweptLo, bound->sweptHi);
-      } else {
-        for (int j = bj; j <= jEnd; ++j)
-          for (int i = bi; i <= iEnd; ++i) {
-            if (std::isnan(grid.raster[size_t(j) * size_t(nu) + size_t(i)].x)) continue;
-            addVertex(block, j * nu + i);
-          }
-      }
+      block.add(bound->sweptLo, bound->sweptHi);
       block.defocus(lens, kPad);
       if (block.maxX < bx0 || block.minX >= bx1 || block.maxY < by0 || block.minY >= by1) continue;
       // A linear sweep's occlusion in time: then each of the block's

@@ -145,23 +145,28 @@ MotionOffsets motionOffsets(const Surface& surface, const SurfaceMotion& motion,
   return out;
 }
 
-// RasterGrid::movingBlocks, from the keys and the swept boxes.
+// RasterGrid::blocks, from the keys and the swept boxes (a still grid: its
+// one raster position).
 void blockBounds(RasterGrid& out) {
   constexpr int kBlock = RasterGrid::kBlock;
   const int nu = out.nu, nv = out.nv;
-  out.movingBlocks.assign(out.blockCount(), {});
-  const std::vector<glm::vec3>&first = out.keyRaster.front(), &last = out.keyRaster.back();
+  out.blocks.assign(out.blockCount(), {});
+  const bool moving = out.moving();
+  const std::vector<glm::vec3>&first = moving ? out.keyRaster.front() : out.raster;
+  const std::vector<glm::vec3>&last = moving ? out.keyRaster.back() : out.raster;
+  const std::vector<glm::vec3>&sweptLo = moving ? out.sweptLo : out.raster;
+  const std::vector<glm::vec3>&sweptHi = moving ? out.sweptHi : out.raster;
   size_t b = 0;
   for (int bj = 0; bj + 1 < nv; bj += kBlock)
     for (int bi = 0; bi + 1 < nu; bi += kBlock, ++b) {
-      RasterGrid::BlockBound& block = out.movingBlocks[b];
+      RasterGrid::BlockBound& block = out.blocks[b];
       const int iEnd = std::min(bi + kBlock, nu - 1), jEnd = std::min(bj + kBlock, nv - 1);
       for (int j = bj; j <= jEnd; ++j)
         for (int i = bi; i <= iEnd; ++i) {
           const size_t k = size_t(j) * size_t(nu) + size_t(i);
           if (std::isnan(first[k].x)) continue;
-          block.sweptLo = glm::min(block.sweptLo, out.sweptLo[k]);
-          block.sweptHi = glm::max(block.sweptHi, out.sweptHi[k]);
+          block.sweptLo = glm::min(block.sweptLo, sweptLo[k]);
+          block.sweptHi = glm::max(block.sweptHi, sweptHi[k]);
           block.firstLo = glm::min(block.firstLo, glm::vec2(first[k]));
           block.firstHi = glm::max(block.firstHi, glm::vec2(first[k]));
           block.lastLo = glm::min(block.lastLo, glm::vec2(last[k]));
@@ -234,7 +239,6 @@ size_t projectMotion(const MotionOffsets& motion, const ShadingGrid& grid, const
       out.sweptLo[k] = glm::min(out.sweptLo[k], out.keyRaster[key][k]);
       out.sweptHi[k] = glm::max(out.sweptHi[k], out.keyRaster[key][k]);
     }
-  blockBounds(out);
   return visible;
 }
 
@@ -295,6 +299,7 @@ size_t project(const Surface& surface, const ShadingGrid& grid, const MotionOffs
     ++visible;
   }
   if (surface.motion() && frame.motionBlur) visible = projectMotion(motion, grid, frame, out);
+  if (out.moving() || frame.lens.active) blockBounds(out);  // the hider's blurred path reads them
   return visible;
 }
 

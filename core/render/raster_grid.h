@@ -72,17 +72,18 @@ struct RasterGrid {
   std::vector<glm::vec3> sweptLo, sweptHi;
   bool moving() const { return !keyTimes.empty(); }
   // The hider takes a grid's micropolygons in blocks of kBlock x kBlock
-  // (fewer at the grid's far edges), row by row. For a moving grid, each
-  // block's unclipped vertices: the box of their sweeps (sweptLo, sweptHi)
-  // and their raster x, y boxes at the first and the last key. Made once
-  // per grid with keyRaster (projectMotion()), where every bucket the grid
-  // reaches would gather them again; a moving grid always has them.
+  // (fewer at the grid's far edges), row by row. For a grid that moves or
+  // is seen through a lens (the hider's blurred path), each block's
+  // unclipped vertices: the box of their sweeps (sweptLo, sweptHi; a still
+  // grid's raster positions) and their raster x, y boxes at the first and
+  // the last key. Made once per grid when it is projected, where every
+  // bucket the grid reaches would gather them again; empty for other grids.
   static constexpr int kBlock = 4;
   struct BlockBound {
     glm::vec3 sweptLo{INFINITY}, sweptHi{-INFINITY};
     glm::vec2 firstLo{INFINITY}, firstHi{-INFINITY}, lastLo{INFINITY}, lastHi{-INFINITY};
   };
-  std::vector<BlockBound> movingBlocks;
+  std::vector<BlockBound> blocks;
   size_t blockCount() const { return size_t((nu - 1 + kBlock - 1) / kBlock) * size_t((nv - 1 + kBlock - 1) / kBlock); }
 };
 
