@@ -6,7 +6,7 @@
 namespace reyes {
 
 FilterTaps::FilterTaps(const PixelFilter& filter, const SamplePattern& pattern) {
-  constexpr float kMaxRadius = 8;  // beyond, the table would outgrow its use
+  constexpr float kMaxRadius = 8;  // beyond, the table would outgrow its use (and Offsets' bytes)
   if (!filter.separable() || filter.xRadius() > kMaxRadius || filter.yRadius() > kMaxRadius) return;
   const std::vector<PixelSample>& samples = pattern.all();
   offsets_.resize(samples.size());
@@ -18,15 +18,16 @@ FilterTaps::FilterTaps(const PixelFilter& filter, const SamplePattern& pattern) 
     // |x + 0.5 - ox| < rx: the same rule the hider uses.
     const float ox = samples[s].offset.x, oy = samples[s].offset.y;
     Offsets& o = offsets_[s];
-    o.x0 = int(std::ceil(ox - rx - 0.5f));
-    o.y0 = int(std::ceil(oy - ry - 0.5f));
-    o.columns = int(std::floor(ox + rx - 0.5f)) - o.x0 + 1;
-    o.rows = int(std::floor(oy + ry - 0.5f)) - o.y0 + 1;
-    o.first = weights_.size();
-    for (int x = 0; x < o.columns; ++x) weights_.push_back(filter.weightX(float(o.x0 + x) + 0.5f - ox));
-    for (int y = 0; y < o.rows; ++y) weights_.push_back(filter.weightY(float(o.y0 + y) + 0.5f - oy));
-    reach_.x0 = std::min(reach_.x0, o.x0), reach_.x1 = std::max(reach_.x1, o.x0 + o.columns - 1);
-    reach_.y0 = std::min(reach_.y0, o.y0), reach_.y1 = std::max(reach_.y1, o.y0 + o.rows - 1);
+    const int x0 = int(std::ceil(ox - rx - 0.5f)), y0 = int(std::ceil(oy - ry - 0.5f));
+    o.x0 = int8_t(x0);
+    o.y0 = int8_t(y0);
+    o.columns = uint8_t(int(std::floor(ox + rx - 0.5f)) - x0 + 1);
+    o.rows = uint8_t(int(std::floor(oy + ry - 0.5f)) - y0 + 1);
+    o.first = uint32_t(weights_.size());
+    for (int x = 0; x < o.columns; ++x) weights_.push_back(filter.weightX(float(x0 + x) + 0.5f - ox));
+    for (int y = 0; y < o.rows; ++y) weights_.push_back(filter.weightY(float(y0 + y) + 0.5f - oy));
+    reach_.x0 = std::min(reach_.x0, x0), reach_.x1 = std::max(reach_.x1, x0 + o.columns - 1);
+    reach_.y0 = std::min(reach_.y0, y0), reach_.y1 = std::max(reach_.y1, y0 + o.rows - 1);
   }
 }
 

@@ -36,10 +36,15 @@ class FilterTaps {
   const Reach& reach() const { return reach_; }
 
  private:
+  // Eight bytes a sample: with the pattern's samples and a bucket's, the
+  // table stays in a core's L2 cache (a 24-byte record made a heavy frame's
+  // filtering the renderer's main source of L2 misses).
   struct Offsets {
-    int x0, y0, columns, rows;
-    size_t first;
+    int8_t x0, y0;  // kMaxRadius keeps both within [-8, 0]
+    uint8_t columns, rows;
+    uint32_t first;
   };
+  static_assert(sizeof(Offsets) == 8);
   std::vector<Offsets> offsets_;
   std::vector<float> weights_;
   Reach reach_;
