@@ -42,7 +42,8 @@ struct MovingQuadLanes {
   // Samples at (x, y) at shutter fractions f, in the lanes of `lanes` (bits),
   // N of them. Always inlined, as SimdLanes requires.
   template <int N = 4>
-  __attribute__((always_inline)) Result test(typename SimdLanes<N>::Float x, typename SimdLanes<N>::Float y, typename SimdLanes<N>::Float f,
+  __attribute__((always_inline)) Result test(const typename SimdLanes<N>::Float& x, const typename SimdLanes<N>::Float& y,
+              const typename SimdLanes<N>::Float& f,
               int lanes) const {
     using L = SimdLanes<N>;
     using F = typename L::Float;
@@ -109,7 +110,8 @@ struct MovingQuadLanes {
 
  private:
   template <class F, class M>
-  __attribute__((always_inline)) static F abs(F v) {
+  __attribute__((always_inline)) static F abs(const F& value) {
+    F v = value;
     M bits;
     __builtin_memcpy(&bits, &v, sizeof bits);
     bits &= M{} + 0x7fffffff;

@@ -8,7 +8,9 @@
 // Every function taking or returning 8 lanes is always inlined (and so is
 // the code calling it, into the AVX2 function that uses it): compiled on
 // its own without AVX, it would pass them differently from an AVX caller.
-// GCC's note about that ABI (-Wpsabi) is therefore silenced here.
+// GCC's warning about that ABI (-Wpsabi) is therefore silenced here, and
+// 8 lanes are passed by reference: its note for a parameter ignores the
+// silencing.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
 
@@ -33,7 +35,7 @@ struct SimdLanes {
   using Int = typename SimdTypes<N>::Int;
 
   // Lane k of a mask (all ones or all zeros) as bit k.
-  __attribute__((always_inline)) static int bits(Int m) {
+  __attribute__((always_inline)) static int bits(const Int& m) {
 #if defined(__SSE2__)
     if constexpr (N == 4) {
       return __builtin_ia32_movmskps(reinterpret_cast<Float>(m));  // one instruction, not twelve
@@ -58,8 +60,8 @@ struct SimdLanes {
     return v;
   }
   // std::min and std::max lane by lane: (b < a ? b : a) and (a < b ? b : a).
-  __attribute__((always_inline)) static Float min(Float a, Float b) { return b < a ? b : a; }
-  __attribute__((always_inline)) static Float max(Float a, Float b) { return a < b ? b : a; }
+  __attribute__((always_inline)) static Float min(const Float& a, const Float& b) { return b < a ? b : a; }
+  __attribute__((always_inline)) static Float max(const Float& a, const Float& b) { return a < b ? b : a; }
 };
 
 }  // namespace reyes

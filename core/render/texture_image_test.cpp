@@ -437,8 +437,11 @@ TEST(ShadowImage, TheVaseRendersItsShadowPassesThenItsBeautyFrame) {
   // for the teapot) is made absolute.
   const std::string shaderPath = "\"../../shaders:&\"";
   ASSERT_NE(rib.find(shaderPath), std::string::npos);
-  rib.replace(rib.find(shaderPath), shaderPath.size(),
-              "\"" + (std::filesystem::path(path).parent_path() / "../../shaders").string() + ":&\"");
+  // Appended, not "\"" + string: GCC 12 warns falsely (-Wrestrict) on that.
+  std::string absolute = "\"";
+  absolute += (std::filesystem::path(path).parent_path() / "../../shaders").string();
+  absolute += ":&\"";
+  rib.replace(rib.find(shaderPath), shaderPath.size(), absolute);
   std::vector<std::string> messages;
   auto images = render(rib, &messages);
   ASSERT_EQ(images.size(), 3u);
