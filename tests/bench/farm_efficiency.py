@@ -313,6 +313,17 @@ def derive(single, one_core, loaded, farm, servers, one_server_load_sort):
     return farm
 
 
+def paired(one_cores, runs, servers):
+    """Each round's own ratios: its farm run against its own one-core reyes,
+    a minute apart at most, so that a drift of the machine's speed between
+    rounds (this VM's moves by 30% over minutes) cancels in each ratio; their
+    median beside the ratio of the medians."""
+    pe = [c["wall_seconds"] / (servers * f["wall_seconds"]) for c, f in zip(one_cores, runs)]
+    we = [c["measured_cpu_seconds"] / f["measured_cpu_seconds"] for c, f in zip(one_cores, runs)]
+    return {"parallel_efficiency_rounds": pe, "parallel_efficiency_paired": statistics.median(pe),
+            "work_efficiency_rounds": we, "work_efficiency_paired": statistics.median(we)}
+
+
 def process_start_cpu(binary, runs=5):
     """CPU seconds a process spends before doing anything (dynamic linking of
     the libraries, static constructors): `BINARY --help`. Every farm process
@@ -371,6 +382,7 @@ def bench_scene(bins, scene, args, work):
         if n == 1:
             one_server_load_sort = farm["load_sort_seconds"]
         farm["dispatcher_cpu_per_megapixel"] = farm["dispatcher_cpu_seconds"] / result["megapixels"]
+        farm.update(paired(one_cores, runs, n))
         result["farm"].append(derive(single, one_core, loaded, farm, n, one_server_load_sort))
     if 1 in farms and os.access(args.model, os.X_OK):
         # The scale model, traced from the one-server run of median wall time.
@@ -381,6 +393,13 @@ def bench_scene(bins, scene, args, work):
                 {f["servers"]: f["wall_seconds"] for f in result["farm"]}, os.cpu_count() or 1,
                 farm_model.CLUSTER_SERVERS, farm_model.CLUSTER_LATENCY, farm_model.CLUSTER_BANDWIDTH,
                 loaded["machine_efficiency"] if loaded is not None else 1.0, run["measured_cpu_seconds"])
+            rounds = [{"stats": load_json(farms[1][k]["stats_path"], "dispatcher"),
+                       "measured_cpu": farms[1][k]["measured_cpu_seconds"],
+                       "loaded_speed": (one_cores[k]["measured_cpu_seconds"] / loadeds[k]["measured_cpu_seconds"]
+                                        if k < len(loadeds) else 1.0),
+                       "measured": {n: runs[k]["wall_seconds"] for n, runs in farms.items() if k < len(runs)}}
+                      for k in range(len(farms[1]))]
+            result["model"]["check_rounds"] = farm_model.check_rounds(args.model, rounds, os.cpu_count() or 1)
         except (RuntimeError, ValueError, KeyError) as e:
             result["errors"].append(f"scale model: {e}")
     if farms:
@@ -446,8 +465,9 @@ def goals(results):
         complete = values and all(not r["errors"] for r in judged)
         return {"servers": servers, "goal": goal, "values": values,
                 "met": bool(complete) and all(v <= goal if at_most else v >= goal for v in values)}
-    return {"work_efficiency": verdict(WORK_GOAL_SERVERS, "work_efficiency", WORK_GOAL),
-            "parallel_efficiency": verdict(PARALLEL_GOAL_SERVERS, "parallel_efficiency", PARALLEL_GOAL),
+    # Efficiencies are judged on the median of each round's own ratio (see paired()).
+    return {"work_efficiency": verdict(WORK_GOAL_SERVERS, "work_efficiency_paired", WORK_GOAL),
+            "parallel_efficiency": verdict(PARALLEL_GOAL_SERVERS, "parallel_efficiency_paired", PARALLEL_GOAL),
             "dispatcher_cpu_per_megapixel": verdict(None, "dispatcher_cpu_per_megapixel", DISPATCHER_CPU_GOAL,
                                                     at_most=True)}
 
@@ -479,12 +499,14 @@ def markdown(report):
                              f"| {ld['wall_seconds']:.2f} | {ld['measured_cpu_seconds']:.2f} | | "
                              f"| {percent(ld['machine_efficiency'])} (the machine loaded) | | | | | | | | | |")
             for f in r["farm"]:
-                par = percent(f["parallel_efficiency"]) + ("" if f["parallel_efficiency_meaningful"] else " *")
+                par = (percent(f["parallel_efficiency"]) + f" (rounds: {percent(f['parallel_efficiency_paired'])})"
+                       + ("" if f["parallel_efficiency_meaningful"] else " *"))
                 extra_ls = f"{f['extra_load_sort_seconds']:.2f}" if "extra_load_sort_seconds" in f else ""
                 lines.append(
                     f"| farm, {f['servers']} server{'s' if f['servers'] > 1 else ''} | {f['wall_seconds']:.2f} "
-                    f"| {f['measured_cpu_seconds']:.2f} | {f['speedup']:.2f} | {par} | {percent(f['work_efficiency'])}"
-                    + (f" ({percent(f['work_efficiency_loaded'])} against the loaded machine)"
+                    f"| {f['measured_cpu_seconds']:.2f} | {f['speedup']:.2f} | {par} "
+                    f"| {percent(f['work_efficiency'])} (rounds: {percent(f['work_efficiency_paired'])})"
+                    + (f"; {percent(f['work_efficiency_loaded'])} against the loaded machine"
                        if "work_efficiency_loaded" in f else "") + " "
                     f"| {f['load_sort_seconds']:.2f} | {extra_ls} | {f['extra_process_start_cpu_seconds']:.2f} "
                     f"| {f['extra_grids_diced']:.0f} "
@@ -512,6 +534,9 @@ def markdown(report):
         " the values marked * run more servers than cores, so they share cores and say nothing about scaling.",
         "- Work efficiency = one-core reyes's CPU / the farm's CPU (all servers + dispatcher, whole processes):"
         " meaningful for every N, since it counts work done, not time.",
+        "- 'rounds': the median of each round's own ratio (its farm run against its own one-core reyes, a minute"
+        " apart at most), beside the ratio of the medians: a drift of the machine's speed between rounds cancels in"
+        " it. The goals are judged on it.",
         "- The machine loaded: reyes --threads 1 on every core at once, one copy pinned to each core; its CPU is"
         " each copy's. Its work efficiency (one-core reyes alone / each copy) is what sharing the machine costs"
         " any process (caches, memory, the host), farm or not. 'Against the loaded machine' divides the farm's CPU"

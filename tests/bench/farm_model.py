@@ -27,6 +27,7 @@ servers, to compare with the model's.
 import argparse
 import json
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -171,6 +172,24 @@ def study(model, stats, t1, measured, cores, cluster_servers, latency, bandwidth
             "bandwidth_bytes_per_second": bandwidth}
 
 
+def check_rounds(model, rounds, cores):
+    """The model checked round by round: each round's one-server run traced,
+    and the same round's farm sizes predicted from it, with that round's
+    loaded speed. `rounds`: dicts of stats, measured_cpu, loaded_speed and
+    measured ({servers: wall}). On a host whose speed drifts between minutes
+    (this VM's does, by 30%), a round compares runs a minute apart at most,
+    where the median run's trace may come from another minute than the
+    median wall time of another farm size. Per farm size: every round's
+    error and their median."""
+    errors = {}
+    for r in rounds:
+        trace = trace_from_stats(r["stats"], r.get("measured_cpu"))
+        for n, wall in sorted(r["measured"].items()):
+            p = predict(model, trace, n, cores=cores, loaded_speed=r.get("loaded_speed", 1.0))
+            errors.setdefault(n, []).append(p["wall_seconds"] / wall - 1)
+    return [{"servers": n, "errors": e, "median_error": statistics.median(e)} for n, e in sorted(errors.items())]
+
+
 def markdown(name, result):
     lines = [f"### Scale model: {name}", ""]
     tr = result["trace"]
@@ -186,6 +205,13 @@ def markdown(name, result):
         for c in result["check"]:
             lines.append(f"| {c['servers']} | {c['measured_wall_seconds']:.2f} s | {c['model_wall_seconds']:.2f} s "
                          f"| {c['error'] * 100:+.0f}% |")
+        lines.append("")
+    if result.get("check_rounds"):
+        lines += ["Checked round by round (each round's one-server run traced, the same round's farm sizes "
+                  "predicted from it):", "", "| servers | median error | each round |", "|---|---|---|"]
+        for c in result["check_rounds"]:
+            lines.append(f"| {c['servers']} | {c['median_error'] * 100:+.0f}% | "
+                         + ", ".join(f"{e * 100:+.0f}%" for e in c["errors"]) + " |")
         lines.append("")
     lines.append(f"Predicted on a cluster (a machine per server, latency {result['latency_seconds'] * 1e3:.1f} ms, "
                  f"{result['bandwidth_bytes_per_second'] / 1e9:.2f} GB/s):")

@@ -69,6 +69,24 @@ class Arithmetic(unittest.TestCase):
         self.assertAlmostEqual(t["message_per_tile"], 0.2 / 4)
         self.assertEqual(farm_model.trace_from_stats(stats)["message_per_tile"], 0.0)
 
+    def test_each_round_is_checked_against_its_own_trace(self):
+        def stats(speed):  # one server, four buckets of 0.2 s / speed after 0.2 s of set-up
+            d = 0.2 / speed
+            return {"wall_seconds": 0.1 + 0.2 + 4 * d, "servers": [{"bytes_sent": 0, "bytes_received": 0}],
+                    "timeline": {"frames": [{"frame": 0, "columns": 2, "rows": 2, "start": 0.1,
+                                             "end": 0.3 + 4 * d}],
+                                 "buckets": [{"frame": 0, "bucket": b, "start": 0.3 + d * b, "end": 0.3 + d * (b + 1),
+                                              "duplicate": False} for b in range(4)],
+                                 "dispatcher_busy_seconds": {}}}
+        # A round on a machine at half speed: its buckets took twice as long, and so did its farm.
+        rounds = [{"stats": stats(1.0), "measured": {1: 1.1}},
+                  {"stats": stats(0.5), "measured": {1: 1.9 * 1.1}}]
+        [one] = farm_model.check_rounds(MODEL, rounds, cores=2)
+        self.assertEqual(one["servers"], 1)
+        self.assertAlmostEqual(one["errors"][0], 0.0, delta=0.01)
+        self.assertAlmostEqual(one["errors"][1], (0.1 + 0.2 + 1.6) / (1.9 * 1.1) - 1, delta=0.01)
+        self.assertAlmostEqual(one["median_error"], sum(one["errors"]) / 2)
+
     def test_a_slow_dispatcher_sets_the_pace(self):
         # Tiles queue at the dispatcher: the last is handled 16 handlings after the first tile.
         self.assertAlmostEqual(self.wall(trace(per_tile=0.02), 4), 0.1 + 0.2 + 0.01 + 16 * 0.02, delta=0.011)
