@@ -118,7 +118,9 @@ TEST_F(FileShipperTest, RandomPathsNeverShipAnythingOutside) {
     for (int n = int(rng() % 8); n >= 0; --n) path += pieces[rng() % std::size(pieces)] + (rng() % 2 ? "/" : "");
     std::optional<wire::FileAnswer> a = shipper.answer("x", question(path));
     ASSERT_TRUE(a);
-    if (a->status() == wire::FileAnswer::FOUND) EXPECT_EQ(a->file().contents(), "texels") << path;
+    if (a->status() == wire::FileAnswer::FOUND) {
+      EXPECT_EQ(a->file().contents(), "texels") << path;
+    }
   }
 }
 

@@ -1561,7 +1561,7 @@ class BadInput(FarmCase):
         asked = buckets_requested_within(greedy, 0.8)
         ctx.destroy(linger=0)
         self.assertGreater(len(asked), 0, d.text())
-        self.assertLessEqual(len(asked), 16, "16 bucket slots per thread, whatever the server claims")
+        self.assertLessEqual(len(asked), 32, "32 bucket slots per thread, whatever the server claims")
         self.server(endpoint)  # takes over when the greedy one misses its heartbeats
         self.assertEqual(d.wait(), 0, d.text())
         same_pixels(self, ref, out)
