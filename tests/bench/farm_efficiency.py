@@ -324,6 +324,16 @@ def paired(one_cores, runs, servers):
             "work_efficiency_rounds": we, "work_efficiency_paired": statistics.median(we)}
 
 
+def loaded_speed(one_core, loaded):
+    """A core's speed with every core busy, against one busy alone, for the
+    scale model: one-core reyes's CPU over each loaded copy's. Sharing a
+    machine can only slow a core; a ratio over 1 (the copies ran faster than
+    the one alone: the host's speed moved between the runs) is taken as 1."""
+    if loaded is None:
+        return 1.0
+    return min(1.0, one_core["measured_cpu_seconds"] / loaded["measured_cpu_seconds"])
+
+
 def process_start_cpu(binary, runs=5):
     """CPU seconds a process spends before doing anything (dynamic linking of
     the libraries, static constructors): `BINARY --help`. Every farm process
@@ -392,11 +402,10 @@ def bench_scene(bins, scene, args, work):
                 args.model, load_json(run["stats_path"], "dispatcher"), one_core["wall_seconds"],
                 {f["servers"]: f["wall_seconds"] for f in result["farm"]}, os.cpu_count() or 1,
                 farm_model.CLUSTER_SERVERS, farm_model.CLUSTER_LATENCY, farm_model.CLUSTER_BANDWIDTH,
-                loaded["machine_efficiency"] if loaded is not None else 1.0, run["measured_cpu_seconds"])
+                loaded_speed(one_core, loaded), run["measured_cpu_seconds"])
             rounds = [{"stats": load_json(farms[1][k]["stats_path"], "dispatcher"),
                        "measured_cpu": farms[1][k]["measured_cpu_seconds"],
-                       "loaded_speed": (one_cores[k]["measured_cpu_seconds"] / loadeds[k]["measured_cpu_seconds"]
-                                        if k < len(loadeds) else 1.0),
+                       "loaded_speed": loaded_speed(one_cores[k], loadeds[k] if k < len(loadeds) else None),
                        "measured": {n: runs[k]["wall_seconds"] for n, runs in farms.items() if k < len(runs)}}
                       for k in range(len(farms[1]))]
             result["model"]["check_rounds"] = farm_model.check_rounds(args.model, rounds, os.cpu_count() or 1)
@@ -611,7 +620,7 @@ def find_binaries(bin_dir):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--runs", type=int, default=3, help="runs per configuration; the median is reported")
+    parser.add_argument("--runs", type=int, default=5, help="runs per configuration; the median is reported")
     parser.add_argument("--scenes", nargs="+", default=DEFAULT_SCENES, help="RIB scenes (relative to the source tree)")
     parser.add_argument("--servers", type=int, nargs="+", default=DEFAULT_SERVERS, help="farm sizes to measure")
     parser.add_argument("--build", "--build-dir", dest="build", default=os.path.join(ROOT, "build"),

@@ -201,7 +201,7 @@ def markdown(name, result):
     if result["check"]:
         lines += [f"Checked against this machine ({result['cores']} cores shared by the local servers and the "
                   f"dispatcher; a core runs at {result.get('loaded_speed', 1.0) * 100:.0f}% of its speed alone while "
-                  "all are busy, as measured):", "", "| servers | measured wall | model wall | error |", "|---|---|---|---|"]
+                  "all are busy, as measured, and at most 100%):", "", "| servers | measured wall | model wall | error |", "|---|---|---|---|"]
         for c in result["check"]:
             lines.append(f"| {c['servers']} | {c['measured_wall_seconds']:.2f} s | {c['model_wall_seconds']:.2f} s "
                          f"| {c['error'] * 100:+.0f}% |")
