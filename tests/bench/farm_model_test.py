@@ -78,7 +78,8 @@ class Arithmetic(unittest.TestCase):
                                  "buckets": [{"frame": 0, "bucket": b, "start": 0.3 + d * b, "end": 0.3 + d * (b + 1),
                                               "duplicate": False} for b in range(4)],
                                  "dispatcher_busy_seconds": {}}}
-        # A round on a machine at half speed: its buckets took twice as long, and so did its farm.
+        # A second round on a machine at half speed: its buckets took twice as long, its farm 1.9 times.
+        # Each round's prediction comes from its own trace.
         rounds = [{"stats": stats(1.0), "measured": {1: 1.1}},
                   {"stats": stats(0.5), "measured": {1: 1.9 * 1.1}}]
         [one] = farm_model.check_rounds(MODEL, rounds, cores=2)
