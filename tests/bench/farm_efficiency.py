@@ -324,14 +324,18 @@ def paired(one_cores, runs, servers):
             "work_efficiency_rounds": we, "work_efficiency_paired": statistics.median(we)}
 
 
+def machine_efficiency(one_core, loaded):
+    """One-core reyes's CPU over each copy's with every core busy: what
+    sharing the machine costs any process."""
+    return one_core["measured_cpu_seconds"] / loaded["measured_cpu_seconds"]
+
+
 def loaded_speed(one_core, loaded):
     """A core's speed with every core busy, against one busy alone, for the
-    scale model: one-core reyes's CPU over each loaded copy's. Sharing a
-    machine can only slow a core; a ratio over 1 (the copies ran faster than
-    the one alone: the host's speed moved between the runs) is taken as 1."""
-    if loaded is None:
-        return 1.0
-    return min(1.0, one_core["measured_cpu_seconds"] / loaded["measured_cpu_seconds"])
+    scale model. Sharing a machine can only slow a core; a ratio over 1 (the
+    copies ran faster than the one alone: the host's speed moved between the
+    runs) is taken as 1."""
+    return 1.0 if loaded is None else min(1.0, machine_efficiency(one_core, loaded))
 
 
 def process_start_cpu(binary, runs=5):
@@ -383,7 +387,7 @@ def bench_scene(bins, scene, args, work):
     loaded = median_of(loadeds) if loadeds else None
     if loaded is not None:
         result["single_loaded"] = loaded
-        loaded["machine_efficiency"] = one_core["measured_cpu_seconds"] / loaded["measured_cpu_seconds"]
+        loaded["machine_efficiency"] = machine_efficiency(one_core, loaded)
     result["megapixels"] = megapixels(scene)
     one_server_load_sort = None
     for n, runs in farms.items():
