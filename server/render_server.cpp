@@ -126,6 +126,7 @@ class RenderServer {
   void sayHello();
   void receive(const zmq::message_t& message);
   void startBucket(const BucketJob& job);
+  void renderJob(const BucketJob& job, uint64_t generation);
   void sendFinished();
   void sendQuestions();
   void forgetConnection();
@@ -166,6 +167,12 @@ class RenderServer {
   std::mutex finishedMutex_;
   std::deque<Outgoing> finished_;
   std::atomic<int> running_{0};  // jobs enqueued and not finished
+  // Buckets asked for and not started, in the order they were asked for
+  // (a server renders a rectangle row by row: neighbours share grids in its
+  // caches, and the dispatcher duplicates what it would reach last), each
+  // with the connection generation it was asked in.
+  std::mutex jobsMutex_;
+  std::deque<std::pair<BucketJob, uint64_t>> jobs_;
   // Buckets the dispatcher no longer wants (scene hash, frame, bucket):
   // skipped if they have not started.
   std::mutex cancelledMutex_;
@@ -248,61 +255,76 @@ bool RenderServer::newConnection() {
 }
 
 void RenderServer::startBucket(const BucketJob& job) {
-  const uint64_t generation = generation_;
   ++running_;
-  arena_.enqueue([this, job, generation] {
-    Outgoing out{generation, {}, {}};
-    if (generation == generation_ && !takeCancelled(job)) {
-      bool rendering = false;  // past loading the scene: an error is this bucket's
-      try {
-        double loadSort = 0;
-        auto frame = store_.frame(job.sceneHash, job.frame, &loadSort);
-        if (frame) {
-          if (job.bucket >= uint32_t(frame->context->layout.count()))
-            throw std::runtime_error("bucket " + std::to_string(job.bucket) + " is not in frame index " +
-                                     std::to_string(job.frame));
-          RenderStats stats;
-          const Lane lane(*this);
-          const auto begin = Clock::now();
-          rendering = true;
-          if (options_.failBuckets.count(job.bucket))
-            throw std::runtime_error("bucket " + std::to_string(job.bucket) + " fails as --fail-buckets asks");
-          const Tile tile = renderBucket(frame->sceneFor(int(job.bucket), stats), int(job.bucket), stats);
-          wire::Tile& t = out.tile.emplace();
-          tileToWire(tile, &t);
-          t.set_scene_hash(job.sceneHash);
-          t.set_frame(job.frame);
-          // For the dispatcher's timeline: when, and in which lane.
-          t.set_render_start_seconds(std::chrono::duration<double>(begin - started_).count());
-          t.set_render_seconds(secondsSince(begin));
-          t.set_thread(uint32_t(lane.index));
-          std::lock_guard lock(countersMutex_);
-          loadSortSeconds_ += loadSort;
-          ++buckets_;
-          grids_ += stats.diced;
-          micropolygons_ += stats.micropolygons;
-        }
-      } catch (const std::exception& e) {
-        out.tile.reset();
-        wire::Error& error = out.error.emplace();
-        error.set_scene_hash(job.sceneHash);
-        error.set_message(e.what());
-        if (rendering) {
-          error.set_frame(job.frame);
-          error.set_bucket(job.bucket);
-        }
+  {
+    std::lock_guard lock(jobsMutex_);
+    jobs_.push_back({job, generation_});
+  }
+  // TBB's enqueue does not keep the order of its tasks; the jobs' own queue
+  // does: each task renders the oldest job.
+  arena_.enqueue([this] {
+    std::pair<BucketJob, uint64_t> next;
+    {
+      std::lock_guard lock(jobsMutex_);
+      next = std::move(jobs_.front());
+      jobs_.pop_front();
+    }
+    renderJob(next.first, next.second);
+  });
+}
+
+void RenderServer::renderJob(const BucketJob& job, uint64_t generation) {
+  Outgoing out{generation, {}, {}};
+  if (generation == generation_ && !takeCancelled(job)) {
+    bool rendering = false;  // past loading the scene: an error is this bucket's
+    try {
+      double loadSort = 0;
+      auto frame = store_.frame(job.sceneHash, job.frame, &loadSort);
+      if (frame) {
+        if (job.bucket >= uint32_t(frame->context->layout.count()))
+          throw std::runtime_error("bucket " + std::to_string(job.bucket) + " is not in frame index " +
+                                   std::to_string(job.frame));
+        RenderStats stats;
+        const Lane lane(*this);
+        const auto begin = Clock::now();
+        rendering = true;
+        if (options_.failBuckets.count(job.bucket))
+          throw std::runtime_error("bucket " + std::to_string(job.bucket) + " fails as --fail-buckets asks");
+        const Tile tile = renderBucket(frame->sceneFor(int(job.bucket), stats), int(job.bucket), stats);
+        wire::Tile& t = out.tile.emplace();
+        tileToWire(tile, &t);
+        t.set_scene_hash(job.sceneHash);
+        t.set_frame(job.frame);
+        // For the dispatcher's timeline: when, and in which lane.
+        t.set_render_start_seconds(std::chrono::duration<double>(begin - started_).count());
+        t.set_render_seconds(secondsSince(begin));
+        t.set_thread(uint32_t(lane.index));
+        std::lock_guard lock(countersMutex_);
+        loadSortSeconds_ += loadSort;
+        ++buckets_;
+        grids_ += stats.diced;
+        micropolygons_ += stats.micropolygons;
+      }
+    } catch (const std::exception& e) {
+      out.tile.reset();
+      wire::Error& error = out.error.emplace();
+      error.set_scene_hash(job.sceneHash);
+      error.set_message(e.what());
+      if (rendering) {
+        error.set_frame(job.frame);
+        error.set_bucket(job.bucket);
       }
     }
-    const bool urgent = !out.tile;  // errors and cancels free their slot at once
-    size_t ready;
-    {
-      std::lock_guard lock(finishedMutex_);
-      finished_.push_back(std::move(out));
-      ready = finished_.size();
-    }
-    const bool idle = --running_ == 0;
-    if (idle || urgent || ready >= size_t(kBatch * threads_)) wakeMainThread();
-  });
+  }
+  const bool urgent = !out.tile;  // errors and cancels free their slot at once
+  size_t ready;
+  {
+    std::lock_guard lock(finishedMutex_);
+    finished_.push_back(std::move(out));
+    ready = finished_.size();
+  }
+  const bool idle = --running_ == 0;
+  if (idle || urgent || ready >= size_t(kBatch * threads_)) wakeMainThread();
 }
 
 int RenderServer::takeLane() {

@@ -684,6 +684,20 @@ class Images(FarmCase):
             self.assertLessEqual(d["end"], s["wall_seconds"])
         self.assertEqual(set(t["dispatcher_busy_seconds"]), kinds)
 
+    def test_a_server_renders_its_buckets_in_the_order_it_was_asked(self):
+        # One server is asked for the image row by row; it must render it so
+        # (the order a task arena picks its tasks in is not), or neighbours
+        # stop sharing its caches and the dispatcher's copies of the buckets
+        # it would reach last are of the wrong ones.
+        rib = self.write("wide.rib", WIDE)
+        stats = os.path.join(self.tmp, "s.json")
+        r = subprocess.run([tool("reyes-dispatch"), rib, "-o", os.path.join(self.tmp, "o.exr"), "--local", "1",
+                            "--stats", stats, "-q"], capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        s = self.stats(stats)
+        rendered = sorted(s["timeline"]["buckets"], key=lambda b: b["start"])
+        self.assertEqual([b["bucket"] for b in rendered], list(range(s["frames"][0]["buckets"])))
+
     def test_multi_frame_rib_with_an_archive(self):
         ref_dir = os.path.join(self.tmp, "ref")
         farm_dir = os.path.join(self.tmp, "farm")
