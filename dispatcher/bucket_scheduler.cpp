@@ -49,6 +49,22 @@ void BucketScheduler::split(Run& from, Run& to) {
   // have long sides, and grids on a side are diced twice: cut those across.
   const bool columns = w >= 2 && rowsBelow >= 1 && w * bucketAspect_ >= 0.5 * rowsBelow;
   const bool rows = !columns && rowsBelow >= 2;
+  const int taken = w > 0 ? from.cursor % w : 0;  // of the row the owner is on
+  if (columns && taken > 0 && 2 * taken <= w) {
+    // The owner has handed out only buckets of the left half of its row:
+    // the thief's half starts on that row, not below it (so servers that
+    // arrive together at a frame's start all start on its first row).
+    const int row = from.r0 + from.cursor / w;
+    to = Run{};
+    to.c0 = from.c0 + w / 2;
+    to.c1 = from.c1;
+    to.r0 = row;
+    to.r1 = from.r1;
+    from.c1 = to.c0;
+    from.r0 = row;
+    from.cursor = taken;
+    return;
+  }
   if (columns || rows) {
     // The owner finishes the row it is on, then keeps the left or top half.
     const int row = from.r1 - rowsBelow;

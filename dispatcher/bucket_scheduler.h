@@ -3,10 +3,11 @@
 //
 // Each server owns a rectangle of buckets and renders it row by row, top
 // first. An idle server takes half of the largest rectangle left, below the
-// row its owner is on: the right half of its columns, or the bottom half of
-// its rows once the rectangle is narrower than half its height (or, for a
-// rectangle one column wide or one row from its end, the second half of
-// what is left). So up to about four servers cut the image into vertical
+// row its owner is on: the right half of its columns (from the owner's row
+// itself, while the owner has taken only buckets of that row's left half),
+// or the bottom half of its rows once the rectangle is narrower than half
+// its height (or, for a rectangle one column wide or one row from its end,
+// the second half of what is left). So up to about four servers cut the image into vertical
 // strips that all move down together, and more cut those strips across:
 //   - a server's buckets sit together, and grids that span them are diced
 //     once (only grids on a rectangle's side are diced by two servers);

@@ -17,15 +17,37 @@ TEST(BucketScheduler, OneServerTakesBucketsRowByRow) {
   EXPECT_EQ(s.next(1), -1);
 }
 
-TEST(BucketScheduler, ASecondServerTakesTheRightHalfBelowTheFirstsRow) {
+TEST(BucketScheduler, ASecondServerTakesTheRightHalfFromTheFirstsRow) {
   BucketScheduler s(8, 4);
   EXPECT_EQ(s.next(1), 0);
   EXPECT_EQ(s.next(1), 1);
-  // Server 1 is on row 0: it keeps that row and columns 0-3 below it.
+  // Server 1 has taken only buckets of the left half of row 0: server 2
+  // takes columns 4-7 from row 0 down, server 1 keeps columns 0-3.
+  EXPECT_EQ(s.next(2), 4);
+  EXPECT_EQ(s.next(2), 5);
+  for (int c = 2; c < 4; ++c) EXPECT_EQ(s.next(1), c);
+  EXPECT_EQ(s.next(1), 1 * 8 + 0);
+  EXPECT_EQ(s.next(2), 6);
+}
+
+TEST(BucketScheduler, ASecondServerTakesTheRightHalfBelowTheFirstsRowOnceItIsPastItsMiddle) {
+  BucketScheduler s(8, 4);
+  for (int c = 0; c < 5; ++c) EXPECT_EQ(s.next(1), c);
+  // Server 1 holds bucket 4 of the right half: it finishes row 0 and keeps
+  // columns 0-3 below it.
   EXPECT_EQ(s.next(2), 1 * 8 + 4);
   EXPECT_EQ(s.next(2), 1 * 8 + 5);
-  for (int c = 2; c < 8; ++c) EXPECT_EQ(s.next(1), c);
+  for (int c = 5; c < 8; ++c) EXPECT_EQ(s.next(1), c);
   EXPECT_EQ(s.next(1), 1 * 8 + 0);
+}
+
+TEST(BucketScheduler, ServersStartingTogetherAllStartOnTheFirstRow) {
+  // Four servers each asking for one bucket in turn (as the dispatcher
+  // hands them out) take four strips of two columns from row 0 down.
+  BucketScheduler s(8, 8);
+  std::set<int> first;
+  for (uint64_t server = 1; server <= 4; ++server) first.insert(s.next(server));
+  EXPECT_EQ(first, (std::set<int>{0, 2, 4, 6}));
 }
 
 struct Assignment {
@@ -66,10 +88,10 @@ TEST(BucketScheduler, ServersGetRectanglesAndEveryBucketOnce) {
       if (y + 1 < rows && owner[size_t((y + 1) * columns + x)] != o) ++shared;
     }
   // Four strips cut across make 4 x 2 rectangles: 3 sides of 45 buckets and
-  // one of 80. The first row (taken by the first server alone) and the
-  // rectangles' ends, cut up as idle servers steal them, add a little.
-  // Buckets dealt round-robin would share ~7000.
-  EXPECT_LE(shared, 3 * rows + columns + 2 * columns);
+  // one of 80 (215). The rectangles' ends, cut up as idle servers steal
+  // them, add a little (219 here; 343 when the first server kept all of the
+  // first row). Buckets dealt round-robin would share ~7000.
+  EXPECT_LE(shared, 3 * rows + columns + columns / 4);
   // Every server works down the image: its buckets' rows go back up only
   // when it takes over part of another's rectangle.
   for (auto& [server, buckets] : a.byServer) {
@@ -105,8 +127,8 @@ TEST(BucketScheduler, RowsCompleteWhileTheFrameRenders) {
 TEST(BucketScheduler, ALostServersBucketsGoToOthers) {
   BucketScheduler s(5, 2);
   const int a = s.next(1), b = s.next(1);
-  const int c = s.next(2);  // steals half of server 1's rectangle
-  EXPECT_GE(c, 5);
+  const int c = s.next(2);  // steals half of server 1's rectangle: columns 2-4
+  EXPECT_EQ(c, 2);
   s.finish(a);
   s.lose(1);
   std::set<int> rest;
