@@ -9,10 +9,11 @@
 //
 // What it models, as the real farm does it:
 //   - servers start together; each says hello after `server_start` seconds,
-//     is handed buckets at once (so the first takes the whole image and the
-//     others split it), then loads and sorts the scene (`scene_bytes` over
+//     is handed buckets at once (one to each server in turn, so each takes
+//     its own rectangle), then loads and sorts the scene (`scene_bytes` over
 //     the network, then `load_sort` seconds) before it renders;
-//   - a server holds at most 16 bucket requests per thread (its credit);
+//   - a server holds at most kBucketSlotsPerThread (32) bucket requests per
+//     thread (its credit);
 //     each thread renders its queue in order; a finished tile reaches the
 //     dispatcher after the latency plus its bytes over the bandwidth;
 //   - the dispatcher handles one tile at a time (`per_tile` seconds: check,
@@ -187,13 +188,22 @@ Prediction simulate(const Trace& t, const Settings& s) {
   Prediction p;
   bool firstTile = true;
   auto handOut = [&](double now) {
-    for (Server& srv : servers) {
-      if (!srv.joined) continue;
-      while (srv.outstanding < credit) {
+    // One bucket to each server with credit in turn, as the dispatcher does.
+    std::vector<bool> asking(servers.size());
+    for (size_t i = 0; i < servers.size(); ++i) asking[i] = servers[i].joined;
+    for (bool gave = true; gave;) {
+      gave = false;
+      for (size_t i = 0; i < servers.size(); ++i) {
+        Server& srv = servers[i];
+        if (!asking[i] || srv.outstanding >= credit) continue;
         const int b = scheduler.next(srv.id, s.threads);
-        if (b < 0) break;
+        if (b < 0) {
+          asking[i] = false;
+          continue;
+        }
         ++srv.outstanding;
         srv.arriving.emplace_back(now + s.latency, b);
+        gave = true;
       }
     }
   };
@@ -212,14 +222,17 @@ Prediction simulate(const Trace& t, const Settings& s) {
     if (s.cores > 1 && running > 1)
       speed *= 1 - (1 - s.loadedSpeed) * (std::min(double(running), s.cores) - 1) / (s.cores - 1);
     const double work = dt * speed;
-    for (Server& srv : servers) {
+    // Servers that join at once are handed their first buckets together.
+    bool joining = false;
+    for (Server& srv : servers)
       if (!srv.joined && started && now >= srv.helloAt) {
-        srv.joined = true;
+        srv.joined = joining = true;
         // The scene crosses the network when the first request asks for it.
         srv.readyAt = now + s.latency * 2 + t.sceneBytes / s.bandwidth;
         srv.setupLeft = t.loadSort;
-        handOut(now);
       }
+    if (joining) handOut(now);
+    for (Server& srv : servers) {
       while (!srv.arriving.empty() && srv.arriving.front().first <= now) {
         srv.queue.push_back(srv.arriving.front().second);
         srv.arriving.pop_front();
