@@ -6,10 +6,8 @@
 
 #include "dispatcher/farm_dispatcher.h"
 #include "farm/endpoint_policy.h"
-#include "core/util/malloc_tuning.h"
 
 int main(int argc, char** argv) {
-  reyes::keepFreedMemoryForReuse();
   CLI::App app{"reyes-dispatch: render a RIB scene on a farm of reyes-server processes"};
   reyes::farm::DispatchOptions o;
   int minServers = -1;

@@ -21,7 +21,6 @@
 #include "core/rib/parser.h"
 #include "reyes/progress_bar.h"
 #include "core/util/usable_cores.h"
-#include "core/util/malloc_tuning.h"
 
 namespace {
 
@@ -62,7 +61,6 @@ bool writeStats(const std::string& path, const std::string& input, int threads, 
 }  // namespace
 
 int main(int argc, char** argv) {
-  reyes::keepFreedMemoryForReuse();
   CLI::App app{"reyes: render a RenderMan RIB scene with the REYES algorithm"};
   std::string input;
   std::string outputOverride;

@@ -7,10 +7,8 @@
 #include "farm/endpoint_policy.h"
 #include "server/batch_scheduling.h"
 #include "server/render_server.h"
-#include "core/util/malloc_tuning.h"
 
 int main(int argc, char** argv) {
-  reyes::keepFreedMemoryForReuse();
   CLI::App app{"reyes-server: render buckets for a reyes-dispatch farm"};
   reyes::farm::ServerOptions options;
   app.add_option("--connect", options.endpoint, "the dispatcher, e.g. tcp://dispatcher-host:7700")->required();
