@@ -134,6 +134,25 @@ int BucketScheduler::next(ServerId server, int duplicateLimit) {
   return b;
 }
 
+std::vector<std::vector<int>> BucketScheduler::handOut(const std::vector<Ask>& asks) {
+  std::vector<std::vector<int>> given(asks.size());
+  std::vector<bool> asking(asks.size(), true);
+  for (bool gave = true; gave;) {
+    gave = false;
+    for (size_t i = 0; i < asks.size(); ++i) {
+      if (!asking[i] || int(given[i].size()) >= asks[i].credit) continue;
+      const int b = next(asks[i].server, asks[i].duplicateLimit);
+      if (b < 0) {
+        asking[i] = false;
+        continue;
+      }
+      given[i].push_back(b);
+      gave = true;
+    }
+  }
+  return given;
+}
+
 int BucketScheduler::steal(ServerId server) {
   // Nobody's run if any is left, else the largest run of another server.
   auto victim = runs_.find(kNobody);

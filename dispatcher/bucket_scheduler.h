@@ -7,8 +7,11 @@
 // itself, while the owner has taken only buckets of that row's left half),
 // or the bottom half of its rows once the rectangle is narrower than half
 // its height (or, for a rectangle one column wide or one row from its end,
-// the second half of what is left). So up to about four servers cut the image into vertical
-// strips that all move down together, and more cut those strips across:
+// the second half of what is left). Buckets go out one to each server in
+// turn (handOut), so servers that start together each take a rectangle of
+// their own from the first row. So up to about four servers cut the image
+// into vertical strips that all move down together, and more cut those
+// strips across:
 //   - a server's buckets sit together, and grids that span them are diced
 //     once (only grids on a rectangle's side are diced by two servers);
 //   - image rows complete while the frame renders, so the dispatcher writes
@@ -40,6 +43,15 @@ class BucketScheduler {
   // `server` holds fewer than `duplicateLimit` buckets (its threads: it gets
   // what it can start now, not what would wait in its queue).
   int next(ServerId server, int duplicateLimit = 1);
+  // A server asking for up to `credit` buckets (`duplicateLimit` as for next()).
+  struct Ask {
+    ServerId server;
+    int credit;
+    int duplicateLimit;
+  };
+  // next() for each asking server in turn, one bucket at a time, until each
+  // has its credit or nothing is left for it: the buckets of each, in order.
+  std::vector<std::vector<int>> handOut(const std::vector<Ask>& asks);
   // Returns false when the bucket was already done (a late duplicate).
   bool finish(int bucket);
   // The servers asked for `bucket`, until it is finished.

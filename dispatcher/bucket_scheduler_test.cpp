@@ -42,12 +42,29 @@ TEST(BucketScheduler, ASecondServerTakesTheRightHalfBelowTheFirstsRowOnceItIsPas
 }
 
 TEST(BucketScheduler, ServersStartingTogetherAllStartOnTheFirstRow) {
-  // Four servers each asking for one bucket in turn (as the dispatcher
-  // hands them out) take four strips of two columns from row 0 down.
+  // Four servers with credit for 3 buckets each, handed out together, take
+  // four strips of two columns from row 0 down: each its own rectangle.
   BucketScheduler s(8, 8);
+  const auto given = s.handOut({{1, 3, 1}, {2, 3, 1}, {3, 3, 1}, {4, 3, 1}});
+  ASSERT_EQ(given.size(), 4u);
   std::set<int> first;
-  for (uint64_t server = 1; server <= 4; ++server) first.insert(s.next(server));
+  for (const auto& buckets : given) {
+    ASSERT_EQ(buckets.size(), 3u);
+    first.insert(buckets[0]);
+    const int column = buckets[0] % 8;
+    EXPECT_EQ(buckets[1], buckets[0] + 1) << "a strip is two columns wide";
+    EXPECT_EQ(buckets[2], 8 + column) << "then the strip's next row";
+  }
   EXPECT_EQ(first, (std::set<int>{0, 2, 4, 6}));
+}
+
+TEST(BucketScheduler, HandOutStopsAtEachCreditAndWhenNothingIsLeft) {
+  BucketScheduler s(2, 2);
+  const auto given = s.handOut({{1, 3, 1}, {2, 3, 1}});
+  EXPECT_EQ(given[0].size() + given[1].size(), 4u);
+  const auto none = s.handOut({{1, 3, 1}});
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_TRUE(none[0].empty()) << "every bucket is held: no duplicate while it holds its limit";
 }
 
 struct Assignment {

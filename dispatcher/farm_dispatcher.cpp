@@ -473,39 +473,23 @@ void Dispatcher::dropDeadServers() {
 
 void Dispatcher::handOutBuckets() {
   if (!frame_) return;
-  // One bucket to each server in turn: servers that start a frame together
-  // each take a rectangle of their own at once (given its whole credit first,
-  // one server would hold buckets all along the image's first row).
-  struct Asking {
-    const std::string* identity;
-    Link* link;
-    int credit;
-    wire::Envelope request;
-  };
-  std::vector<Asking> asking;
+  std::vector<std::pair<const std::string*, Link*>> asking;
+  std::vector<BucketScheduler::Ask> asks;
   for (auto& [identity, link] : links_)
-    if (link.credit() > 0) asking.push_back({&identity, &link, link.credit(), {}});
-  for (bool gave = true; gave;) {
-    gave = false;
-    for (Asking& a : asking) {
-      if (a.credit <= 0) continue;
-      const int b = frame_->scheduler->next(a.link->id, a.link->threads);
-      if (b < 0) {
-        a.credit = 0;
-        continue;
-      }
-      a.request.mutable_bucket_request()->add_buckets(uint32_t(b));
-      --a.credit;
-      gave = true;
+    if (link.credit() > 0) {
+      asking.push_back({&identity, &link});
+      asks.push_back({link.id, link.credit(), link.threads});
     }
-  }
-  for (Asking& a : asking) {
-    if (!a.request.has_bucket_request()) continue;
-    auto* request = a.request.mutable_bucket_request();
+  const auto given = frame_->scheduler->handOut(asks);
+  for (size_t i = 0; i < asking.size(); ++i) {
+    if (given[i].empty()) continue;
+    wire::Envelope e;
+    auto* request = e.mutable_bucket_request();
+    for (int b : given[i]) request->add_buckets(uint32_t(b));
     request->set_scene_hash(package_.scene.hash());
     request->set_frame(frame_->plan->index);
-    a.link->requestsSent += uint64_t(request->buckets_size());
-    send(*a.identity, a.request);
+    asking[i].second->requestsSent += uint64_t(given[i].size());
+    send(*asking[i].first, e);
   }
 }
 

@@ -188,24 +188,19 @@ Prediction simulate(const Trace& t, const Settings& s) {
   Prediction p;
   bool firstTile = true;
   auto handOut = [&](double now) {
-    // One bucket to each server with credit in turn, as the dispatcher does.
-    std::vector<bool> asking(servers.size());
-    for (size_t i = 0; i < servers.size(); ++i) asking[i] = servers[i].joined;
-    for (bool gave = true; gave;) {
-      gave = false;
-      for (size_t i = 0; i < servers.size(); ++i) {
-        Server& srv = servers[i];
-        if (!asking[i] || srv.outstanding >= credit) continue;
-        const int b = scheduler.next(srv.id, s.threads);
-        if (b < 0) {
-          asking[i] = false;
-          continue;
-        }
-        ++srv.outstanding;
-        srv.arriving.emplace_back(now + s.latency, b);
-        gave = true;
+    std::vector<BucketScheduler::Ask> asks;
+    std::vector<Server*> asking;
+    for (Server& srv : servers)
+      if (srv.joined && srv.outstanding < credit) {
+        asks.push_back({srv.id, credit - srv.outstanding, s.threads});
+        asking.push_back(&srv);
       }
-    }
+    const auto given = scheduler.handOut(asks);  // as the dispatcher hands them out
+    for (size_t i = 0; i < asking.size(); ++i)
+      for (int b : given[i]) {
+        ++asking[i]->outstanding;
+        asking[i]->arriving.emplace_back(now + s.latency, b);
+      }
   };
   double now = 0;
   bool started = false;
