@@ -214,7 +214,8 @@ size_t BucketScheduler::fail(int bucket, ServerId server) {
   return failed.size();
 }
 
-void BucketScheduler::lose(ServerId server) {
+int BucketScheduler::lose(ServerId server) {
+  int held = 0;
   if (auto it = runs_.find(server); it != runs_.end()) {
     Run run = std::move(it->second);
     runs_.erase(it);
@@ -230,10 +231,12 @@ void BucketScheduler::lose(ServerId server) {
   for (int b = 0; b < count_; ++b) {
     auto& h = holders_[size_t(b)];
     if (!h.erase(server)) continue;
+    held += !done_[size_t(b)];
     if (h.empty() && !done_[size_t(b)]) returned_.insert(b);
     noteHolders(b);
   }
   held_.erase(server);
+  return held;
 }
 
 }  // namespace reyes::farm

@@ -56,8 +56,9 @@ class BucketScheduler {
   bool finish(int bucket);
   // The servers asked for `bucket`, until it is finished.
   const std::set<ServerId>& holders(int bucket) const { return holders_[size_t(bucket)]; }
-  // The server is gone: what it held and had not finished goes to the others.
-  void lose(ServerId server);
+  // The server is gone: what it held and had not finished goes to the
+  // others. Returns how many buckets that was.
+  int lose(ServerId server);
   // `server` could not render `bucket`: it goes to another server, never
   // back to this one. Returns how many servers it has failed on.
   size_t fail(int bucket, ServerId server);

@@ -147,7 +147,8 @@ TEST(BucketScheduler, ALostServersBucketsGoToOthers) {
   const int c = s.next(2);  // steals half of server 1's rectangle: columns 2-4
   EXPECT_EQ(c, 2);
   s.finish(a);
-  s.lose(1);
+  EXPECT_EQ(s.lose(1), 1) << "it held b, unfinished";
+  EXPECT_EQ(s.lose(1), 0) << "lost already";
   std::set<int> rest;
   for (int x = s.next(2); x >= 0; x = s.next(2)) {
     rest.insert(x);

@@ -344,7 +344,7 @@ void Dispatcher::handleHello(const std::string& identity, const wire::Hello& hel
   auto it = links_.find(identity);
   if (it != links_.end()) {
     // Hello again on a known connection: the server forgot what it held.
-    if (frame_) frame_->scheduler->lose(it->second.id);
+    if (frame_ && frame_->scheduler->lose(it->second.id) > 0) ++tallies_[it->second.name].record.timesLost;
     links_.erase(it);
   }
   Link link{nextId_++, hello.name(), Clock::now(), int(hello.threads())};
@@ -466,6 +466,7 @@ void Dispatcher::dropDeadServers() {
     }
     log("server " + it->second.name + " missed its heartbeats for " + std::to_string(options_.heartbeatTimeout) +
         " s; its buckets go to the others");
+    ++tallies_[it->second.name].record.timesLost;
     if (frame_) frame_->scheduler->lose(it->second.id);
     it = links_.erase(it);
   }
@@ -629,6 +630,7 @@ FarmStats Dispatcher::stats(double wall) const {
     r.gridsDiced = tally.last.grids_diced() - tally.first.grids_diced();
     r.micropolygons = tally.last.micropolygons() - tally.first.micropolygons();
     r.involuntarySwitches = tally.last.involuntary_switches() - tally.first.involuntary_switches();
+    r.bucketsRendered = tally.last.buckets() - tally.first.buckets();
     s.servers.push_back(r);
   }
   return s;

@@ -64,7 +64,7 @@ std::string farmStatsJson(const FarmStats& s) {
         << ",\n     \"bytes_sent\": " << v.bytesSent << ", \"bytes_received\": " << v.bytesReceived
         << ", \"grids_diced\": " << v.gridsDiced << ", \"micropolygons\": " << v.micropolygons
         << ", \"involuntary_switches\": " << v.involuntarySwitches << ", \"duplicate_tiles\": " << v.duplicateTiles
-        << "}";
+        << ",\n     \"buckets_rendered\": " << v.bucketsRendered << ", \"times_lost\": " << v.timesLost << "}";
     cpu += v.cpuSeconds;
     bytes += v.bytesSent + v.bytesReceived;
     grids += v.gridsDiced;

@@ -26,6 +26,11 @@ struct ServerRecord {
   uint64_t gridsDiced = 0, micropolygons = 0;
   uint64_t involuntarySwitches = 0;  // times the kernel took a core from it for another task
   uint64_t duplicateTiles = 0;  // tiles that arrived after another server's
+  // What it rendered, by its own count: beyond buckets and duplicateTiles,
+  // renders whose tiles were dropped (a bucket taken from it while it
+  // rendered, or work of a connection the dispatcher gave up on).
+  uint64_t bucketsRendered = 0;
+  int timesLost = 0;  // its buckets went to the others (silence, a second hello)
 };
 
 // The timeline: seconds since the dispatcher started, on its clock.

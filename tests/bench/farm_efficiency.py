@@ -74,7 +74,8 @@ PEERS = "NetRenderMan reported 70-80% parallel efficiency; openRender's multi-pr
 DISPATCH_KEYS = ("wall_seconds", "dispatcher_cpu_seconds", "dispatcher_overhead_seconds", "frames", "servers", "totals",
                  "timeline")
 SERVER_KEYS = ("name", "threads", "buckets", "cpu_seconds", "wall_seconds", "load_sort_seconds", "bytes_sent",
-               "bytes_received", "grids_diced", "micropolygons", "involuntary_switches", "duplicate_tiles")
+               "bytes_received", "grids_diced", "micropolygons", "involuntary_switches", "duplicate_tiles",
+               "buckets_rendered", "times_lost")
 TOTAL_KEYS = ("server_cpu_seconds", "bytes_moved", "grids_diced", "buckets")
 
 
@@ -192,18 +193,28 @@ def megapixels(scene):
     return 640 * 480 / 1e6  # RISpec's default
 
 
-def reyes_command(bins, scene, out, stats):
-    return [bins["reyes"], scene, "-o", out, "--threads", "1", "--stats", stats, "--quiet"]
+def reyes_command(bins, scene, out, stats, threads=1):
+    return [bins["reyes"], scene, "-o", out, "--threads", str(threads), "--stats", stats, "--quiet"]
 
 
-def farm_command(bins, scene, out, stats, servers):
-    return [bins["reyes-dispatch"], scene, "-o", out, "--local", str(servers), "--server-threads", "1",
-            "--stats", stats]
+def farm_command(bins, scene, out, stats, servers, heartbeat_timeout=None):
+    cmd = [bins["reyes-dispatch"], scene, "-o", out, "--local", str(servers), "--server-threads", "1",
+           "--stats", stats]
+    return cmd + (["--heartbeat-timeout", str(heartbeat_timeout)] if heartbeat_timeout else [])
 
 
-def reyes_run(bins, scene, work, tag, timeout, one_core=False):
+def wasted_renders(s):
+    """Renders beyond one per bucket (end-of-frame duplicates, and tiles
+    dropped because their bucket was taken from a server while it rendered),
+    and how often a server was given up on, from a dispatcher's stats."""
+    buckets = sum(f["buckets"] for f in s["frames"])
+    return (sum(srv["buckets_rendered"] for srv in s["servers"]) - buckets,
+            sum(srv["times_lost"] for srv in s["servers"]))
+
+
+def reyes_run(bins, scene, work, tag, timeout, one_core=False, threads=1):
     out, stats, log = (os.path.join(work, tag + ext) for ext in (".exr", ".json", ".log"))
-    cmd = reyes_command(bins, scene, out, stats)
+    cmd = reyes_command(bins, scene, out, stats, threads)
     wall, measured_cpu = run_timed(process_timing.one_core() + cmd if one_core else cmd, log, timeout)
     s = load_json(stats, "reyes")
     require(s, ("wall_seconds", "cpu_seconds", "totals"), f"reyes stats {stats}")
@@ -255,6 +266,7 @@ def farm_run(bins, scene, servers, work, tag, timeout, reference_images):
     identical = len(images) == len(reference_images) and all(
         images_identical(a, b) for a, b in zip(reference_images, images))
     server_cpu = s["totals"]["server_cpu_seconds"]
+    renders_wasted, servers_lost = wasted_renders(s)
     return {
         "wall_seconds": wall,
         "stats_path": stats,
@@ -268,6 +280,8 @@ def farm_run(bins, scene, servers, work, tag, timeout, reference_images):
         "grids_diced": s["totals"]["grids_diced"],
         "bytes_moved": s["totals"]["bytes_moved"],
         "duplicate_tiles": sum(srv["duplicate_tiles"] for srv in s["servers"]),
+        "renders_wasted": renders_wasted,
+        "servers_lost": servers_lost,
         "involuntary_switches": sum(srv["involuntary_switches"] for srv in s["servers"]),
         "buckets": s["totals"]["buckets"],
         "buckets_per_server": [srv["buckets"] for srv in s["servers"]],
@@ -358,14 +372,17 @@ def bench_scene(bins, scene, args, work):
     result = {"scene": os.path.relpath(scene, ROOT), "farm": [], "errors": []}
     print(f"farm_efficiency: {result['scene']}: {args.runs} round(s) of reyes --threads 1 and the farm at "
           f"{', '.join(map(str, args.servers))} server(s)", file=sys.stderr)
-    singles, one_cores, loadeds, farms = [], [], [], {n: [] for n in args.servers}
+    singles, one_cores, loadeds, threaded, farms = [], [], [], [], {n: [] for n in args.servers}
+    cores = len(os.sched_getaffinity(0))
     reference = []
     for k in range(args.runs):
         try:
             singles.append(reyes_run(bins, scene, work, f"{name}-reyes-{k}", args.timeout))
             one_cores.append(reyes_run(bins, scene, work, f"{name}-reyes1core-{k}", args.timeout, one_core=True))
-            if len(os.sched_getaffinity(0)) > 1:
+            if cores > 1:
                 loadeds.append(loaded_run(bins, scene, work, f"{name}-reyesloaded-{k}", args.timeout))
+                threaded.append(reyes_run(bins, scene, work, f"{name}-reyesthreads-{k}", args.timeout,
+                                          threads=cores))
         except RunFailed as e:
             result["errors"].append(f"reyes: {e}")
             return result
@@ -388,6 +405,13 @@ def bench_scene(bins, scene, args, work):
     if loaded is not None:
         result["single_loaded"] = loaded
         loaded["machine_efficiency"] = machine_efficiency(one_core, loaded)
+    if threaded:
+        # One process, a render thread per core: the parallel efficiency this
+        # machine gives reyes itself, beside which the farm's is read.
+        result["single_threaded"] = t = median_of(threaded)
+        t["threads"] = cores
+        t.update(paired(one_cores, threaded, cores))
+        t["parallel_efficiency"] = one_core["wall_seconds"] / (cores * t["wall_seconds"])
     result["megapixels"] = megapixels(scene)
     one_server_load_sort = None
     for n, runs in farms.items():
@@ -463,9 +487,18 @@ def bench_instructions(bins, scene, args, work):
                                args.timeout)
     rows = []
     for n in args.servers:
-        farm = instruction_count(farm_command(bins, scene, out + f"{n}.exr", out + f"{n}.json", n), work,
-                                 f"{name}-cg-farm{n}", args.timeout)
-        rows.append({"servers": n, "instructions": farm, "work_efficiency": single / farm})
+        # Under callgrind a process runs one thread at a time, some 50 times
+        # slower: a server's heartbeats can wait longer than the dispatcher's
+        # 5 s, and a server given up on renders its buckets for nothing.
+        # Counted here is the farm's work when no server is lost.
+        stats = out + f"{n}.json"
+        farm = instruction_count(farm_command(bins, scene, out + f"{n}.exr", stats, n, heartbeat_timeout=3600),
+                                 work, f"{name}-cg-farm{n}", args.timeout)
+        wasted, lost = wasted_renders(load_json(stats, "dispatcher"))
+        if lost:
+            raise RunFailed(f"a server was given up on under callgrind ({stats}): its count includes lost work")
+        rows.append({"servers": n, "instructions": farm, "work_efficiency": single / farm,
+                     "renders_wasted": wasted})
     return {"scene": os.path.relpath(scene, ROOT), "single_instructions": single, "farm": rows}
 
 
@@ -499,13 +532,20 @@ def markdown(report):
             c = r["single_one_core"]
             lines += ["| run | wall (s) | CPU (s) | speedup T1/TN | parallel eff. "
                       "| work eff. | load+sort Σ (s) | extra load+sort (s) | extra process start (s) "
-                      "| extra grids diced | MiB moved | duplicate tiles | forced switches | dispatcher CPU (s/MP) | image |",
+                      "| extra grids diced | MiB moved | buckets rendered twice | forced switches | dispatcher CPU (s/MP) | image |",
                       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
                       f"| reyes --threads 1, on one core (T1) | {c['wall_seconds']:.2f} | "
                       f"{c['measured_cpu_seconds']:.2f} | 1.00 | | | | | | "
                       f"({s['grids_diced']:.0f} grids) | | | | | reference |",
                       f"| reyes --threads 1, unconfined | {s['wall_seconds']:.2f} | {s['measured_cpu_seconds']:.2f} "
                       "| | | | | | | | | | | | |"]
+            if r.get("single_threaded"):
+                t = r["single_threaded"]
+                lines.append(f"| reyes --threads {t['threads']}, one process on the {t['threads']} cores "
+                             f"| {t['wall_seconds']:.2f} | {t['measured_cpu_seconds']:.2f} "
+                             f"| {c['wall_seconds'] / t['wall_seconds']:.2f} "
+                             f"| {percent(t['parallel_efficiency'])} (rounds: "
+                             f"{percent(t['parallel_efficiency_paired'])}) (the renderer's own) | | | | | | | | | | |")
             if r.get("single_loaded"):
                 ld = r["single_loaded"]
                 lines.append(f"| reyes --threads 1 on each of the {ld['copies']} cores at once (CPU: each copy) "
@@ -523,7 +563,7 @@ def markdown(report):
                        if "work_efficiency_loaded" in f else "") + " "
                     f"| {f['load_sort_seconds']:.2f} | {extra_ls} | {f['extra_process_start_cpu_seconds']:.2f} "
                     f"| {f['extra_grids_diced']:.0f} "
-                    f"| {f['bytes_moved'] / 2**20:.1f} | {f['duplicate_tiles']:.0f} | {f['involuntary_switches']:.0f} "
+                    f"| {f['bytes_moved'] / 2**20:.1f} | {f['renders_wasted']:.0f} | {f['involuntary_switches']:.0f} "
                     f"| {f['dispatcher_cpu_per_megapixel']:.2f} "
                     f"| {'identical' if f['identical'] else 'DIFFERS'} |")
         if r.get("timeline"):
@@ -556,7 +596,9 @@ def markdown(report):
         " into that copy's instead: the farm's own overhead.",
         "- Redundant work: every server loads and sorts the whole scene (load+sort Σ, CPU seconds; 'extra' is Σ minus the one"
         " server's load+sort), a grid straddling buckets of different servers is diced by each"
-        " ('extra grids diced' = Σ servers' grids − reyes's), and bytes moved = scene out + tiles back.",
+        " ('extra grids diced' = Σ servers' grids − reyes's), a bucket copied to an idle server at the frame's end"
+        " may be rendered by both ('buckets rendered twice' = Σ the servers' own count of renders − the frame's"
+        " buckets), and bytes moved = scene out + tiles back.",
         f"- Extra process start: each process spends {report['process_start_cpu_seconds']:.3f} s of CPU before"
         " main (dynamic linking, static constructors; measured as `reyes-server --help`); the farm starts N"
         " servers and a dispatcher where the single process starts once. It is inside the servers' CPU.",
@@ -600,6 +642,9 @@ def markdown(report):
                 lines.append(f"- WARNING: {r['scene']}, {f['servers']} servers: the stats say {f['cpu_seconds']:.2f} s"
                              f" CPU, the kernel counted {f['measured_cpu_seconds']:.2f} s for the dispatcher and"
                              " the servers it waited for.")
+            if f.get("servers_lost"):
+                lines.append(f"- WARNING: {r['scene']}, {f['servers']} servers: a server missed its heartbeats in"
+                             f" a median of {f['servers_lost']:.0f} time(s) a run; its buckets were rendered again.")
     if not report["all_identical"]:
         lines.append("- Some farm images DIFFER from the single-process image: the farm is broken.")
     if report.get("instructions"):
@@ -613,6 +658,10 @@ def markdown(report):
         for r in report["instructions"]:
             lines.append(f"| {r['scene']} | {r['single_instructions'] / 1e9:.2f} | " + " | ".join(
                 f"{f['instructions'] / 1e9:.2f} | {percent(f['work_efficiency'])}" for f in r["farm"]) + " |")
+        lines += ["", "Buckets rendered twice in those runs (" + "; ".join(
+            f"{r['scene']}: " + ", ".join(f"{f.get('renders_wasted', 0):.0f} at {f['servers']}" for f in r["farm"])
+            for r in report["instructions"]) + "). Under callgrind the dispatcher waits an hour for a"
+            " heartbeat instead of 5 s: a process there runs some 50 times slower, one thread at a time."]
     return "\n".join(lines) + "\n"
 
 

@@ -622,10 +622,14 @@ class Images(FarmCase):
         self.assertEqual(set(s["frames"][0]), {"frame", "wall_seconds", "buckets", "images"})
         self.assertEqual(set(s["servers"][0]), {"name", "threads", "buckets", "cpu_seconds", "wall_seconds",
                                                 "load_sort_seconds", "bytes_sent", "bytes_received", "grids_diced",
-                                                "micropolygons", "involuntary_switches", "duplicate_tiles"})
+                                                "micropolygons", "involuntary_switches", "duplicate_tiles",
+                                                "buckets_rendered", "times_lost"})
         self.assertEqual(set(s["totals"]), {"server_cpu_seconds", "bytes_moved", "grids_diced", "buckets"})
         self.assertEqual(len(s["servers"]), 2)
         self.assertEqual(sum(v["buckets"] for v in s["servers"]), s["totals"]["buckets"])
+        for v in s["servers"]:  # nothing is lost here: every render is a tile accepted or a duplicate
+            self.assertEqual(v["times_lost"], 0)
+            self.assertEqual(v["buckets_rendered"], v["buckets"] + v["duplicate_tiles"])
         t = s["timeline"]
         self.assertEqual(set(t), {"frames", "buckets", "dispatcher", "dispatcher_busy_seconds"})
         self.assertEqual(set(t["frames"][0]), {"frame", "columns", "rows", "start", "end"})
@@ -1353,8 +1357,10 @@ class Faults(FarmCase):
         os.kill(victims[0].proc.pid, signal.SIGKILL)
         os.kill(victims[1].proc.pid, signal.SIGSTOP)
         self.assertEqual(d.wait(), 0, d.text())
+        lost = {v["name"].rsplit(":", 1)[1]: v["times_lost"] for v in self.stats(stats)["servers"]}
         for victim in victims[:2]:  # (a live server slowed by a loaded machine may be dropped too, and rejoin)
             self.assertRegex(d.text(), rf":{victim.proc.pid} missed its heartbeats")
+            self.assertGreaterEqual(lost[str(victim.proc.pid)], 1, "the stats count the loss")
         same_pixels(self, ref, out)
         os.kill(victims[1].proc.pid, signal.SIGCONT)
 
