@@ -94,16 +94,16 @@ class BucketScheduler {
   int columns_, rows_, count_;
   int remaining_;
   std::vector<bool> done_;
-  std::map<ServerId, Run> runs_;             // kNobody owns what nobody took yet
-  std::set<int> returned_;                   // from lost servers, handed out first
-  std::vector<std::set<ServerId>> holders_;  // servers asked for each bucket
-  std::map<ServerId, int> held_;             // buckets each server holds
+  std::map<ServerId, Run> runs_;                // kNobody owns what nobody took yet
+  std::set<int> returned_;                      // from lost servers, handed out first
+  std::vector<std::set<ServerId>> holders_;     // servers asked for each bucket
+  std::map<ServerId, int> held_;                // buckets each server holds
   std::map<int, std::set<ServerId>> failedOn_;  // servers that could not render a bucket
   // Buckets not done that exactly one server holds, by when they were handed out.
   std::set<std::pair<uint64_t, int>> singlyHeld_;
   std::vector<uint64_t> givenAt_;  // when each bucket was first handed out (its order)
   uint64_t given_ = 0;
-  static constexpr size_t kMaxHolders = 2;   // a bucket is duplicated at most once at a time
+  static constexpr size_t kMaxHolders = 2;  // a bucket is duplicated at most once at a time
 };
 
 }  // namespace reyes::farm

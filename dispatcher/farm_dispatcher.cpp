@@ -17,6 +17,7 @@
 #include "core/io/image_writer.h"
 #include "core/render/frame_layout.h"
 #include "core/util/process_time.h"
+#include "core/util/usable_cores.h"
 #include "dispatcher/bucket_scheduler.h"
 #include "dispatcher/farm_stats.h"
 #include "dispatcher/farm_timeline.h"
@@ -29,7 +30,6 @@
 #include "farm/tile_codec.h"
 #include "farm/zap_authenticator.h"
 #include "reyes/progress_bar.h"
-#include "core/util/usable_cores.h"
 
 namespace reyes::farm {
 
@@ -90,7 +90,7 @@ struct ServerTally {
 // The frame being rendered.
 struct ActiveFrame {
   const FramePlan* plan;
-  std::unique_ptr<FrameLayout> context;  // no sample pattern: the servers sample
+  std::unique_ptr<FrameLayout> context;      // no sample pattern: the servers sample
   std::unique_ptr<DisplayStreams> displays;  // declared before the film that streams into it
   std::unique_ptr<Film> film;
   std::unique_ptr<BucketScheduler> scheduler;
@@ -338,8 +338,7 @@ void Dispatcher::sendFileAnswer(const std::string& identity, wire::FileAnswer& a
 }
 
 void Dispatcher::handleHello(const std::string& identity, const wire::Hello& hello) {
-  if (hello.name().empty() || hello.name().size() > 256 || hello.threads() == 0 ||
-      hello.threads() > kMaxServerThreads)
+  if (hello.name().empty() || hello.name().size() > 256 || hello.threads() == 0 || hello.threads() > kMaxServerThreads)
     return refuse("a peer", "hello with an impossible name or thread count");
   auto it = links_.find(identity);
   if (it != links_.end()) {
@@ -520,9 +519,9 @@ void Dispatcher::renderFrame(const FramePlan& plan, bool last) {
   constexpr int64_t kSmallFramePixels = 256 * 256;
   const PixelRect crop = camera.cropRect();
   const bool small = int64_t(crop.width()) * int64_t(crop.height()) <= kSmallFramePixels;
-  f.displays = std::make_unique<DisplayStreams>(plan.options, plan.frameNumber, options_.output, camera.xResolution(),
-                                                camera.yResolution(), crop, sink_,
-                                                small ? DisplayStreams::Writer::Caller : DisplayStreams::Writer::OwnThread);
+  f.displays = std::make_unique<DisplayStreams>(
+      plan.options, plan.frameNumber, options_.output, camera.xResolution(), camera.yResolution(), crop, sink_,
+      small ? DisplayStreams::Writer::Caller : DisplayStreams::Writer::OwnThread);
   f.displays->observe([this](DisplayStreams::Event event, Clock::time_point s, Clock::time_point e) {
     timeline_.busy(timelineKind(event), s, e);
   });

@@ -25,7 +25,7 @@ struct ServerRecord {
   uint64_t bytesSent = 0, bytesReceived = 0;
   uint64_t gridsDiced = 0, micropolygons = 0;
   uint64_t involuntarySwitches = 0;  // times the kernel took a core from it for another task
-  uint64_t duplicateTiles = 0;  // tiles that arrived after another server's
+  uint64_t duplicateTiles = 0;       // tiles that arrived after another server's
   // What it rendered, by its own count: beyond buckets and duplicateTiles,
   // renders whose tiles were dropped (a bucket taken from it while it
   // rendered, or work of a connection the dispatcher gave up on).
