@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <thread>
 
 #include "core/film/film.h"
 #include "core/render/hider.h"
@@ -121,6 +122,57 @@ TEST(Invariants, ABucketAskedForAgainGivesTheSameTileFromASceneThatKeepsItsPiece
   });
   LocalFileSystem files;
   ASSERT_TRUE(parseRibString(kScene, "<test>", ri, sink, files));
+  EXPECT_TRUE(checked);
+}
+
+TEST(Invariants, ABucketsTileDoesNotDependOnWhatItsThreadRenderedBefore) {
+  // Transparent layers, a solid's surfaces, a moving sphere and a lens fill
+  // every per-sample array of a bucket's hider; nothing of one bucket may
+  // reach the next a thread renders (anything a thread keeps between
+  // buckets, say to save allocations, must be emptied first).
+  const std::string scene = R"RIB(
+Format 64 48 1
+PixelSamples 4 4
+Option "limits" "bucketsize" [16 16]
+Projection "perspective" "fov" [45]
+Shutter 0 1
+DepthOfField 2.8 0.3 6
+Translate 0 0 6
+WorldBegin
+AttributeBegin MotionBegin [0 1] Translate -0.6 0 0 Translate 0.6 0 0 MotionEnd
+  Opacity [0.5 0.5 0.5] Color [0.2 0.4 1] Sphere 1 -1 1 360 AttributeEnd
+AttributeBegin Translate 0.5 0.3 1 Sides 1
+  SolidBegin "difference"
+    SolidBegin "primitive" Color [1 0.3 0.2] Sphere 1.2 -1.2 1.2 360 SolidEnd
+    SolidBegin "primitive" Translate 0.6 0 -0.6 Sphere 0.8 -0.8 0.8 360 SolidEnd
+  SolidEnd
+AttributeEnd
+WorldEnd
+)RIB";
+  DiagnosticSink sink;
+  bool checked = false;
+  RiContext ri(sink, [&](Scene& sorted) {
+    const FrameContext frame(sorted.options, sorted.frameNumber, sink);
+    RenderStats stats;
+    const PreparedScene prepared(sorted, frame, stats, /*keepPieces=*/true);
+    const int buckets = frame.layout.count();
+    // Each bucket alone, on a thread of its own that has rendered nothing.
+    std::vector<Tile> alone(static_cast<size_t>(buckets));
+    for (int b = 0; b < buckets; ++b)
+      std::thread([&, b] {
+        RenderStats own;
+        alone[size_t(b)] = renderBucket(prepared, b, own);
+      }).join();
+    // Then all of them on this thread, forwards and backwards.
+    for (int b = 0; b < buckets; ++b)
+      ASSERT_TRUE(sameTile(renderBucket(prepared, b, stats), alone[size_t(b)])) << "bucket " << b;
+    for (int b = buckets - 1; b >= 0; --b)
+      ASSERT_TRUE(sameTile(renderBucket(prepared, b, stats), alone[size_t(b)])) << "bucket " << b;
+    checked = true;
+  });
+  LocalFileSystem files;
+  ASSERT_TRUE(parseRibString(scene, "<test>", ri, sink, files));
+  EXPECT_EQ(sink.errorCount(), 0);
   EXPECT_TRUE(checked);
 }
 

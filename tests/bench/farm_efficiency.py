@@ -204,9 +204,9 @@ def farm_command(bins, scene, out, stats, servers, heartbeat_timeout=None):
 
 
 def wasted_renders(s):
-    """Renders beyond one per bucket (end-of-frame duplicates, and tiles
-    dropped because their bucket was taken from a server while it rendered),
-    and how often a server was given up on, from a dispatcher's stats."""
+    """Renders beyond one per bucket (end-of-frame duplicates, and the work
+    of a connection the dispatcher gave up on), and how often a server was
+    given up on, from a dispatcher's stats."""
     buckets = sum(f["buckets"] for f in s["frames"])
     return (sum(srv["buckets_rendered"] for srv in s["servers"]) - buckets,
             sum(srv["times_lost"] for srv in s["servers"]))
@@ -632,6 +632,12 @@ def markdown(report):
                              f" its wall time is at least {f['measured_cpu_seconds'] / cores:.2f} s and its parallel"
                              f" efficiency at most T1/CPU = {percent(ceiling)} (measured"
                              f" {percent(f['parallel_efficiency'])}).")
+                if r.get("single_threaded"):
+                    t = r["single_threaded"]
+                    lines.append(f"- {r['scene']}: `reyes --threads {cores}`, one process on the {cores} cores,"
+                                 f" reached {percent(t['parallel_efficiency_paired'])} parallel efficiency (rounds),"
+                                 f" the farm at {cores} servers {percent(f['parallel_efficiency_paired'])}: what this"
+                                 " machine gives the renderer itself, with no farm, is the measure of the farm's.")
     if report["load_average_before"] > 0.5:
         lines.append(f"- WARNING: the machine was busy (1-minute load average {report['load_average_before']:.1f}"
                      " before the benchmark): wall times, speedups and parallel efficiencies are not trustworthy;"
