@@ -47,6 +47,17 @@ struct BucketJob {
   uint32_t bucket = 0;
 };
 
+// What rendering a job cost, for the counters the server reports.
+struct JobWork {
+  double loadSortSeconds = 0;
+  uint64_t buckets = 0, grids = 0, micropolygons = 0;
+  JobWork& operator+=(const JobWork& w) {
+    loadSortSeconds += w.loadSortSeconds;
+    buckets += w.buckets, grids += w.grids, micropolygons += w.micropolygons;
+    return *this;
+  }
+};
+
 // A finished job, with the connection generation it belongs to: results of a
 // connection the dispatcher forgot are not sent. Neither a tile nor an error
 // means the bucket was cancelled.
@@ -54,6 +65,7 @@ struct Outgoing {
   uint64_t generation;
   std::optional<wire::Tile> tile;
   std::optional<wire::Error> error;
+  JobWork work;
 };
 
 // Tiles are sent in messages of at most this many bytes (a server with many
@@ -195,9 +207,10 @@ class RenderServer {
   std::mutex lanesMutex_;
   std::vector<bool> laneBusy_;
 
-  std::mutex countersMutex_;
-  double loadSortSeconds_ = 0;
-  uint64_t buckets_ = 0, grids_ = 0, micropolygons_ = 0;
+  // The work of the jobs whose results the main thread has taken (sent,
+  // or dropped with a forgotten connection): the counters a message carries
+  // never count a bucket whose tile comes in a later message.
+  JobWork reported_;
 };
 
 void RenderServer::send(wire::Envelope& envelope) {
@@ -211,14 +224,13 @@ void RenderServer::send(wire::Envelope& envelope) {
 void RenderServer::fillStatus(wire::Credit* credit, wire::ServerCounters* counters) {
   credit->set_requests_received(requestsReceived_);
   credit->set_free_slots(uint32_t(std::max(0, slots_ - held_)));
-  std::lock_guard lock(countersMutex_);
   const ProcessUsage usage = processUsage();  // every tile message carries it
   counters->set_cpu_seconds(usage.cpuSeconds);
   counters->set_wall_seconds(secondsSince(started_));
-  counters->set_load_sort_seconds(loadSortSeconds_);
-  counters->set_buckets(buckets_);
-  counters->set_grids_diced(grids_);
-  counters->set_micropolygons(micropolygons_);
+  counters->set_load_sort_seconds(reported_.loadSortSeconds);
+  counters->set_buckets(reported_.buckets);
+  counters->set_grids_diced(reported_.grids);
+  counters->set_micropolygons(reported_.micropolygons);
   counters->set_involuntary_switches(usage.involuntarySwitches);
 }
 
@@ -274,12 +286,13 @@ void RenderServer::startBucket(const BucketJob& job) {
 }
 
 void RenderServer::renderJob(const BucketJob& job, uint64_t generation) {
-  Outgoing out{generation, {}, {}};
+  Outgoing out{generation, {}, {}, {}};
   if (generation == generation_ && !takeCancelled(job)) {
     bool rendering = false;  // past loading the scene: an error is this bucket's
     try {
       double loadSort = 0;
       auto frame = store_.frame(job.sceneHash, job.frame, &loadSort);
+      out.work.loadSortSeconds = loadSort;
       if (frame) {
         if (job.bucket >= uint32_t(frame->context->layout.count()))
           throw std::runtime_error("bucket " + std::to_string(job.bucket) + " is not in frame index " +
@@ -299,11 +312,9 @@ void RenderServer::renderJob(const BucketJob& job, uint64_t generation) {
         t.set_render_start_seconds(std::chrono::duration<double>(begin - started_).count());
         t.set_render_seconds(secondsSince(begin));
         t.set_thread(uint32_t(lane.index));
-        std::lock_guard lock(countersMutex_);
-        loadSortSeconds_ += loadSort;
-        ++buckets_;
-        grids_ += stats.diced;
-        micropolygons_ += stats.micropolygons;
+        out.work.buckets = 1;
+        out.work.grids = stats.diced;
+        out.work.micropolygons = stats.micropolygons;
       }
     } catch (const std::exception& e) {
       out.tile.reset();
@@ -356,9 +367,13 @@ void RenderServer::sendFinished() {
   }
   // Every finished slot is free again before the credit is stated.
   std::vector<wire::Envelope> batches(1);
+  // The work each batch's counters add: a tile's goes with its own batch,
+  // so no message counts a bucket whose tile comes later.
+  std::vector<JobWork> batchWork(1);
   size_t batchBytes = 0;
   bool freed = false;
   for (auto& out : ready) {
+    if (out.generation != generation_ || !out.tile) batchWork.back() += out.work;
     if (out.generation != generation_) continue;  // held_ was reset with the generation
     --held_;
     freed = true;
@@ -366,9 +381,11 @@ void RenderServer::sendFinished() {
       const size_t bytes = out.tile->ByteSizeLong();
       if (batchBytes > 0 && batchBytes + bytes > kMaxTilesMessageBytes) {
         batches.emplace_back();
+        batchWork.emplace_back();
         batchBytes = 0;
       }
       *batches.back().mutable_tiles()->add_tiles() = std::move(*out.tile);
+      batchWork.back() += out.work;
       batchBytes += bytes;
     } else if (out.error) {
       std::cerr << "reyes-server " << name_ << ": cannot render: " << out.error->message() << std::endl;
@@ -378,6 +395,7 @@ void RenderServer::sendFinished() {
     }  // else cancelled: nothing to send
   }
   if (batchBytes == 0) {
+    reported_ += batchWork.front();
     // Only cancelled buckets (or errors): the credit they free goes out now,
     // not with the next heartbeat.
     if (freed) {
@@ -387,10 +405,11 @@ void RenderServer::sendFinished() {
     }
     return;
   }
-  for (auto& batch : batches) {
-    fillStatus(batch.mutable_tiles()->mutable_credit(), batch.mutable_tiles()->mutable_counters());
-    batch.mutable_tiles()->set_sent_at_seconds(secondsSince(started_));
-    send(batch);
+  for (size_t k = 0; k < batches.size(); ++k) {
+    reported_ += batchWork[k];
+    fillStatus(batches[k].mutable_tiles()->mutable_credit(), batches[k].mutable_tiles()->mutable_counters());
+    batches[k].mutable_tiles()->set_sent_at_seconds(secondsSince(started_));
+    send(batches[k]);
   }
 }
 
