@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
-  libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev libtiff-dev libpng-dev libdeflate-dev
+  libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev libtiff-dev libpng-dev libdeflate-dev libisal-dev
   libglm-dev libtbb-dev libcli11-dev libfmt-dev libmcpp-dev
   libgtest-dev libgmock-dev libosd-dev
   libzmq3-dev cppzmq-dev libsodium-dev libprotobuf-dev protobuf-compiler zlib1g-dev

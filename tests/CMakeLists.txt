@@ -54,8 +54,11 @@ reyes_layer_tests(render_tests reyes_core scene render film io)
 reyes_export_ri_c_interface(render_tests)
 target_compile_definitions(render_tests PRIVATE NETREYES_TEST_PLUGIN_DIR="${test_plugin_dir}")
 add_dependencies(render_tests spheres_plugin)
-# io_test_util.h reads images back through OpenImageIO.
-target_link_libraries(render_tests PRIVATE PkgConfig::OIIO)
+# io_test_util.h reads images back through OpenImageIO; the EXR module's
+# chunk compressor is tested with its two deflaters.
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
+target_link_libraries(render_tests PRIVATE PkgConfig::OIIO PkgConfig::DEFLATE PkgConfig::ISAL)
 # The gzip tests compress their input with zlib.
 find_package(ZLIB REQUIRED)
 target_link_libraries(rib_tests PRIVATE ZLIB::ZLIB)

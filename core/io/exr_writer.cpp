@@ -4,13 +4,13 @@
 // default screen window and pixel aspect, a Software attribute.
 //
 // ZIP and ZIPS chunks (the default, and what nearly every renderer writes)
-// are packed and compressed here with libdeflate, several chunks at once on
-// the encode threads: OpenEXR's own ZIP codec (zlib) costs about three times
-// the CPU, and the farm's dispatcher spends most of its time there. Every
-// other compression goes through OpenEXRCore's own codecs. The C library
-// links only zlib: the module loads in a fraction of the C++ library's time.
+// are packed and compressed here (core/io/zip_chunk_compressor.h: igzip or
+// libdeflate), several chunks at once on the encode threads: OpenEXR's own
+// ZIP codec (zlib) costs several times the CPU, and the farm's dispatcher
+// spends most of its time there. Every other compression goes through
+// OpenEXRCore's own codecs. The C library links only zlib: the module loads
+// in a fraction of the C++ library's time.
 #include <Imath/half.h>
-#include <libdeflate.h>
 #include <openexr.h>
 
 #include <algorithm>
@@ -23,6 +23,7 @@
 
 #include "core/io/coalesced_file.h"
 #include "core/io/image_file_module.h"
+#include "core/io/zip_chunk_compressor.h"
 #include "core/util/default_init_allocator.h"
 #include "core/util/usable_cores.h"
 
@@ -54,33 +55,6 @@ Compression parseCompression(const std::string& compression) {
 
 bool compressedHere(exr_compression_t c) {
   return c == EXR_COMPRESSION_ZIP || c == EXR_COMPRESSION_ZIPS || c == EXR_COMPRESSION_NONE;
-}
-
-// OpenEXR's ZIP chunk: the bytes split into two halves (even, odd), each
-// byte replaced by its difference from the one before, then deflated (zlib
-// format). A chunk that does not get smaller is stored as it is.
-void compressZip(libdeflate_compressor* compressor, const std::vector<uint8_t>& raw, std::vector<uint8_t>& split,
-                 std::vector<uint8_t>& delta, std::vector<uint8_t>& out) {
-  const size_t n = raw.size(), pairs = n / 2;
-  split.resize(n);
-  delta.resize(n);
-  // Plain loops over separate buffers, which the compiler vectorises.
-  const uint8_t* in = raw.data();
-  uint8_t* even = split.data();
-  uint8_t* odd = split.data() + (n + 1) / 2;
-  for (size_t j = 0; j < pairs; ++j) even[j] = in[2 * j];
-  for (size_t j = 0; j < pairs; ++j) odd[j] = in[2 * j + 1];
-  if (n % 2) even[pairs] = in[n - 1];
-  const uint8_t* s = split.data();
-  uint8_t* d = delta.data();
-  if (n) d[0] = s[0];
-  for (size_t i = 1; i < n; ++i) d[i] = uint8_t(s[i] - s[i - 1] + 128);
-  out.resize(libdeflate_zlib_compress_bound(compressor, n));
-  const size_t size = libdeflate_zlib_compress(compressor, d, n, out.data(), out.size());
-  if (size == 0 || size >= n)
-    out = raw;
-  else
-    out.resize(size);
 }
 
 class Writer final : public ImageFileWriter {
@@ -223,19 +197,18 @@ class Writer final : public ImageFileWriter {
   bool writeCompressedHere(const std::vector<int>& starts) {
     const size_t count = starts.size();
     if (compression_.type != EXR_COMPRESSION_NONE) {
-      const int level = compression_.level > 0 ? std::min(compression_.level, 12) : kDefaultLevel;
+      const int level = compression_.level > 0 ? compression_.level : kDefaultLevel;
       // A thread per quarter megabyte at most: below that, starting one costs more than it saves.
       size_t bytes = 0;
       for (size_t k = 0; k < count; ++k) bytes += chunks_[k].size();
       const size_t workers = std::max<size_t>(1, std::min({count, size_t(threads_), bytes >> 18}));
-      // A compressor (about 1 MiB of tables) and buffers per thread, kept for the file.
-      while (compressors_.size() < workers) compressors_.emplace_back(libdeflate_alloc_compressor(level));
-      if (scratch_.size() < workers) scratch_.resize(workers);
+      // A compressor (its tables, up to 1 MiB) and buffers per thread, kept for the file.
+      while (encoders_.size() < workers) encoders_.push_back({std::make_unique<ZipChunkCompressor>(level), {}});
       auto work = [&](size_t first) {
-        Scratch& b = scratch_[first];
+        Encoder& e = encoders_[first];
         for (size_t k = first; k < count; k += workers) {
-          compressZip(compressors_[first].get(), chunks_[k], b.split, b.delta, b.out);
-          chunks_[k].swap(b.out);
+          e.compressor->compress(chunks_[k], e.out);
+          chunks_[k].swap(e.out);
         }
       };
       std::vector<std::thread> helpers;
@@ -269,20 +242,18 @@ class Writer final : public ImageFileWriter {
     exr_encoding_destroy(ctxt_, &encoder);
   }
 
-  // libdeflate's level 4: about zlib's ratio at a third of its time.
+  // "zip" without a level: libdeflate's level 4, about zlib's ratio at a
+  // third of its time (the renderer's own default is "zip:1").
   static constexpr int kDefaultLevel = 4;
 
-  struct FreeCompressor {
-    void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
-  };
   ImageFileSpec spec_;
   int threads_;
   CoalescedFile file_;
-  std::vector<std::unique_ptr<libdeflate_compressor, FreeCompressor>> compressors_;
-  struct Scratch {
-    std::vector<uint8_t> split, delta, out;
+  struct Encoder {
+    std::unique_ptr<ZipChunkCompressor> compressor;
+    std::vector<uint8_t> out;
   };
-  std::vector<Scratch> scratch_;                // one per compressing thread, kept for the file
+  std::vector<Encoder> encoders_;             // one per compressing thread, kept for the file
   std::vector<std::vector<uint8_t>> chunks_;  // the chunks being written, buffers kept for the file
   Compression compression_;
   exr_context_t ctxt_ = nullptr;

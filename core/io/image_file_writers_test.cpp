@@ -147,6 +147,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"z.exr", {"Z"}, kFloat}, Case{"none.exr", kRGBA, kFloat, kFloat, "float", "none"},
         Case{"rle.exr", kRGBA, kFloat, kFloat, "float", "rle"},
         Case{"zips.exr", kRGBA, kFloat, kFloat, "float", "zips"},
+        Case{"zip2.exr", kRGBA, kFloat, kFloat, "float", "zip:2"},
         Case{"zip9.exr", kRGBA, kFloat, kFloat, "float", "zip:9"},
         Case{"piz.exr", kRGBA, kFloat, kFloat, "half", "piz"},
         Case{"pxr24.exr", kRGBAZ, kFloat, kFloat, "float", "pxr24"},

@@ -289,8 +289,9 @@ ImageStream::ImageStream(const std::string& path, ImageFormat format, const Imag
   if (!options.compression.empty())
     spec.compression = lower(options.compression);
   else if (format == ImageFormat::OpenEXR)
-    // Lossless zip at level 1: rendered float pixels are noisy and barely
-    // compress, so higher levels cost 3x the time for about 2% smaller files.
+    // Lossless zip at level 1 (igzip's): rendered float pixels are noisy and
+    // barely compress, so higher levels cost 3x the time or more for 2-5%
+    // smaller files.
     spec.compression = "zip:1";
   else if (format == ImageFormat::TIFF)
     spec.compression = "zip";
