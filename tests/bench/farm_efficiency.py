@@ -252,9 +252,12 @@ def loaded_run(bins, scene, work, tag, timeout):
             "measured_cpu_seconds": (children_cpu() - cpu_start) / len(cores)}
 
 
-def farm_run(bins, scene, servers, work, tag, timeout, reference_images):
+def farm_run(bins, scene, servers, work, tag, timeout, reference_images, one_core=False):
+    """The farm at `servers` local servers; with one_core, the dispatcher and
+    every server confined to one core (taskset, which the servers inherit)."""
     out, stats, log = (os.path.join(work, tag + ext) for ext in (".exr", ".json", ".log"))
-    wall, measured_cpu = run_timed(farm_command(bins, scene, out, stats, servers), log, timeout)
+    cmd = farm_command(bins, scene, out, stats, servers)
+    wall, measured_cpu = run_timed(process_timing.one_core() + cmd if one_core else cmd, log, timeout)
     s = load_json(stats, "dispatcher")
     require(s, DISPATCH_KEYS, f"dispatcher stats {stats}")
     require(s["totals"], TOTAL_KEYS, f"dispatcher stats {stats} totals")
@@ -373,7 +376,11 @@ def bench_scene(bins, scene, args, work):
     print(f"farm_efficiency: {result['scene']}: {args.runs} round(s) of reyes --threads 1 and the farm at "
           f"{', '.join(map(str, args.servers))} server(s)", file=sys.stderr)
     singles, one_cores, loadeds, threaded, farms = [], [], [], [], {n: [] for n in args.servers}
+    # The farm at the work goal's size with all its processes on one core, as
+    # the one-core reyes runs: work counted with no second core beside it.
+    pinned_farms = []
     cores = len(os.sched_getaffinity(0))
+    pinned_size = WORK_GOAL_SERVERS if WORK_GOAL_SERVERS in args.servers and cores > 1 else None
     reference = []
     for k in range(args.runs):
         try:
@@ -398,6 +405,14 @@ def bench_scene(bins, scene, args, work):
             except RunFailed as e:
                 result["errors"].append(f"farm with {n} servers: {e}")
                 del farms[n]
+        if pinned_size is not None:
+            try:
+                pinned_farms.append(farm_run(bins, scene, pinned_size, work, f"{name}-farm{pinned_size}1core-{k}",
+                                             args.timeout, reference, one_core=True))
+            except RunFailed as e:
+                result["errors"].append(f"farm with {pinned_size} servers on one core: {e}")
+                pinned_size = None
+                pinned_farms = []
     single = median_of(singles)
     result["single"] = single
     result["single_one_core"] = one_core = median_of(one_cores)
@@ -422,6 +437,13 @@ def bench_scene(bins, scene, args, work):
         farm["dispatcher_cpu_per_megapixel"] = farm["dispatcher_cpu_seconds"] / result["megapixels"]
         farm.update(paired(one_cores, runs, n))
         result["farm"].append(derive(single, one_core, loaded, farm, n, one_server_load_sort))
+    if pinned_farms:
+        p = median_of(pinned_farms)
+        p.pop("stats_path")
+        p["servers"] = pinned_size
+        p.update(paired(one_cores, pinned_farms, pinned_size))
+        p["work_efficiency"] = one_core["measured_cpu_seconds"] / p["measured_cpu_seconds"]
+        result["farm_one_core"] = p
     if 1 in farms and os.access(args.model, os.X_OK):
         # The scale model, traced from the one-server run of median wall time.
         run = sorted(farms[1], key=lambda r: r["wall_seconds"])[len(farms[1]) // 2]
@@ -512,7 +534,10 @@ def goals(results):
         return {"servers": servers, "goal": goal, "values": values,
                 "met": bool(complete) and all(v <= goal if at_most else v >= goal for v in values)}
     # Efficiencies are judged on the median of each round's own ratio (see paired()).
+    pinned = [r["farm_one_core"]["work_efficiency_paired"] for r in judged if r.get("farm_one_core")]
     return {"work_efficiency": verdict(WORK_GOAL_SERVERS, "work_efficiency_paired", WORK_GOAL),
+            "work_efficiency_one_core": {"servers": WORK_GOAL_SERVERS, "goal": WORK_GOAL, "values": pinned,
+                                         "met": bool(pinned) and all(v >= WORK_GOAL for v in pinned)},
             "parallel_efficiency": verdict(PARALLEL_GOAL_SERVERS, "parallel_efficiency_paired", PARALLEL_GOAL),
             "dispatcher_cpu_per_megapixel": verdict(None, "dispatcher_cpu_per_megapixel", DISPATCHER_CPU_GOAL,
                                                     at_most=True)}
@@ -566,6 +591,14 @@ def markdown(report):
                     f"| {f['bytes_moved'] / 2**20:.1f} | {f['renders_wasted']:.0f} | {f['involuntary_switches']:.0f} "
                     f"| {f['dispatcher_cpu_per_megapixel']:.2f} "
                     f"| {'identical' if f['identical'] else 'DIFFERS'} |")
+            if r.get("farm_one_core"):
+                p = r["farm_one_core"]
+                lines.append(
+                    f"| farm, {p['servers']} servers, all on one core | {p['wall_seconds']:.2f} "
+                    f"| {p['measured_cpu_seconds']:.2f} | | "
+                    f"| {percent(p['work_efficiency'])} (rounds: {percent(p['work_efficiency_paired'])}) "
+                    f"| {p['load_sort_seconds']:.2f} | | | | {p['bytes_moved'] / 2**20:.1f} | {p['renders_wasted']:.0f} "
+                    f"| {p['involuntary_switches']:.0f} | | {'identical' if p['identical'] else 'DIFFERS'} |")
         if r.get("timeline"):
             lines.append(f"\nTimeline of each farm size: {r['timeline']}")
         if r.get("model"):
@@ -609,6 +642,12 @@ def markdown(report):
         f"- Goal: work efficiency ≥ {percent(WORK_GOAL)} at {WORK_GOAL_SERVERS} servers: "
         f"{'met' if g['work_efficiency']['met'] else 'NOT met'} "
         f"({', '.join(percent(v) for v in g['work_efficiency']['values']) or 'not measured'}).",
+        f"- The same goal with the farm on one core ('all on one core': the dispatcher and its {WORK_GOAL_SERVERS}"
+        " servers confined to the core the one-core reyes runs on, taking turns on it; no process runs beside"
+        " another on a second core, so none pays for sharing caches and memory with one, as the one-core reyes"
+        " does not): "
+        f"{'met' if g['work_efficiency_one_core']['met'] else 'NOT met'} "
+        f"({', '.join(percent(v) for v in g['work_efficiency_one_core']['values']) or 'not measured'}).",
         f"- Goal: parallel efficiency ≥ {percent(PARALLEL_GOAL)} at {PARALLEL_GOAL_SERVERS} servers: "
         f"{'met' if g['parallel_efficiency']['met'] else 'NOT met'} "
         f"({', '.join(percent(v) for v in g['parallel_efficiency']['values']) or 'not measured'}).",
@@ -719,6 +758,10 @@ def main():
             print(shlex.join(reyes_command(bins, s, "WORK/reyes.exr", "WORK/reyes.json")))
             for n in args.servers:
                 print(shlex.join(farm_command(bins, s, f"WORK/farm{n}.exr", f"WORK/farm{n}.json", n)))
+            if WORK_GOAL_SERVERS in args.servers:
+                n = WORK_GOAL_SERVERS
+                print(shlex.join(process_timing.one_core() + farm_command(bins, s, f"WORK/farm{n}1core.exr",
+                                                                          f"WORK/farm{n}1core.json", n)))
         print(f"farm_efficiency: {args.runs} run(s) each; report to {args.out}")
         for p in problems:
             print("farm_efficiency: " + p, file=sys.stderr)
@@ -771,7 +814,8 @@ def main():
         "servers": args.servers,
         "server_threads": 1,
         "scenes": results,
-        "all_identical": all(f["identical"] for r in results for f in r["farm"]),
+        "all_identical": all(f["identical"] for r in results
+                             for f in r["farm"] + ([r["farm_one_core"]] if "farm_one_core" in r else [])),
         "errors": [e for r in results for e in r["errors"]],
         "instructions": instructions,
     }
