@@ -290,8 +290,8 @@ ImageStream::ImageStream(const std::string& path, ImageFormat format, const Imag
     spec.compression = lower(options.compression);
   else if (format == ImageFormat::OpenEXR)
     // Lossless zip at level 1 (igzip's): rendered float pixels are noisy and
-    // barely compress, so higher levels cost 3x the time or more for 2-5%
-    // smaller files.
+    // barely compress, so levels 3 and up (libdeflate's) take 4x its time or
+    // more for files 4-5% smaller.
     spec.compression = "zip:1";
   else if (format == ImageFormat::TIFF)
     spec.compression = "zip";

@@ -32,7 +32,7 @@ class ZipChunkCompressor {
   // Levels 1 and 2: igzip's hash table and tokens, not zeroed: igzip
   // clears the table itself and a small chunk touches few of the tokens.
   UninitializedVector<uint8_t> igzipLevelBuffer_;
-  std::vector<uint8_t> split_, delta_;       // kept between chunks: no fresh pages per chunk
+  std::vector<uint8_t> split_, delta_;  // kept between chunks: no fresh pages per chunk
 };
 
 }  // namespace reyes

@@ -17,7 +17,9 @@ and reports for every farm size:
   the dispatcher, their start-up included), meaningful for every N because
   it counts work, not time; beside it, against the loaded machine: reyes on
   every core at once, one copy pinned to each, whose CPU per copy is what a
-  frame costs any process while every core is busy;
+  frame costs any process while every core is busy; and the farm at 8
+  servers with the dispatcher and every server on one core (as the one-core
+  reyes runs), whose work no second core's process inflates;
 - the redundant work split out: scene load and sort in CPU seconds (every server loads and
   sorts the whole scene), grids diced more than once (a grid that straddles
   buckets rendered by different servers is diced by each), bytes moved;
