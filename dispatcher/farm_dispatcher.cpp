@@ -95,6 +95,11 @@ struct ActiveFrame {
   std::unique_ptr<Film> film;
   std::unique_ptr<BucketScheduler> scheduler;
   std::map<int, std::vector<std::string>> bucketFailures;  // the servers' messages, by bucket
+  // Buckets finished (or resumed), in order, and how many of them each
+  // server has been told of: each request tells a server the rest, so it
+  // frees what it kept for buckets rendered elsewhere.
+  std::vector<uint32_t> finished;
+  std::map<BucketScheduler::ServerId, size_t> finishedTold;
 };
 
 class Dispatcher {
@@ -417,6 +422,7 @@ void Dispatcher::handleTile(Link& link, const wire::Tile& wireTile) {
   frame_->film->add(std::move(*tile));
   cancelDuplicates(b, link.id);
   frame_->scheduler->finish(b);
+  frame_->finished.push_back(uint32_t(b));
   ++tally.buckets;
 }
 
@@ -486,6 +492,9 @@ void Dispatcher::handOutBuckets() {
     wire::Envelope e;
     auto* request = e.mutable_bucket_request();
     for (int b : given[i]) request->add_buckets(uint32_t(b));
+    size_t& told = frame_->finishedTold[asking[i].second->id];
+    request->mutable_finished()->Add(frame_->finished.begin() + ptrdiff_t(told), frame_->finished.end());
+    told = frame_->finished.size();
     request->set_scene_hash(package_.scene.hash());
     request->set_frame(frame_->plan->index);
     asking[i].second->requestsSent += uint64_t(given[i].size());
@@ -538,6 +547,7 @@ void Dispatcher::renderFrame(const FramePlan& plan, bool last) {
     if (!tile || b >= buckets || done[size_t(b)] || !(tile->rect == f.context->layout.tileRect(b))) continue;
     if (f.film->add(std::move(*tile))) {
       done[size_t(b)] = true;
+      f.finished.push_back(uint32_t(b));
       ++resumed;
     }
   }

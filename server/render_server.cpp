@@ -480,6 +480,8 @@ void RenderServer::receive(const zmq::message_t& message) {
       if (!welcomed_) break;
       const auto& request = e.bucket_request();
       const bool loaded = store_.has(request.scene_hash());
+      if (loaded && request.finished_size() > 0)
+        store_.abandon(request.scene_hash(), request.frame(), {request.finished().begin(), request.finished().end()});
       for (uint32_t bucket : request.buckets()) {
         ++requestsReceived_;
         ++held_;

@@ -12,7 +12,7 @@ namespace reyes::farm {
 
 const PreparedScene& PreparedFrame::sceneFor(int bucket, RenderStats& stats) const {
   if (prepared->claim(bucket)) return *prepared;
-  std::call_once(replayMade_, [&] { replay_ = std::make_unique<PreparedScene>(*scene, *context, stats, true); });
+  std::call_once(replayMade_, [&] { replay_ = std::make_unique<PreparedScene>(*scene, *context, stats, PreparedScene::Pieces::Kept); });
   return *replay_;
 }
 
@@ -22,7 +22,19 @@ struct SceneStore::Entry {
   std::unique_ptr<FrameFeed> feed;
   double parseSecondsCounted = 0;  // of feed->parseSeconds(), already reported
   std::map<uint32_t, std::shared_ptr<const PreparedFrame>> prepared;
+  // Buckets abandoned before their frame was sorted, by frame.
+  std::map<uint32_t, std::vector<uint32_t>> abandonedEarly;
+  uint32_t firstWanted = 0;  // frames before it are let go
 };
+
+namespace {
+
+// A bound on the buckets kept for frames not sorted yet: a few frames of a
+// 4K image in 16-pixel buckets. Beyond it they are dropped, which costs
+// memory, never pixels.
+constexpr size_t kMaxAbandonedEarly = size_t(1) << 20;
+
+}  // namespace
 
 SceneStore::SceneStore(uint64_t maxSceneBytes, size_t maxArrayBytes, ParseLog parseLog, size_t scenesKept)
     : maxSceneBytes_(maxSceneBytes),
@@ -91,13 +103,42 @@ std::shared_ptr<const PreparedFrame> SceneStore::frame(const std::string& hash, 
   ready->sink = std::make_unique<DiagnosticSink>();
   ready->context = std::make_unique<FrameContext>(ready->scene->options, ready->scene->frameNumber, *ready->sink);
   RenderStats stats;
-  ready->prepared = std::make_unique<PreparedScene>(*ready->scene, *ready->context, stats);
+  ready->prepared = std::make_unique<PreparedScene>(*ready->scene, *ready->context, stats,
+                                                   PreparedScene::Pieces::FreedWhenRenderedOrAbandoned);
+  if (auto early = entry->abandonedEarly.find(frame); early != entry->abandonedEarly.end())
+    for (uint32_t b : early->second) ready->prepared->abandon(int(std::min<uint32_t>(b, INT32_MAX)));
   // Frames are rendered in order: earlier ones are done with.
   for (auto it = entry->prepared.begin(); it != entry->prepared.end();)
     it = it->first < frame ? entry->prepared.erase(it) : std::next(it);
+  for (auto it = entry->abandonedEarly.begin(); it != entry->abandonedEarly.end();)
+    it = it->first <= frame ? entry->abandonedEarly.erase(it) : std::next(it);
+  entry->firstWanted = std::max(entry->firstWanted, frame);
   entry->prepared[frame] = ready;
   *loadSortSeconds += threadCpuSeconds() - start;
   return ready;
+}
+
+void SceneStore::abandon(const std::string& hash, uint32_t frame, const std::vector<uint32_t>& buckets) {
+  if (buckets.empty()) return;
+  auto entry = find(hash);
+  if (!entry) return;
+  std::shared_ptr<const PreparedFrame> ready;
+  {
+    std::lock_guard lock(entry->mutex);
+    if (auto it = entry->prepared.find(frame); it != entry->prepared.end()) {
+      ready = it->second;
+    } else if (frame >= entry->firstWanted) {
+      auto& early = entry->abandonedEarly[frame];
+      size_t held = 0;
+      for (const auto& [f, list] : entry->abandonedEarly) held += list.size();
+      if (held + buckets.size() <= kMaxAbandonedEarly) early.insert(early.end(), buckets.begin(), buckets.end());
+      return;
+    } else {
+      return;  // a frame already let go
+    }
+  }
+  // Outside the store's lock: render jobs asking for the frame need not wait.
+  for (uint32_t b : buckets) ready->prepared->abandon(int(std::min<uint32_t>(b, INT32_MAX)));
 }
 
 }  // namespace reyes::farm

@@ -59,6 +59,11 @@ class SceneStore {
   // Null for a frame before one already asked for (frames come in order and
   // earlier ones are let go): a late request, to be ignored.
   std::shared_ptr<const PreparedFrame> frame(const std::string& hash, uint32_t frame, double* loadSortSeconds);
+  // Buckets of the frame that other servers rendered: what the frame's
+  // pieces keep for them is freed (PreparedScene::abandon), now or, for a
+  // frame not sorted yet, as soon as it is. Unknown scenes, frames already
+  // let go and buckets outside the frame are ignored.
+  void abandon(const std::string& hash, uint32_t frame, const std::vector<uint32_t>& buckets);
 
  private:
   struct Entry;

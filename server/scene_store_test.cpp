@@ -53,6 +53,28 @@ TEST(SceneStore, LoadsShippedFilesAndPreparesFramesInOrder) {
   EXPECT_GE(seconds, 0.0);
 }
 
+TEST(SceneStore, AbandonsBucketsRenderedElsewhereBeforeAndAfterSorting) {
+  // Format 32 16 in 16-pixel buckets: two buckets a frame.
+  SceneStore store(1 << 20);
+  const auto scene = makeScene({{"dir/main.rib", kTwoFrames}, {"dir/part.rib", "Sphere 1 -1 1 360\n"}}, "dir/main.rib");
+  ASSERT_EQ(store.add(scene), "");
+  store.abandon(scene.hash(), 0, {1, 7, 4000000000u});  // before the frame is sorted; 7 and up are not in it
+  store.abandon("no such scene", 0, {0});
+  double seconds = 0;
+  auto first = store.frame(scene.hash(), 0, &seconds);
+  ASSERT_TRUE(first);
+  ASSERT_EQ(first->context->layout.count(), 2);
+  EXPECT_FALSE(first->prepared->claim(1)) << "abandoned as the frame was sorted";
+  store.abandon(scene.hash(), 0, {0});  // after
+  EXPECT_FALSE(first->prepared->claim(0));
+  store.abandon(scene.hash(), 1, {0});  // the next frame, not sorted yet
+  auto second = store.frame(scene.hash(), 1, &seconds);
+  ASSERT_TRUE(second);
+  EXPECT_FALSE(second->prepared->claim(0));
+  EXPECT_TRUE(second->prepared->claim(1));
+  store.abandon(scene.hash(), 0, {0, 1});  // a frame let go: ignored
+}
+
 // A sequence: the parser stays a frame ahead of the frame asked for.
 TEST(FrameFeed, HoldsTheFrameAskedForAndOneMore) {
   std::string rib = "Format 16 16 1\n";

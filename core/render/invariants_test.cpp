@@ -107,7 +107,7 @@ TEST(Invariants, ABucketAskedForAgainGivesTheSameTileFromASceneThatKeepsItsPiece
   RiContext ri(sink, [&](Scene& scene) {
     const FrameContext frame(scene.options, scene.frameNumber, sink);
     RenderStats stats;
-    PreparedScene first(scene, frame, stats), again(scene, frame, stats, /*keepPieces=*/true);
+    PreparedScene first(scene, frame, stats), again(scene, frame, stats, PreparedScene::Pieces::Kept);
     EXPECT_FALSE(first.keepsPieces());
     std::vector<Tile> tiles;
     for (int b = 0; b < frame.layout.count(); ++b) {
@@ -154,7 +154,7 @@ WorldEnd
   RiContext ri(sink, [&](Scene& sorted) {
     const FrameContext frame(sorted.options, sorted.frameNumber, sink);
     RenderStats stats;
-    const PreparedScene prepared(sorted, frame, stats, /*keepPieces=*/true);
+    const PreparedScene prepared(sorted, frame, stats, PreparedScene::Pieces::Kept);
     const int buckets = frame.layout.count();
     // Each bucket alone, on a thread of its own that has rendered nothing.
     std::vector<Tile> alone(static_cast<size_t>(buckets));
@@ -240,7 +240,7 @@ TEST(Invariants, EmptyBucketsShortcutsLeaveTheImageBitForBitAsTheHiderMakesIt) {
     RiContext ri(sink, [&](Scene& scene) {
       const FrameContext frame(scene.options, scene.frameNumber, sink);
       RenderStats stats;
-      PreparedScene prepared(scene, frame, stats, /*keepPieces=*/true);
+      PreparedScene prepared(scene, frame, stats, PreparedScene::Pieces::Kept);
       auto film = [&] {
         return std::make_unique<Film>(frame.camera.xResolution(), frame.camera.yResolution(), frame.camera.cropRect(),
                                       frame.layout.count(), frame.wantDepth);

@@ -416,6 +416,7 @@ void Piece::splitInto(bool alongU, float fraction, bool eyeSplit, const FrameCon
                            : std::make_shared<const Seam>(true, mid, uv_.u0, uv_.u1, p0, p1, d0, d1, small_);
   seamsA[alongU ? 3 : 1] = seam;
   seamsB[alongU ? 2 : 0] = seam;
+  std::vector<std::unique_ptr<Piece>> made;
   for (int side = 0; side < 2; ++side) {
     const UvRect& r = side == 0 ? a : b;
     Bounds childBounds = boundsOf(*surface_, r);
@@ -432,15 +433,16 @@ void Piece::splitInto(bool alongU, float fraction, bool eyeSplit, const FrameCon
     child->bucketI1 = std::min(child->bucketI1, bucketI1);
     child->bucketJ1 = std::min(child->bucketJ1, bucketJ1);
     if (child->bucketI0 > child->bucketI1 || child->bucketJ0 > child->bucketJ1) continue;
-    child->pendingBuckets_.store((child->bucketI1 - child->bucketI0 + 1) * (child->bucketJ1 - child->bucketJ0 + 1));
-    children_.push_back(std::move(child));
+    made.push_back(std::move(child));
   }
   // Nearest first, so occlusion culling sees the front pieces first.
-  std::sort(children_.begin(), children_.end(),
+  std::sort(made.begin(), made.end(),
             [](const std::unique_ptr<Piece>& x, const std::unique_ptr<Piece>& y) { return x->zMin() < y->zMin(); });
+  adoptChildren(std::move(made));
 }
 
 void Piece::adoptExpansion(const std::vector<std::unique_ptr<Surface>>& surfaces, const FrameContext& frame) {
+  std::vector<std::unique_ptr<Piece>> made;
   for (const auto& surface : surfaces) {
     auto child = makeRoot(*surface, frame);
     if (!child) continue;
@@ -451,13 +453,30 @@ void Piece::adoptExpansion(const std::vector<std::unique_ptr<Surface>>& surfaces
     child->bucketI1 = std::min(child->bucketI1, bucketI1);
     child->bucketJ1 = std::min(child->bucketJ1, bucketJ1);
     if (child->bucketI0 > child->bucketI1 || child->bucketJ0 > child->bucketJ1) continue;
-    child->pendingBuckets_.store((child->bucketI1 - child->bucketI0 + 1) * (child->bucketJ1 - child->bucketJ0 + 1));
-    children_.push_back(std::move(child));
+    made.push_back(std::move(child));
   }
   // Nearest first; ties keep the procedural's order, in every process alike.
-  std::stable_sort(
-      children_.begin(), children_.end(),
-      [](const std::unique_ptr<Piece>& x, const std::unique_ptr<Piece>& y) { return x->zMin() < y->zMin(); });
+  std::stable_sort(made.begin(), made.end(),
+                   [](const std::unique_ptr<Piece>& x, const std::unique_ptr<Piece>& y) { return x->zMin() < y->zMin(); });
+  adoptChildren(std::move(made));
+}
+
+void Piece::adoptChildren(std::vector<std::unique_ptr<Piece>> made) {
+  auto buckets = [](const Piece& p) { return (p.bucketI1 - p.bucketI0 + 1) * (p.bucketJ1 - p.bucketJ0 + 1); };
+  if (!abandoned_) {
+    for (auto& child : made) child->pendingBuckets_.store(buckets(*child), std::memory_order_relaxed);
+    children_ = std::move(made);
+    return;
+  }
+  // Published under the mutex: an abandon() either comes first, and the
+  // children never count its bucket, or after, and walks them.
+  std::lock_guard lock(abandoned_->mutex());
+  for (auto& child : made) {
+    child->abandoned_ = abandoned_;
+    child->pendingBuckets_.store(abandoned_->pendingIn(child->bucketI0, child->bucketJ0, child->bucketI1, child->bucketJ1),
+                                 std::memory_order_relaxed);
+  }
+  children_ = std::move(made);
 }
 
 std::shared_ptr<const RasterGrid> Piece::grid(const FrameContext& frame, RenderStats& stats) {
@@ -473,6 +492,20 @@ void Piece::release() {
     children_.clear();
     for (auto& seam : seams_) seam.reset();
   }
+}
+
+size_t Piece::holding() const {
+  size_t n = grid_ || !children_.empty() ? 1 : 0;
+  for (const auto& child : children_) n += child->holding();
+  return n;
+}
+
+void Piece::abandon(int i, int j) {
+  // The bucket keeps this piece and its children alive until here: their
+  // counts include it, so no render can free them under the walk.
+  for (const auto& child : children_)
+    if (child->touchesBucket(i, j)) child->abandon(i, j);
+  release();
 }
 
 }  // namespace reyes

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/geometry/surface.h"
+#include "core/render/abandoned_buckets.h"
 #include "core/render/frame_context.h"
 #include "core/render/raster_grid.h"
 #include "core/render/render_stats.h"
@@ -33,6 +34,10 @@ class Piece {
                                      const FrameContext& frame);
   // A whole surface; its outer seams are made when it is first decided on.
   static std::unique_ptr<Piece> makeRoot(const Surface& surface, const FrameContext& frame);
+  // Buckets may be abandoned (abandon()): the piece and every piece split
+  // from it count only the buckets not abandoned when they are made. Set on
+  // a root before any bucket visits it.
+  void allowAbandoning(AbandonedBuckets* abandoned) { abandoned_ = abandoned; }
 
   const Surface& surface() const { return *surface_; }
   const Bound3& bound() const { return bound_; }
@@ -59,6 +64,13 @@ class Piece {
   std::shared_ptr<const RasterGrid> grid(const FrameContext& frame, RenderStats& stats);
   // A bucket that visited this piece is done with it.
   void release();
+  // This piece and those split from it that still hold a grid or children.
+  // Not while buckets are being rendered.
+  size_t holding() const;
+  // Bucket (i, j), which this piece touches, will not be rendered here: the
+  // piece and the children it has made so far are done with it. Under the
+  // AbandonedBuckets' mutex, with the bucket marked there.
+  void abandon(int i, int j);
 
  private:
   Piece(const Surface& surface, const UvRect& uv, const Bound3& bound, int eyeSplits)
@@ -68,6 +80,9 @@ class Piece {
   void adoptExpansion(const std::vector<std::unique_ptr<Surface>>& surfaces, const FrameContext& frame);
   // Splits at the parameter `fraction` of the way along u (or v).
   void splitInto(bool alongU, float fraction, bool eyeSplit, const FrameContext& frame);
+  // Makes `made` (sorted) the children, each waiting for the buckets it
+  // touches that are not abandoned.
+  void adoptChildren(std::vector<std::unique_ptr<Piece>> made);
   // How much coarser a blurred piece is shaded (1: not at all), from its
   // lattice P (camera space), R (raster) and which of them project.
   float blurShadingFactor(const glm::vec3* P, const glm::vec3* R, const bool* projectable,
@@ -95,6 +110,7 @@ class Piece {
   OnceFlag gridMade_;
   std::shared_ptr<const RasterGrid> grid_;
   std::atomic<int> pendingBuckets_{0};
+  AbandonedBuckets* abandoned_ = nullptr;  // null: no bucket is abandoned
 };
 
 }  // namespace reyes

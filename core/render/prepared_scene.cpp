@@ -6,9 +6,12 @@
 
 namespace reyes {
 
-PreparedScene::PreparedScene(const Scene& scene, const FrameContext& frame, RenderStats& stats, bool keepPieces)
+PreparedScene::PreparedScene(const Scene& scene, const FrameContext& frame, RenderStats& stats, Pieces pieces)
     : frame_(frame),
-      keepPieces_(keepPieces),
+      keepPieces_(pieces == Pieces::Kept),
+      abandoned_(pieces == Pieces::FreedWhenRenderedOrAbandoned
+                     ? std::make_unique<AbandonedBuckets>(frame.layout.columns(), frame.layout.rows())
+                     : nullptr),
       lists_(size_t(frame.layout.count())),
       claimed_(new std::atomic<bool>[size_t(frame.layout.count())]()) {
   stats.primitives += scene.surfaces.size();
@@ -19,6 +22,7 @@ PreparedScene::PreparedScene(const Scene& scene, const FrameContext& frame, Rend
       stats.culled++;
       continue;
     }
+    piece->allowAbandoning(abandoned_.get());
     roots_.push_back(std::move(piece));
   }
   // Nearest first; ties keep scene order so every process sorts alike. One
@@ -36,6 +40,21 @@ PreparedScene::PreparedScene(const Scene& scene, const FrameContext& frame, Rend
   for (size_t b = 0; b < lists_.size(); ++b) lists_[b].reserve(counts[b]);
   for (Piece* piece : sorted) forEachBucket(*piece, [&](size_t b) { lists_[b].push_back(piece); });
   findBucketsWithNothingNear();
+}
+
+bool PreparedScene::abandon(int bucket) const {
+  if (!abandoned_ || bucket < 0 || bucket >= frame_.layout.count() || !claim(bucket)) return false;
+  const int i = bucket % frame_.layout.columns(), j = bucket / frame_.layout.columns();
+  std::lock_guard lock(abandoned_->mutex());
+  abandoned_->mark(bucket);
+  for (Piece* piece : lists_[size_t(bucket)]) piece->abandon(i, j);
+  return true;
+}
+
+size_t PreparedScene::piecesHolding() const {
+  size_t n = 0;
+  for (const auto& root : roots_) n += root->holding();
+  return n;
 }
 
 void PreparedScene::findBucketsWithNothingNear() {

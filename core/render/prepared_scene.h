@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/render/abandoned_buckets.h"
 #include "core/render/frame_context.h"
 #include "core/render/piece.h"
 #include "core/render/render_stats.h"
@@ -18,10 +19,15 @@ namespace reyes {
 class PreparedScene {
  public:
   // Keeps a reference to scene.surfaces: the scene must outlive this object.
-  // A scene frees each piece (its grid, its children) once every bucket it
-  // touches has been rendered, so each bucket may be rendered once; with
-  // `keepPieces` nothing is freed and any bucket may be rendered again.
-  PreparedScene(const Scene& scene, const FrameContext& frame, RenderStats& stats, bool keepPieces = false);
+  // What becomes of each piece (its grid, its children):
+  //  - FreedWhenRendered: freed once every bucket it touches has been
+  //    rendered, so each bucket may be rendered once;
+  //  - FreedWhenRenderedOrAbandoned: the same, and buckets rendered
+  //    elsewhere may be abandoned (abandon());
+  //  - Kept: nothing is freed and any bucket may be rendered again.
+  enum class Pieces { FreedWhenRendered, FreedWhenRenderedOrAbandoned, Kept };
+  PreparedScene(const Scene& scene, const FrameContext& frame, RenderStats& stats,
+                Pieces pieces = Pieces::FreedWhenRendered);
 
   const FrameContext& frame() const { return frame_; }
   const std::vector<Piece*>& bucketPieces(int bucket) const { return lists_[size_t(bucket)]; }
@@ -33,12 +39,22 @@ class PreparedScene {
   // still render it (a render server asked twice for a bucket renders the
   // second time from a scene that keeps its pieces).
   bool claim(int bucket) const { return !claimed_[size_t(bucket)].exchange(true); }
+  // Bucket `bucket` will not be rendered here (another process rendered
+  // it): the pieces it touches stop waiting for it, and those it was the
+  // last for are freed. False, and nothing done, when the bucket is not in
+  // the frame, was claimed already, or the scene was not made
+  // FreedWhenRenderedOrAbandoned.
+  bool abandon(int bucket) const;
+  // Pieces still holding a grid or children: none once every bucket has
+  // been rendered or abandoned. Not while buckets are being rendered.
+  size_t piecesHolding() const;
 
  private:
   void findBucketsWithNothingNear();
 
   const FrameContext& frame_;
   bool keepPieces_;
+  std::unique_ptr<AbandonedBuckets> abandoned_;  // null unless FreedWhenRenderedOrAbandoned
   std::vector<std::unique_ptr<Piece>> roots_;
   std::vector<std::vector<Piece*>> lists_;
   std::vector<uint8_t> nothingNear_;
