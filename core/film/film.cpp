@@ -128,16 +128,23 @@ void Film::sendCompleteRows() {
   const int first = firstRow_;
   int end = first;
   while (end < crop_.y1 && lastBucketOfRow_[size_t(end - crop_.y0)] < nextBucket_) ++end;
-  if (end == first) return;
-  // Every crop row is reached by some tile, so the complete rows exist.
-  std::vector<float> rgba(size_t(end - first) * width * 4), depth(wantDepth_ ? size_t(end - first) * width : 0);
-  for (int y = first; y < end; ++y) {
-    const size_t k = size_t(y - first);
-    resolveRow(row(y), y, gain_, gamma_, &rgba[k * width * 4], wantDepth_ ? &depth[k * width] : nullptr);
+  // Every crop row is reached by some tile, so the complete rows exist. A
+  // farm's tiles can complete half the image at once: they go out a few
+  // rows at a time through one buffer, which stays in memory (and in the
+  // page tables) from one send to the next.
+  constexpr int kRowsPerSend = 64;
+  for (int y0 = first; y0 < end; y0 += kRowsPerSend) {
+    const int y1 = std::min(end, y0 + kRowsPerSend);
+    band_.resize(size_t(y1 - y0) * width * 4);
+    bandDepth_.resize(wantDepth_ ? size_t(y1 - y0) * width : 0);
+    for (int y = y0; y < y1; ++y) {
+      const size_t k = size_t(y - y0);
+      resolveRow(row(y), y, gain_, gamma_, &band_[k * width * 4], wantDepth_ ? &bandDepth_[k * width] : nullptr);
+    }
+    rows_.erase(rows_.begin(), rows_.begin() + (y1 - y0));
+    firstRow_ = y1;
+    out_->rows(y0, y1, band_.data(), wantDepth_ ? bandDepth_.data() : nullptr);
   }
-  rows_.erase(rows_.begin(), rows_.begin() + (end - first));
-  firstRow_ = end;
-  out_->rows(first, end, rgba.data(), wantDepth_ ? depth.data() : nullptr);
 }
 
 bool Film::complete() const {

@@ -97,6 +97,7 @@ class Film {
   FilmRows* out_ = nullptr;
   float gain_ = 1, gamma_ = 1;
   std::vector<int> lastBucketOfRow_;  // the last bucket whose tile reaches each crop row
+  std::vector<float> band_, bandDepth_;  // resolved rows on their way out, kept between sends
 };
 
 }  // namespace reyes

@@ -57,11 +57,13 @@ struct RowCollector : FilmRows {
   int width, nextRow;
   std::vector<float> rgba, depth;
   size_t mostRowsHeld = 0;
+  int mostRowsAtOnce = 0;
   const Film* film = nullptr;
   RowCollector(int w, int firstRow) : width(w), nextRow(firstRow) {}
   void rows(int y0, int y1, const float* c, const float* d) override {
     ASSERT_EQ(y0, nextRow);
     ASSERT_GT(y1, y0);
+    mostRowsAtOnce = std::max(mostRowsAtOnce, y1 - y0);
     nextRow = y1;
     rgba.insert(rgba.end(), c, c + size_t(y1 - y0) * size_t(width) * 4);
     if (d) depth.insert(depth.end(), d, d + size_t(y1 - y0) * size_t(width));
@@ -94,6 +96,27 @@ TEST(Film, StreamsEveryRowOnceInOrderAsTheWholeFilmWouldResolveIt) {
       EXPECT_LE(out.mostRowsHeld, size_t(8 + 2 * 2));
     }
   }
+}
+
+TEST(Film, SendsABurstOfCompleteRowsAFewAtATime) {
+  // The first bucket's tile last: every row completes with it, as half a
+  // farm's image can when its servers work on both halves at once. The rows
+  // go out in bounded bands, the same pixels.
+  const PixelRect crop{0, 0, 24, 300};
+  const BucketLayout layout(crop, 8, 8, 2, 2);
+  std::vector<Tile> tiles = randomTiles(layout, 5);
+  Film whole(24, 300, crop, layout.count(), true);
+  for (const Tile& t : tiles) ASSERT_TRUE(whole.add(t));
+  const FilmImage expected = whole.resolve(1, 1);
+  std::reverse(tiles.begin(), tiles.end());
+  RowCollector out(crop.width(), crop.y0);
+  Film film(24, 300, layout, true, 1, 1, out);
+  for (const Tile& t : tiles) ASSERT_TRUE(film.add(t));
+  ASSERT_TRUE(film.complete());
+  EXPECT_EQ(out.nextRow, crop.y1);
+  EXPECT_LE(out.mostRowsAtOnce, 64);
+  EXPECT_TRUE(out.rgba == expected.rgba);
+  EXPECT_TRUE(out.depth == expected.depth);
 }
 
 TEST(Film, RefusesDuplicatesAndImpossibleTiles) {

@@ -21,6 +21,10 @@ namespace {
 // writer library (milliseconds, more on a busy machine), a fixed cost the render
 // would otherwise stall behind, and the rows rendered meanwhile are few.
 constexpr size_t kMaxQueuedChunks = 8;
+// The most rows one write takes from the queue: enough blocks for the
+// writer's threads, and a bound on the memory a burst of rows takes (a
+// farm can complete half the image at once).
+constexpr int kMaxRowsPerWrite = 128;
 
 // The display's channels over rows [y0, y1) of the crop.
 ImageBuffer channelsFor(const std::vector<std::string>& channels, const PixelRect& crop, int xres, int yres, int y0,
@@ -146,8 +150,20 @@ void DisplayStreams::rows(int y0, int y1, const float* rgba, const float* depth)
     return;
   }
   const size_t pixels = size_t(crop_.width()) * size_t(std::max(0, y1 - y0));
-  Chunk chunk{y0, y1, std::vector<float>(rgba, rgba + pixels * 4),
-              depth ? std::vector<float>(depth, depth + pixels) : std::vector<float>()};
+  Chunk chunk;
+  {
+    std::lock_guard lock(mutex_);
+    if (!spare_.empty()) {
+      chunk = std::move(spare_.back());
+      spare_.pop_back();
+    }
+  }
+  chunk.y0 = y0, chunk.y1 = y1;
+  chunk.rgba.assign(rgba, rgba + pixels * 4);
+  if (depth)
+    chunk.depth.assign(depth, depth + pixels);
+  else
+    chunk.depth.clear();
   std::unique_lock lock(mutex_);
   auto room = [&] { return !wroteBand_ || queue_.size() < kMaxQueuedChunks || error_; };
   if (!room()) {
@@ -170,15 +186,18 @@ void DisplayStreams::writeLoop() {
       if (queue_.empty()) return;
       chunk = std::move(queue_.front());
       queue_.pop_front();
-      // The bands waiting behind it go in the same write: a writer whose
-      // format compresses blocks of rows on several threads (OpenEXR) gets
-      // several blocks at once. The file's bytes are the same either way.
+      // The bands waiting behind it go in the same write, up to a bound: a
+      // writer whose format compresses blocks of rows on several threads
+      // (OpenEXR) gets several blocks at once. The file's bytes are the
+      // same either way.
       while (!queue_.empty() && queue_.front().y0 == chunk.y1 &&
-             queue_.front().depth.empty() == chunk.depth.empty()) {
+             queue_.front().depth.empty() == chunk.depth.empty() &&
+             queue_.front().y1 - chunk.y0 <= kMaxRowsPerWrite) {
         Chunk& next = queue_.front();
         chunk.rgba.insert(chunk.rgba.end(), next.rgba.begin(), next.rgba.end());
         chunk.depth.insert(chunk.depth.end(), next.depth.begin(), next.depth.end());
         chunk.y1 = next.y1;
+        spare_.push_back(std::move(next));
         queue_.pop_front();
       }
     }
@@ -189,6 +208,7 @@ void DisplayStreams::writeLoop() {
       if (observer_) observer_(Event::Wrote, start, std::chrono::steady_clock::now());
       std::lock_guard lock(mutex_);
       wroteBand_ = true;
+      if (spare_.size() < kMaxQueuedChunks) spare_.push_back(std::move(chunk));
     } catch (...) {
       std::lock_guard lock(mutex_);
       error_ = std::current_exception();

@@ -76,6 +76,7 @@ class DisplayStreams final : public FilmRows {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<Chunk> queue_;
+  std::vector<Chunk> spare_;  // written chunks, their memory kept for the next rows()
   bool finished_ = false;  // no more rows will come
   std::exception_ptr error_;
   bool wroteBand_ = false;  // the writer has written a band: the image module is loaded
