@@ -1,5 +1,6 @@
 add_library(reyes_dispatch_lib STATIC
-  bucket_scheduler.cpp farm_dispatcher.cpp farm_stats.cpp farm_timeline.cpp file_shipper.cpp local_servers.cpp
+  bucket_scheduler.cpp farm_dispatcher.cpp farm_stats.cpp farm_timeline.cpp file_shipper.cpp huge_page_heap.cpp
+  local_servers.cpp
   scene_package.cpp tile_journal.cpp withheld_files.cpp)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # the journal's CRC-32
 # --local servers are forks of the dispatcher running the server's code.

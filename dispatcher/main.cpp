@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "dispatcher/farm_dispatcher.h"
+#include "dispatcher/huge_page_heap.h"
 #include "farm/endpoint_policy.h"
 
 int main(int argc, char** argv) {
@@ -53,6 +54,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   o.serverThreads = serverThreads > 0 ? serverThreads : 1;
+  // Worth a second start (5 ms) from two servers on; one malloc arena
+  // suits servers of one thread (the default), not more.
+  if (o.localServers >= 2 && o.serverThreads == 1) reyes::farm::restartWithHugePageHeap(argv);
   o.minServers = minServers > 0 ? minServers : std::max(1, o.localServers);
   return reyes::farm::runDispatch(o);
 }
