@@ -22,10 +22,10 @@ constexpr int64_t kMaxServerMessageBytes = int64_t(1) << 30;       // scenes
 // Bucket requests a server holds at once, per render thread: one batch
 // rendering while the last is answered. The dispatcher never grants more,
 // whatever free slots a server claims. A server's threads are batch work
-// (server/batch_scheduling.h): its thread that sends a batch waits up to the
-// render thread's 20 ms slice for the core, so the batch still queued must
-// last that long. At 16 (batches of 8 buckets of about 1 ms) render threads
-// ran out of work: on 2 cores, interleaved rounds of 2 servers took 12-15%
+// (server/batch_scheduling.h): its thread that sends a batch waits for the
+// core while the render thread works through what is queued (and gets it
+// at once when the queue runs dry). At 16 (batches of 8 buckets of about
+// 1 ms) render threads ran out of work: on 2 cores, interleaved rounds of 2 servers took 12-15%
 // less wall time at 32, on the heavy frame at half size and on the sphere
 // frame, and the same at 8 servers; 64 gave no more.
 constexpr uint32_t kBucketSlotsPerThread = 32;

@@ -1,21 +1,23 @@
 #pragma once
 // A render server is batch work: it computes for minutes and answers
 // messages that can wait a few milliseconds. Scheduled as such (Linux's
-// SCHED_BATCH, and a 20 ms time slice where the kernel lets a task ask for
-// one, Linux 6.12), servers that share cores (--local with more servers than
-// cores, or a farm node that also runs other jobs) take turns every 20 ms
-// instead of every millisecond or so, and each turn starts with warmer
-// caches. Measured on 2 cores with 8 local servers, in interleaved rounds
-// with and without it: about 10% less CPU time for the same frame, and the
-// same with 2 servers (one per core). The dispatcher stays
-// interactive: it wakes for every tile and, with the shorter slice, gets the
-// core at once.
+// SCHED_BATCH, and a 100 ms time slice, the most Linux 6.12 lets a task ask
+// for), servers that share cores (--local with more servers than cores, or
+// a farm node that also runs other jobs) take turns every 100 ms instead of
+// every millisecond or so, and each turn starts with warmer caches: eight
+// servers' working sets do not fit one cache, so every turn begins by
+// reading the server's own back from memory. Measured on 2 cores with 8
+// local servers, in interleaved rounds: batch work with a 20 ms slice used
+// about 10% less CPU time than the normal policy, 100 ms 3-4% less again;
+// 2 servers (one per core) the same either way. The dispatcher stays
+// interactive: it wakes for every tile and, with the shorter slice, gets
+// the core at once.
 #include <chrono>
 #include <string>
 
 namespace reyes::farm {
 
-constexpr std::chrono::milliseconds kBatchTimeSlice{20};
+constexpr std::chrono::milliseconds kBatchTimeSlice{100};
 
 struct BatchScheduling {
   bool batch = false;  // the policy is SCHED_BATCH

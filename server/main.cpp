@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
       ->group("");
   bool normalScheduling = false;
   app.add_flag("--normal-scheduling", normalScheduling,
-               "keep the scheduling the server was started with (default: batch work, SCHED_BATCH with a 20 ms time "
+               "keep the scheduling the server was started with (default: batch work, SCHED_BATCH with a 100 ms time "
                "slice)");
   app.add_flag("-q,--quiet", options.quiet, "print errors only");
   CLI11_PARSE(app, argc, argv);

@@ -638,8 +638,8 @@ def markdown(report):
         " main (dynamic linking, static constructors; measured as `reyes-server --help`); the farm starts N"
         " servers and a dispatcher where the single process starts once. It is inside the servers' CPU.",
         "- Forced switches: the times the kernel took a core from a server to run another task (getrusage"
-        " ru_nivcsw, summed over the servers). Servers run as batch work with a 20 ms time slice"
-        " (server/batch_scheduling.h), so servers sharing a core take turns every 20 ms, not every millisecond or so.",
+        " ru_nivcsw, summed over the servers). Servers run as batch work with a 100 ms time slice"
+        " (server/batch_scheduling.h), so servers sharing a core take turns every 100 ms, not every millisecond or so.",
         "- Image: the farm's EXR compared with reyes's pixel for pixel (exact float equality).",
         f"- Goal: work efficiency ≥ {percent(WORK_GOAL)} at {WORK_GOAL_SERVERS} servers: "
         f"{'met' if g['work_efficiency']['met'] else 'NOT met'} "
