@@ -175,6 +175,11 @@ class RenderServer {
   int held_ = 0;  // requests received, their result not yet sent
   std::atomic<uint64_t> generation_{0};
   std::map<std::string, std::vector<BucketJob>> waitingForScene_;
+  // Buckets finished on other servers, told while the scene was on its way
+  // (frame, buckets): abandoned once it is here.
+  std::map<std::string, std::vector<std::pair<uint32_t, std::vector<uint32_t>>>> finishedBeforeScene_;
+  size_t finishedBeforeSceneCount_ = 0;  // buckets in it, bounded: beyond, they cost memory, not pixels
+  static constexpr size_t kMaxFinishedBeforeScene = size_t(1) << 22;
 
   std::mutex finishedMutex_;
   std::deque<Outgoing> finished_;
@@ -250,6 +255,8 @@ void RenderServer::forgetConnection() {
   ++generation_;
   held_ = 0;  // what is still rendering belongs to the old generation and is not sent
   waitingForScene_.clear();
+  finishedBeforeScene_.clear();
+  finishedBeforeSceneCount_ = 0;
   requestsReceived_ = 0;
   fetcher_.abandonAll("the connection to the dispatcher was lost");
 }
@@ -293,6 +300,8 @@ void RenderServer::renderJob(const BucketJob& job, uint64_t generation) {
       double loadSort = 0;
       auto frame = store_.frame(job.sceneHash, job.frame, &loadSort);
       out.work.loadSortSeconds = loadSort;
+      // Finished on another server since it was asked for: as if cancelled.
+      if (frame && frame->prepared->abandoned(int(std::min<uint32_t>(job.bucket, INT32_MAX)))) frame.reset();
       if (frame) {
         if (job.bucket >= uint32_t(frame->context->layout.count()))
           throw std::runtime_error("bucket " + std::to_string(job.bucket) + " is not in frame index " +
@@ -463,6 +472,9 @@ void RenderServer::receive(const zmq::message_t& message) {
       std::string problem = store_.has(hash) ? std::string() : store_.add(e.scene());
       auto waiting = std::move(waitingForScene_[hash]);
       waitingForScene_.erase(hash);
+      auto finished = std::move(finishedBeforeScene_[hash]);
+      finishedBeforeScene_.erase(hash);
+      for (const auto& told : finished) finishedBeforeSceneCount_ -= told.second.size();
       if (!problem.empty()) {
         std::cerr << "reyes-server " << name_ << ": cannot load scene " << hash << ": " << problem << std::endl;
         held_ -= int(waiting.size());
@@ -473,6 +485,7 @@ void RenderServer::receive(const zmq::message_t& message) {
         break;
       }
       log("received scene " + hash + " (" + std::to_string(e.scene().files_size()) + " files)");
+      for (const auto& [frame, buckets] : finished) store_.abandon(hash, frame, buckets);
       for (auto& request : waiting) startBucket(request);
       break;
     }
@@ -480,8 +493,15 @@ void RenderServer::receive(const zmq::message_t& message) {
       if (!welcomed_) break;
       const auto& request = e.bucket_request();
       const bool loaded = store_.has(request.scene_hash());
-      if (loaded && request.finished_size() > 0)
-        store_.abandon(request.scene_hash(), request.frame(), {request.finished().begin(), request.finished().end()});
+      if (request.finished_size() > 0) {
+        std::vector<uint32_t> finished(request.finished().begin(), request.finished().end());
+        if (loaded) {
+          store_.abandon(request.scene_hash(), request.frame(), finished);
+        } else if (finishedBeforeSceneCount_ + finished.size() <= kMaxFinishedBeforeScene) {
+          finishedBeforeSceneCount_ += finished.size();
+          finishedBeforeScene_[request.scene_hash()].emplace_back(request.frame(), std::move(finished));
+        }
+      }
       for (uint32_t bucket : request.buckets()) {
         ++requestsReceived_;
         ++held_;

@@ -22,6 +22,7 @@ class AbandonedBuckets {
   std::mutex& mutex() { return mutex_; }
   // The rest under mutex().
   void mark(int bucket) { abandoned_[size_t(bucket)] = 1; }
+  bool marked(int bucket) const { return abandoned_[size_t(bucket)] != 0; }
   // The buckets of columns i0..i1 and rows j0..j1 (inclusive) not abandoned.
   int pendingIn(int i0, int j0, int i1, int j1) const {
     int pending = 0;

@@ -73,9 +73,12 @@ void expectFreedAsSoonAsRenderingEverything(const Scene& scene, const FrameConte
     if (ownedHere(b, frame)) {
       ASSERT_TRUE(half.claim(b));
       EXPECT_FALSE(half.abandon(b)) << "a bucket rendered here is not abandoned";
+      EXPECT_FALSE(half.abandoned(b));
       ASSERT_TRUE(sameTile(renderBucket(half, b, stats), expected)) << "bucket " << b;
     } else {
+      EXPECT_FALSE(half.abandoned(b));
       EXPECT_TRUE(half.abandon(b));
+      EXPECT_TRUE(half.abandoned(b));
       EXPECT_FALSE(half.abandon(b)) << "abandoned once";
     }
     ASSERT_LE(half.piecesHolding(), full.piecesHolding()) << "after bucket " << b;

@@ -51,6 +51,12 @@ bool PreparedScene::abandon(int bucket) const {
   return true;
 }
 
+bool PreparedScene::abandoned(int bucket) const {
+  if (!abandoned_ || bucket < 0 || bucket >= frame_.layout.count()) return false;
+  std::lock_guard lock(abandoned_->mutex());
+  return abandoned_->marked(bucket);
+}
+
 size_t PreparedScene::piecesHolding() const {
   size_t n = 0;
   for (const auto& root : roots_) n += root->holding();

@@ -45,6 +45,8 @@ class PreparedScene {
   // the frame, was claimed already, or the scene was not made
   // FreedWhenRenderedOrAbandoned.
   bool abandon(int bucket) const;
+  // Whether abandon(bucket) has been done.
+  bool abandoned(int bucket) const;
   // Pieces still holding a grid or children: none once every bucket has
   // been rendered or abandoned. Not while buckets are being rendered.
   size_t piecesHolding() const;

@@ -384,6 +384,17 @@ def requested_buckets(envelope):
     return buckets
 
 
+def finished_buckets(envelope):
+    """The buckets finished elsewhere a BucketRequest envelope (field 7) lists (its field 5)."""
+    finished = []
+    for number, value in fields(envelope):
+        if number == 7:
+            for n, v in fields(value):
+                if n == 5:
+                    finished += list(varints(v)) if isinstance(v, bytes) else [v]
+    return finished
+
+
 def raw_peer(ctx, endpoint):
     """A DEALER connected to `endpoint` that drops what it has not sent when closed."""
     peer = ctx.socket(zmq.DEALER)
@@ -1337,6 +1348,38 @@ class Faults(FarmCase):
     @classmethod
     def tearDownClass(cls):
         cls.cache.cleanup()
+
+    def test_each_request_tells_a_server_the_buckets_finished_elsewhere(self):
+        # A server frees what it keeps for buckets that other servers render:
+        # the dispatcher's next request to it lists the buckets finished since
+        # its last one.
+        out = os.path.join(self.tmp, "o.exr")
+        d, endpoint = self.dispatcher(self.slow_rib, "-o", out, "--min-servers", "2", "--heartbeat-timeout", "2")
+        ctx = zmq.Context()
+        peer = raw_peer(ctx, endpoint)
+        peer.send(hello_claiming("quiet:1", threads=1, free_slots=1))
+        self.server(endpoint)
+        asked = []
+        deadline = time.time() + 20
+        while not asked and time.time() < deadline:
+            if peer.poll(50):
+                message = peer.recv()
+                asked += requested_buckets(message)
+                self.assertEqual(finished_buckets(message), [], "nothing is finished before the frame starts")
+        self.assertEqual(len(asked), 1, d.text())
+        time.sleep(1.0)  # the real server renders meanwhile
+        peer.send(heartbeat_claiming(free_slots=2, requests_received=1))
+        finished = []
+        deadline = time.time() + 2
+        while not finished and time.time() < deadline:
+            if peer.poll(50):
+                finished = finished_buckets(peer.recv())
+        ctx.destroy(linger=0)
+        self.assertGreater(len(finished), 0, d.text())
+        self.assertEqual(len(set(finished)), len(finished), "each finished bucket once")
+        self.assertNotIn(asked[0], finished, "the quiet server's own bucket is not finished")
+        self.assertEqual(d.wait(), 0, d.text())  # the real server takes over the quiet one's bucket
+        same_pixels(self, self.slow_ref, out)
 
     def test_killed_and_stopped_servers(self):
         # Slower than slow_rib: the frame must outlast the victims' heartbeat timeout after they stop
