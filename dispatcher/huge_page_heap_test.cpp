@@ -6,8 +6,7 @@ namespace reyes::farm {
 namespace {
 
 TEST(HugePageHeap, AskedForOnlyWhereTheKernelGivesHugePagesOnRequest) {
-  EXPECT_EQ(hugePageHeapTunables(nullptr, "always [madvise] never"),
-            "glibc.malloc.hugetlb=1:glibc.malloc.arena_max=1");
+  EXPECT_EQ(hugePageHeapTunables(nullptr, "always [madvise] never"), "glibc.malloc.hugetlb=1:glibc.malloc.arena_max=1");
   EXPECT_EQ(hugePageHeapTunables(nullptr, "[always] madvise never"), "");
   EXPECT_EQ(hugePageHeapTunables(nullptr, "always madvise [never]"), "");
   EXPECT_EQ(hugePageHeapTunables(nullptr, ""), "") << "no transparent huge pages at all";

@@ -12,7 +12,9 @@ namespace reyes::farm {
 
 const PreparedScene& PreparedFrame::sceneFor(int bucket, RenderStats& stats) const {
   if (prepared->claim(bucket)) return *prepared;
-  std::call_once(replayMade_, [&] { replay_ = std::make_unique<PreparedScene>(*scene, *context, stats, PreparedScene::Pieces::Kept); });
+  std::call_once(replayMade_, [&] {
+    replay_ = std::make_unique<PreparedScene>(*scene, *context, stats, PreparedScene::Pieces::Kept);
+  });
   return *replay_;
 }
 

@@ -153,7 +153,8 @@ TEST(AbandonedBuckets, WhileOtherThreadsRender) {
       a.join();
       b.join();
       for (int bucket : mine)
-        ASSERT_TRUE(sameTile(tiles[size_t(bucket)], expected[size_t(bucket)])) << "bucket " << bucket << ", seed " << seed;
+        ASSERT_TRUE(sameTile(tiles[size_t(bucket)], expected[size_t(bucket)]))
+            << "bucket " << bucket << ", seed " << seed;
       EXPECT_EQ(half.piecesHolding(), 0u) << "seed " << seed;
     }
   });

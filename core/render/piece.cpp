@@ -456,8 +456,9 @@ void Piece::adoptExpansion(const std::vector<std::unique_ptr<Surface>>& surfaces
     made.push_back(std::move(child));
   }
   // Nearest first; ties keep the procedural's order, in every process alike.
-  std::stable_sort(made.begin(), made.end(),
-                   [](const std::unique_ptr<Piece>& x, const std::unique_ptr<Piece>& y) { return x->zMin() < y->zMin(); });
+  std::stable_sort(made.begin(), made.end(), [](const std::unique_ptr<Piece>& x, const std::unique_ptr<Piece>& y) {
+    return x->zMin() < y->zMin();
+  });
   adoptChildren(std::move(made));
 }
 
@@ -473,8 +474,8 @@ void Piece::adoptChildren(std::vector<std::unique_ptr<Piece>> made) {
   std::lock_guard lock(abandoned_->mutex());
   for (auto& child : made) {
     child->abandoned_ = abandoned_;
-    child->pendingBuckets_.store(abandoned_->pendingIn(child->bucketI0, child->bucketJ0, child->bucketI1, child->bucketJ1),
-                                 std::memory_order_relaxed);
+    const int pending = abandoned_->pendingIn(child->bucketI0, child->bucketJ0, child->bucketI1, child->bucketJ1);
+    child->pendingBuckets_.store(pending, std::memory_order_relaxed);
   }
   children_ = std::move(made);
 }

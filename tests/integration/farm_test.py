@@ -373,26 +373,25 @@ def varints(data):
             n = shift = 0
 
 
-def requested_buckets(envelope):
-    """The buckets a BucketRequest envelope (field 7) asks for; none for other messages."""
+def bucket_request_list(envelope, field_number):
+    """A repeated bucket field of a BucketRequest envelope (field 7); empty for other messages."""
     buckets = []
     for number, value in fields(envelope):
         if number == 7:
             for n, v in fields(value):
-                if n == 4:
+                if n == field_number:
                     buckets += list(varints(v)) if isinstance(v, bytes) else [v]
     return buckets
 
 
+def requested_buckets(envelope):
+    """The buckets a BucketRequest asks for."""
+    return bucket_request_list(envelope, 4)
+
+
 def finished_buckets(envelope):
-    """The buckets finished elsewhere a BucketRequest envelope (field 7) lists (its field 5)."""
-    finished = []
-    for number, value in fields(envelope):
-        if number == 7:
-            for n, v in fields(value):
-                if n == 5:
-                    finished += list(varints(v)) if isinstance(v, bytes) else [v]
-    return finished
+    """The buckets finished elsewhere that a BucketRequest lists."""
+    return bucket_request_list(envelope, 5)
 
 
 def raw_peer(ctx, endpoint):
