@@ -28,6 +28,7 @@
 #include "core/geometry/blobby_repeller.h"
 #include "core/scene/attributes.h"
 #include "core/ri/declarations.h"
+#include "core/ri/shader_reuse.h"
 #include "core/ri/moving_transform.h"
 #include "core/rib/filesystem.h"
 #include "core/rib/parser.h"
@@ -334,6 +335,7 @@ class RiContext : public RequestHandler {
   TextureMaker textureMaker_;
   TextureNameObserver textureNames_;
   mutable std::shared_ptr<TextureContext> textures_;  // of the current world
+  ShaderReuse<SurfaceShader> lastSurface_;
   std::map<std::string, std::shared_ptr<const RepellerGround>> repellerGrounds_;  // of the current world
   // Of the current world: each shader name is looked for on the search path
   // once, not at each of the thousands of requests that name it.

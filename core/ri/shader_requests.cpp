@@ -146,7 +146,12 @@ void RiContext::surface(RequestArgs& args) {
   std::optional<sl::FoundShader> found;
   ParamList params = shaderParams(args, name, "surface", at, found);
   if (!found) args.fail(at, "unknown surface shader " + quote(name) + "; the current surface is kept");
-  std::shared_ptr<const SurfaceShader> shader = sl::makeSlSurface(found->program, params, slSetup(), args.loc());
+  const sl::ShaderSetup setup = slSetup();
+  std::shared_ptr<const SurfaceShader> shader = lastSurface_.find(found->program, params, setup);
+  if (!shader) {
+    shader = sl::makeSlSurface(found->program, params, setup, args.loc());
+    lastSurface_.remember(found->program, params, setup, shader);
+  }
   if (found->standard)
     stdlib::checkStandardParams(*found->program, params, ctm_, args.name(), args.loc());
   noteTextureNames(*found->program, params);
